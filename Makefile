@@ -1,0 +1,32 @@
+# Two commands (README):  make run   - install what is missing, run the default config
+#                         make test  - install what is missing, run the tests
+VENV ?= .venv
+PYTHON ?= python3
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+SNAKEMAKE = $(VENV)/bin/snakemake
+
+.PHONY: install liggghts run test lint paper clean
+
+install: liggghts $(VENV)/.installed
+
+liggghts:
+	@command -v liggghts >/dev/null 2>&1 || { $(SUDO) apt-get update && $(SUDO) apt-get install -y liggghts; }
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet --upgrade pip
+	$(VENV)/bin/pip install --quiet -e '.[test]'
+	touch $@
+
+run: install
+	$(SNAKEMAKE) --cores 2
+
+paper: install
+	$(SNAKEMAKE) --cores 2 --configfile config/paper.yaml
+
+test: install
+	$(VENV)/bin/python -m pytest -q
+	$(SNAKEMAKE) --lint
+
+clean:
+	rm -rf results/* .snakemake

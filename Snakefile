@@ -1,0 +1,26 @@
+# The master-curve pipeline (Lim 2008) on the real LIGGGHTS.
+#   snakemake --cores 2                               default config
+#   snakemake --cores 2 --configfile config/paper.yaml   the paper's grid
+# Rules live in workflow/rules/; the config is validated in common.smk.
+
+import os
+
+
+configfile: os.path.join(workflow.basedir, "config/config.yaml")
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/analyse.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        "results/cases.csv",
+        "results/fit.json",
+        "results/master_curve.png",
+        "results/sweeps.png",

@@ -1,0 +1,78 @@
+"""Join the plan, LIGGGHTS' final states and the references into ``results/cases.csv``."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .physics.integrator import restitution_from_frame
+
+# Columns of results/cases.csv (a contract: README, tests and other rules rely on them).
+CASE_COLUMNS = [
+    "case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "h0", "Pi", "limit_force",
+    "dt", "steps_per_contact", "n_steps", "t_contact", "t_end_exact",
+    "e_liggghts", "e_numpy", "e_exact", "e_exact_no_gravity",
+    "status", "reason", "overlap_max_over_radius", "z_liggghts", "vz_liggghts", "batch",
+]
+OVERLAP_LIMIT = 1.0  # peak overlap / radius beyond which the plane wall flips its normal
+
+
+def classify(e_liggghts, z_liggghts, in_contact, overlap_max_over_radius, exact_leaves, t_end_exact):
+    """Status (``ok``, ``stuck``, ``invalid``) and reason of each case.
+
+    * ``invalid``: the exact peak overlap exceeds the radius (LIGGGHTS' plane
+      wall measures the gap from the centre, so once the centre crosses the
+      plane the normal flips and the sphere is pushed through), or LIGGGHTS
+      left the sphere below the plane.
+    * ``stuck``: LIGGGHTS still has the sphere in contact at the end of the
+      run; ``e = 0``.  The reason says when the exact solution disagrees.
+    * ``ok``: the sphere left the wall.
+    """
+    n = len(e_liggghts)
+    status = np.full(n, "ok", dtype=object)
+    reason = np.full(n, "", dtype=object)
+    stuck = np.asarray(in_contact)
+    status[stuck] = "stuck"
+    for i in np.flatnonzero(stuck & np.asarray(exact_leaves)):
+        reason[i] = f"still in contact at the end of the run; the exact contact ends at {t_end_exact[i]:.4g} s"
+    for i in np.flatnonzero(~stuck & ~np.asarray(exact_leaves)):
+        reason[i] = "left the wall; the exact solution stays in contact (stuck)"
+    deep = np.asarray(overlap_max_over_radius) > OVERLAP_LIMIT
+    for i in np.flatnonzero(deep):
+        status[i] = "invalid"
+        reason[i] = (f"peak overlap {overlap_max_over_radius[i]:.3g} radii > 1: the centre crosses the wall plane, "
+                     "where LIGGGHTS' zplane wall flips its normal")
+    below = np.asarray(z_liggghts) < 0.0
+    for i in np.flatnonzero(below & ~deep):
+        status[i] = "invalid"
+        reason[i] = "LIGGGHTS left the sphere's centre below the wall plane (through the wall)"
+    return status, reason
+
+
+def assemble_cases(plan, states, references):
+    """The rows of ``results/cases.csv``: one per case, ``CASE_COLUMNS``, sorted by ``case_id``.
+
+    Raises ValueError if a planned case has no LIGGGHTS state or reference.
+    """
+    for name, table in (("LIGGGHTS states", states), ("references", references)):
+        missing = np.setdiff1d(plan["case_id"], table["case_id"])
+        if missing.size:
+            raise ValueError(f"{name} lack {missing.size} planned case(s), first case_id {int(missing[0])}")
+    cases = plan.merge(states, on="case_id", validate="one_to_one").merge(references, on="case_id",
+                                                                         validate="one_to_one")
+    e, in_contact = restitution_from_frame(cases["z"].to_numpy(), cases["vz"].to_numpy(), cases["radius"].to_numpy(),
+                                           cases["h0"].to_numpy(), cases["gravity"].to_numpy())
+    cases["e_liggghts"] = e
+    cases["z_liggghts"] = cases["z"]
+    cases["vz_liggghts"] = cases["vz"]
+    cases["status"], cases["reason"] = classify(e, cases["z"].to_numpy(), in_contact,
+                                                cases["overlap_max_over_radius"].to_numpy(),
+                                                cases["exact_leaves"].to_numpy(), cases["t_end_exact"].to_numpy())
+    return cases.sort_values("case_id", ignore_index=True)[CASE_COLUMNS]
+
+
+def read_cases(path):
+    """``results/cases.csv`` as a DataFrame (reason as empty strings, not NaN)."""
+    cases = pd.read_csv(path)
+    cases["reason"] = cases["reason"].fillna("")
+    return cases

@@ -1,0 +1,1 @@
+"""I/O boundary: LIGGGHTS decks, the LIGGGHTS process, dump files. SI units."""

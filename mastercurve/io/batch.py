@@ -1,0 +1,49 @@
+"""One batch end to end: render its decks, run LIGGGHTS once, read the final frames."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .deck import TEMPLATE_DIR, render_batch
+from .dump import read_last_frame
+from .runner import run_liggghts
+
+STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
+
+
+def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
+    """Simulate the plan rows of one batch with LIGGGHTS; return the final state of each case.
+
+    Returns a DataFrame with columns ``case_id, z, vz, timestep`` (m, m/s, steps),
+    sorted by ``case_id``.
+    """
+    workdir = Path(workdir)
+    driver, dumps = render_batch(batch_cases, workdir, template_dir)
+    run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
+    states = []
+    for segment, dump in dumps:
+        rows = batch_cases[batch_cases["segment"] == segment].sort_values("sphere")
+        frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+        # atom k was created k-th with type k: map by type (= sphere), checked
+        types = frame.columns["type"].astype(np.int64)
+        if not np.array_equal(types, rows["sphere"].to_numpy()):
+            raise ValueError(f"{dump}: atom types {types.tolist()} do not match the spheres of segment {segment}")
+        states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), "z": frame.columns["z"],
+                                    "vz": frame.columns["vz"], "timestep": frame.timestep}))
+    return pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
+
+
+def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
+    """:func:`simulate_batch` with a progress line (cases, segments, steps, wall time) written to ``log``."""
+    start = time.perf_counter()
+    n_segments = batch_cases["segment"].nunique()
+    sphere_steps = int(batch_cases["n_steps"].sum())
+    print(f"{label}: {len(batch_cases)} cases in {n_segments} segments, {sphere_steps} sphere-steps: running LIGGGHTS",
+          file=log, flush=True)
+    states = simulate_batch(batch_cases, workdir, binary, template_dir, label)
+    print(f"{label}: done in {time.perf_counter() - start:.2f} s", file=log, flush=True)
+    return states

@@ -1,0 +1,62 @@
+"""Run the LIGGGHTS binary on a deck and turn every failure into a clear message."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+DEFAULT_BINARY = "liggghts"
+BINARY_ENV = "MASTERCURVE_LIGGGHTS"  # overrides the config's binary, e.g. in a user's CI
+
+
+class LiggghtsError(RuntimeError):
+    """LIGGGHTS is missing or a run failed; the message names the run, the error line and the log."""
+
+
+def resolve_binary(binary=None):
+    """Absolute path of the LIGGGHTS executable.
+
+    ``$MASTERCURVE_LIGGGHTS`` wins over ``binary``; a bare name is looked up on PATH.
+    """
+    wanted = os.environ.get(BINARY_ENV) or binary or DEFAULT_BINARY
+    found = shutil.which(wanted)
+    if found is None:
+        raise LiggghtsError(
+            f"LIGGGHTS executable {wanted!r} not found (set 'liggghts' in the config or ${BINARY_ENV}); "
+            "on Debian: apt-get install liggghts")
+    return found
+
+
+def first_error_line(log_path):
+    """The first ``ERROR`` line of a LIGGGHTS log, or None."""
+    try:
+        with open(log_path, errors="replace") as log:
+            for line in log:
+                if "ERROR" in line:
+                    return line.strip()
+    except FileNotFoundError:
+        return None
+    return None
+
+
+def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
+    """Run ``liggghts -in deck`` in ``workdir``, writing its log to ``log_path``.
+
+    Raises
+    ------
+    LiggghtsError
+        If the binary is missing, exits non-zero or writes an ``ERROR`` line;
+        the message names ``label``, the error line and the log path.
+    """
+    exe = resolve_binary(binary)
+    workdir = Path(workdir)
+    log_path = Path(log_path).resolve()
+    cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", "none", "-nocite"]
+    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    error = first_error_line(log_path)
+    if proc.returncode != 0 or error is not None:
+        detail = error or (proc.stdout.strip().splitlines() or ["(no output)"])[-1]
+        raise LiggghtsError(f"{label}: LIGGGHTS failed (exit code {proc.returncode}): {detail}; log: {log_path}")
+    return log_path

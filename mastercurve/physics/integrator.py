@@ -1,0 +1,176 @@
+"""In-house NumPy integrators of the single-sphere drop, vectorised over cases.
+
+``liggghts_verlet`` replays, operation for operation, what LIGGGHTS 3.8 does
+for our scene, read from its source:
+
+* ``fix nve/sphere`` (``fix_nve_sphere.cpp``): velocity Verlet,
+  ``v += dt/(2m) f; z += dt v`` then forces, then ``v += dt/(2m) f``.
+  The forces of a step therefore see the *half-step* velocity.
+* ``fix wall/gran ... primitive zplane 0`` (``primitive_wall_definitions.h``,
+  ``fix_wall_gran.cpp``, ``fix_wall_gran_base.h``): gap ``|z| - r``; contact
+  while ``gap <= 0``; overlap ``-gap``; normal ``z / (r - overlap)``, which
+  is ``-1`` once the centre is below the plane: LIGGGHTS then pushes the
+  sphere on through the wall (the ``invalid`` cases, overlap > radius).
+* ``model hooke/stiffness absolute_damping on``
+  (``normal_model_hooke_stiffness.h``): ``Fn = -gamman vn + kn overlap``,
+  clipped at 0 with ``limitForce on``.
+* ``fix gravity`` adds ``m * (-g)`` after the wall (fix order of the deck).
+* ``run`` starts with a force evaluation at the initial state (``setup``).
+
+Because the same doubles go through the same IEEE operations, the replica
+in ``replay`` mode reproduces LIGGGHTS' final frame bit for bit; any gap is a
+finding, not a tolerance.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .linear import STANDARD_GRAVITY_M_PER_S2
+
+_CHUNK_STEPS = 64  # steps between checks for finished cases (then the arrays are compacted)
+
+
+class FinalState(NamedTuple):
+    """State after the last step, one element per case (SI units).
+
+    ``z_m`` is the height of the centre, ``vz_m_per_s`` the vertical velocity
+    and ``overlap_max_m`` the largest overlap seen at any step.
+    """
+
+    z_m: np.ndarray
+    vz_m_per_s: np.ndarray
+    overlap_max_m: np.ndarray
+
+
+def _wall_force_z(z, vz, radius, kappa, eta, limit_force):
+    """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact)."""
+    gap = np.where(z > 0.0, z - radius, (0.0 - z) - radius)
+    contact = gap <= 0.0
+    overlap = -gap
+    en_z = z * (1.0 / (radius - overlap))
+    vn = vz * en_z
+    fn = -eta * vn + kappa * overlap
+    if limit_force:
+        fn = np.where(fn < 0.0, 0.0, fn)
+    return np.where(contact, fn * en_z, 0.0), np.where(contact, overlap, 0.0)
+
+
+def _flight_jump(m, r, z, vz, dt, steps, g):
+    """Advance cases that start above the wall to the last step before they touch it.
+
+    Under a constant force velocity Verlet is exact: after ``k`` steps
+    ``vz_k = vz_0 - g k dt`` and ``z_k = z_0 + vz_0 k dt - g (k dt)^2 / 2``.
+    The first step with ``z_k - r <= 0`` is found from that parabola; the
+    cases are moved to the step before it.  Returns the steps skipped.
+    """
+    gap0 = z - r
+    flying = gap0 > 0.0
+    # z_k - r = gap0 + vz k dt - g dt^2 k^2 / 2 = 0, positive root in k
+    a = 0.5 * g * dt * dt
+    b = -vz * dt
+    with np.errstate(invalid="ignore", divide="ignore"):
+        k_touch = np.ceil((-b + np.sqrt(b * b + 4.0 * a * gap0)) / (2.0 * a))
+    k_skip = np.where(flying & np.isfinite(k_touch), np.clip(k_touch - 2, 0, steps), 0).astype(np.int64)
+    t = k_skip * dt
+    z += vz * t - 0.5 * g * t * t
+    vz -= g * t
+    return k_skip
+
+
+def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s,
+                    dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
+                    replay=False):
+    """Run LIGGGHTS' velocity-Verlet scheme for every case at once.
+
+    Parameters
+    ----------
+    mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s, dt_s : array_like, shape (n,)
+        Per-case sphere, contact law, initial height of the centre, initial
+        vertical velocity (negative downwards) and time step.
+    n_steps : array_like of int, shape (n,)
+        Steps of each case, as in its LIGGGHTS run.
+    gravity_m_per_s2 : float
+        Magnitude of gravity along -z.
+    limit_force : bool
+        Clip attractive normal forces to zero (``limitForce on``).
+    replay : bool
+        True: take every one of the ``n_steps`` steps, so the final state is
+        LIGGGHTS' final frame to the last bit.  False (default): step only
+        what the physics needs; the free fall before the first touch is
+        jumped over exactly, and a case stops once it has left the wall
+        moving up (its rebound height is then fixed, see
+        :func:`rebound_height_m`), so its returned frame is the first one
+        after separation.  The rebound e agrees with the replay to round-off.
+
+    Returns
+    -------
+    FinalState
+        Arrays of shape ``(n,)``.
+    """
+    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
+        mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s, dt_s)))
+    m, r, kappa, eta, z, vz, dt = (a.copy().ravel() for a in arrays)
+    steps_left = np.broadcast_to(np.asarray(n_steps, dtype=np.int64), arrays[0].shape).copy().ravel()
+    g = float(gravity_m_per_s2)
+    dtf_m = (0.5 * dt) / m  # dtfm of fix_nve_sphere: dtf / rmass
+    gravity_force = m * (-g)
+    if not replay:
+        steps_left -= _flight_jump(m, r, z, vz, dt, steps_left, g)
+
+    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force)
+    f = f_wall + gravity_force
+    overlap_max = overlap.copy()
+    touched = overlap > 0.0
+    out_z, out_vz, out_overlap = z.copy(), vz.copy(), overlap_max.copy()
+    alive = np.flatnonzero(steps_left > 0)
+    state = [a[alive] for a in (m, r, kappa, eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
+                                steps_left)]
+    while alive.size:
+        m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
+        chunk = int(min(left_.min(), _CHUNK_STEPS))
+        for _ in range(chunk):
+            vz_ += dtf_m_ * f_
+            z_ += dt_ * vz_
+            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force)
+            f_ = f_wall + fg_
+            vz_ += dtf_m_ * f_
+            np.maximum(ovmax_, ov, out=ovmax_)
+        left_ -= chunk
+        touched_ |= ovmax_ > 0.0
+        done = left_ <= 0
+        if not replay:
+            done |= touched_ & (np.abs(z_) - r_ > 0.0) & (vz_ > 0.0)
+        finished = alive[done]
+        out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
+        keep = ~done
+        alive = alive[keep]
+        state = [a[keep] for a in (m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
+    shape = arrays[0].shape
+    return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
+                      overlap_max_m=out_overlap.reshape(shape))
+
+
+def rebound_height_m(z_m, vz_m_per_s, radius_m, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2):
+    """Apex height of the sphere's bottom after separation: ``h = (z - r) + vz^2 / (2 g)``.
+
+    Exact for any frame taken during the free flight after the contact.
+    """
+    vz = np.asarray(vz_m_per_s, dtype=float)
+    return (np.asarray(z_m, dtype=float) - radius_m) + vz * vz / (2.0 * gravity_m_per_s2)
+
+
+def restitution_from_frame(z_m, vz_m_per_s, radius_m, h0_m, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2):
+    """The paper's ``e = sqrt(h / h0)`` from a frame, and whether the sphere is still on the wall.
+
+    Returns ``(e, in_contact)``; ``e`` is 0 where the sphere is still in
+    contact (gap ``|z| - r <= 0``, the LIGGGHTS contact test) and NaN where
+    its centre is below the wall plane (it went through).
+    """
+    z = np.asarray(z_m, dtype=float)
+    in_contact = (np.abs(z) - radius_m) <= 0.0
+    h = rebound_height_m(z, vz_m_per_s, radius_m, gravity_m_per_s2)
+    e = np.sqrt(np.clip(h, 0.0, None) / h0_m)
+    return np.where(z < 0.0, np.nan, np.where(in_contact, 0.0, e)), in_contact

@@ -1,0 +1,89 @@
+"""Figures: the master curve (paper Fig. 2) and the three sweeps (paper Fig. 1)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .physics.linear import PI_CRITICAL, restitution_of_damping_ratio  # noqa: E402
+from .physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
+
+PI_AXIS_MAX = 1.6  # past critical damping (1.447); beyond it every case is stuck at e = 0
+SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diameter": ("D", "m")}
+
+
+def _curves(ax, pi_max, fit_coefficients=None):
+    pi = np.linspace(0.0, pi_max, 801)
+    ax.plot(pi, restitution_of_damping_ratio(pi / PI_CRITICAL), "k-", lw=1.2, label="exact, no gravity (Tsuji)")
+    ax.plot(pi, restitution_eq11(pi), "C1--", lw=1.2, label="paper eq 11")
+    ax.plot(pi, restitution_eq14_of_pi(pi), "C2:", lw=1.5, label="paper eq 14")
+    if fit_coefficients is not None:
+        ax.plot(pi, restitution_eq11(pi, fit_coefficients), "C3-.", lw=1.0, label="cubic fitted to LIGGGHTS")
+
+
+def master_curve_figure(cases, fit_coefficients, path):
+    """e against Pi for every case: LIGGGHTS, the NumPy replica, exact, eq 11, eq 14; linear and log e."""
+    contact = cases[cases["scene"] == "contact"]
+    lf = contact["limit_force"].astype(bool)
+    ok = contact[(contact["status"] == "ok") & ~lf]
+    stuck = contact[(contact["status"] == "stuck") & ~lf]
+    invalid = contact[contact["status"] == "invalid"]
+    limited = contact[(contact["status"] == "ok") & lf]
+    pi_max = PI_AXIS_MAX
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), constrained_layout=True)
+    for ax, log in zip(axes, (False, True)):
+        _curves(ax, pi_max, fit_coefficients)
+        ax.plot(ok["Pi"], ok["e_liggghts"], "o", mfc="none", mec="C0", ms=5, label=f"LIGGGHTS ({len(ok)} ok)")
+        ax.plot(ok["Pi"], ok["e_numpy"], "+", color="C4", ms=4, label="NumPy replica of LIGGGHTS")
+        ax.plot(ok["Pi"], ok["e_exact"], ".", color="k", ms=2, label="exact with gravity")
+        if len(limited):
+            ax.plot(limited["Pi"], limited["e_liggghts"], "s", mfc="none", mec="C5", ms=4,
+                    label=f"LIGGGHTS, limitForce on ({len(limited)})")
+        if not log:
+            ax.plot(stuck["Pi"], np.zeros(len(stuck)), "v", color="C7", ms=4, label=f"stuck, e = 0 ({len(stuck)}, "
+                    f"{int((stuck['Pi'] > pi_max).sum())} beyond the axis)")
+            if len(invalid):
+                ax.plot(invalid["Pi"], invalid["e_exact"], "x", color="C3", ms=5,
+                        label=f"invalid: overlap > radius ({len(invalid)})")
+        ax.axvline(PI_CRITICAL, color="0.6", lw=0.8)
+        ax.set_xlabel(r"$\Pi = \eta / \sqrt{\rho \kappa D^3}$")
+        ax.set_xlim(0.0, pi_max)
+    axes[0].set_ylim(-0.05, 1.05)
+    axes[0].set_ylabel(r"coefficient of restitution $e = \sqrt{h / h_0}$")
+    axes[0].set_title("Master curve (Lim 2008, Fig. 2)")
+    axes[0].legend(fontsize=7, loc="upper right")
+    axes[1].set_yscale("log")
+    axes[1].set_ylim(1e-4, 1.5)
+    axes[1].set_title(r"low-$e$ end (log scale); grey line: critical damping")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def sweep_figure(cases, sweep_groups, path):
+    """e against eta for each sweep group (one panel each), LIGGGHTS points over the exact curve."""
+    groups = [g for g in sweep_groups if (cases["group"] == g).any()]
+    fig, axes = plt.subplots(1, max(len(groups), 1), figsize=(5 * max(len(groups), 1), 4.5),
+                             constrained_layout=True, squeeze=False)
+    for ax, group in zip(axes[0], groups):
+        rows = cases[(cases["group"] == group) & (cases["scene"] == "contact")]
+        varying = [c for c in SWEEP_PARAMETERS if rows[c].nunique() > 1]
+        key = varying[0] if varying else "diameter"
+        fixed = ", ".join(f"{SWEEP_PARAMETERS[c][0]} = {rows[c].iloc[0]:g} {SWEEP_PARAMETERS[c][1]}"
+                          for c in SWEEP_PARAMETERS if c != key)
+        for k, (value, curve) in enumerate(rows.groupby(key)):
+            curve = curve.sort_values("eta")
+            ax.plot(curve["eta"], curve["e_exact"], "-", color=f"C{k}", lw=1.0)
+            good = curve[curve["status"] != "invalid"]
+            ax.plot(good["eta"], good["e_liggghts"], "o", mfc="none", mec=f"C{k}", ms=4,
+                    label=f"{SWEEP_PARAMETERS[key][0]} = {value:g} {SWEEP_PARAMETERS[key][1]}")
+        ax.set_xlabel(r"damping coefficient $\eta$ (N s/m)")
+        ax.set_ylabel("e")
+        ax.set_title(f"{group}: {fixed}", fontsize=9)
+        ax.set_ylim(-0.05, 1.05)
+        ax.legend(fontsize=7, title="LIGGGHTS (o), exact (line)", title_fontsize=7)
+    fig.suptitle("Calibration curves e(eta) (Lim 2008, Fig. 1)")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)

@@ -1,0 +1,53 @@
+"""Deck rendering: only validated values reach a deck."""
+
+import numpy as np
+import pytest
+
+from mastercurve.io.deck import (DeckError, FileName, Table, format_value, pair_table, read_template, render,
+                                 segment_values)
+from mastercurve.plan import plan_cases
+
+CONFIG = {"groups": [{"name": "g", "kappa": 1000.0, "rho": 2500.0, "diameter": 0.001, "Pi": [0.0, 0.5]}],
+          "timestep": {"steps_per_contact": 64}}
+
+
+def test_format_values():
+    assert format_value("x", 0.1) == "0.1"
+    assert float(format_value("x", 1 / 3)) == 1 / 3  # 17 significant digits round-trip
+    assert format_value("n", 5) == "5"
+    assert format_value("f", True) == "on" and format_value("f", False) == "off"
+    assert format_value("t", Table([1.0, 2.5])) == "1.0 2.5"
+
+
+@pytest.mark.parametrize("bad", ["1.0\nshell rm -rf /", "shell echo", "include x.in", "${kappa}", float("nan"),
+                                 float("inf"), None, [1.0]])
+def test_refuses_anything_but_numbers(bad):
+    with pytest.raises(DeckError, match="deck"):
+        format_value("kappa", bad)
+
+
+@pytest.mark.parametrize("name", ["a.dump\nshell ls", "../x.dump", "${x}.dump", "a b.dump"])
+def test_refuses_odd_file_names(name):
+    with pytest.raises(DeckError, match="file name"):
+        format_value("dump_file", FileName(name))
+
+
+def test_template_and_values_must_agree():
+    with pytest.raises(DeckError, match="missing \\['b'\\]"):
+        render("variable a string {{a}}\nvariable b string {{b}}\n", {"a": 1.0})
+    with pytest.raises(DeckError, match="unused \\['c'\\]"):
+        render("variable a string {{a}}\n", {"a": 1.0, "c": 2.0})
+
+
+def test_pair_table_puts_damping_on_the_wall_pair():
+    t = np.array(pair_table(3, [0.1, 0.2])).reshape(3, 3)
+    assert t[0, 2] == t[2, 0] == 0.1 and t[1, 2] == t[2, 1] == 0.2
+    assert (t == t.T).all() and t[0, 1] == 0.0 and t[2, 2] == 0.0
+
+
+def test_segment_deck_renders_every_value():
+    plan = plan_cases(CONFIG)
+    deck = render(read_template("drop_linear.in"), segment_values(plan, "segment_1.dump"))
+    assert "{{" not in deck and "shell" not in deck
+    assert f"variable dt               string {float(plan['dt'].iloc[0])!r}" in deck
+    assert "units           si" in deck

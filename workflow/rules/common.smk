@@ -1,0 +1,23 @@
+# Validate the config, then plan: the batches are known before any job runs.
+import os
+
+from snakemake.utils import validate
+
+from mastercurve.config import coerce_numbers
+from mastercurve.plan import ConfigError, batch_names, plan_cases
+
+config.update(coerce_numbers(dict(config)))
+validate(config, schema="../schemas/config.schema.yaml")
+try:
+    PLAN = plan_cases(config)
+except ConfigError as err:
+    raise WorkflowError(f"invalid config: {err}") from None
+BATCHES = batch_names(PLAN)
+TEMPLATES = [
+    os.path.join(workflow.basedir, "liggghts_templates", name)
+    for name in ("drop_linear.in", "batch.in")
+]
+
+
+def batch_states(wildcards):
+    return expand("results/batches/{batch}/states.csv", batch=BATCHES)

@@ -1,0 +1,77 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: mastercurve pipeline config
+description: >
+  Cases of the single-sphere drop (Lim 2008). SI units: kappa N/m, rho kg/m^3,
+  diameter m, eta N s/m, h0 m, gravity m/s^2, dt_s s.
+type: object
+additionalProperties: false
+required: [groups]
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+  range:
+    type: object
+    additionalProperties: false
+    required: [start, stop, num]
+    properties:
+      start: {type: number}
+      stop: {type: number}
+      num: {type: integer, minimum: 1}
+      spacing: {enum: [linear, log]}
+  positive_values:
+    description: a number, a list of numbers, or a range {start, stop, num, spacing}
+    oneOf:
+      - $ref: "#/$defs/positive"
+      - {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}}
+      - allOf:
+          - $ref: "#/$defs/range"
+          - properties: {start: {$ref: "#/$defs/positive"}, stop: {$ref: "#/$defs/positive"}}
+  nonnegative_values:
+    oneOf:
+      - $ref: "#/$defs/nonnegative"
+      - {type: array, minItems: 1, items: {$ref: "#/$defs/nonnegative"}}
+      - allOf:
+          - $ref: "#/$defs/range"
+          - properties: {start: {$ref: "#/$defs/nonnegative"}, stop: {$ref: "#/$defs/nonnegative"}}
+  timestep:
+    description: "dt = t_c / steps_per_contact (t_c = pi sqrt(m / kappa)), or a fixed dt_s in s"
+    type: object
+    additionalProperties: false
+    minProperties: 1
+    maxProperties: 1
+    properties:
+      steps_per_contact: {type: number, minimum: 8}
+      dt_s: {$ref: "#/$defs/positive"}
+properties:
+  h0: {$ref: "#/$defs/positive", description: "drop height in m (impact speed sqrt(2 g h0))"}
+  gravity: {$ref: "#/$defs/positive", description: "gravity along -z in m/s^2"}
+  timestep: {$ref: "#/$defs/timestep"}
+  limit_force: {type: boolean, description: "limitForce on: no attractive normal force"}
+  batch_size: {type: integer, minimum: 1, description: "cases per LIGGGHTS process (Snakemake job), at most"}
+  min_batches: {type: integer, minimum: 1, description: "at least this many batches (keep the cores busy)"}
+  liggghts: {type: string, pattern: "^[A-Za-z0-9_./+-]+$", description: "LIGGGHTS executable (name on PATH or path)"}
+  sweep_groups:
+    type: array
+    items: {type: string}
+    description: groups drawn in results/sweeps.png (paper Fig. 1)
+  groups:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, kappa, rho, diameter]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        kappa: {$ref: "#/$defs/positive_values"}
+        rho: {$ref: "#/$defs/positive_values"}
+        diameter: {$ref: "#/$defs/positive_values"}
+        eta: {$ref: "#/$defs/nonnegative_values"}
+        Pi: {$ref: "#/$defs/nonnegative_values"}
+        h0: {$ref: "#/$defs/positive"}
+        timestep: {$ref: "#/$defs/timestep"}
+        limit_force: {type: boolean}
+        full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
+      oneOf:
+        - required: [eta]
+        - required: [Pi]
