@@ -5,7 +5,7 @@
 h0: 1.0
 gravity: 9.81
 timestep:
-  steps_per_contact: 4096
+  steps_per_contact: 6144
 limit_force: false
 batch_size: 2000
 min_batches: 2

@@ -1,9 +1,9 @@
 """From a validated config to the plan: one row per case, grouped into segments and batches.
 
 A *case* is one sphere dropped once.  A *segment* is a set of cases that one
-LIGGGHTS run section simulates together: the same sphere material, time step
-and scene, each sphere its own atom type carrying its own damping, spaced so
-that no two ever meet.  A *batch* is one LIGGGHTS process (one Snakemake job)
+LIGGGHTS run section simulates together: the same time step, run length and
+scene, each sphere its own atom type carrying its own stiffness and damping
+and its own diameter and density, spaced so that no two ever meet.  A *batch* is one LIGGGHTS process (one Snakemake job)
 running several segments separated by ``clear``.
 
 Plan columns (SI units): ``case_id, group, scene, kappa, rho, diameter, eta,
@@ -21,11 +21,15 @@ import pandas as pd
 
 from .physics.linear import (contact_time_s, eta_from_pi, exact_rebound, impact_speed_m_per_s, pi_group,
                              sphere_mass_kg)
-from .physics.stability import largest_stable_dt_s
+from .physics.stability import is_stable, largest_stable_dt_s
 
 SCENES = ("contact", "full_drop")
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
+# Smallest steps per contact keeping max |e_liggghts - e_exact| <= 1e-4 over the paper grid
+# (precision study, README "Choosing the time step"): the error is about 0.58 / N.
+DEFAULT_STEPS_PER_CONTACT = 6144
 MAX_SPHERES_PER_SEGMENT = 64  # peratomtypepair tables grow as (spheres + 1)^2
+DT_BIN_RATIO = 1.25  # cases whose dt differ by less than this share a segment (at the smaller dt)
 RUN_MARGIN = 0.1  # run past the exact contact end by this fraction of it, plus a few steps
 RUN_EXTRA_STEPS = 4
 # Cost model used to balance batches (seconds): per sphere-step and per segment.
@@ -95,39 +99,67 @@ def _group_rows(group, index, defaults):
 
 def _refuse_unstable(cases):
     """Refuse time steps that resolve the contact too coarsely or are unstable."""
-    coarse = cases["steps_per_contact"] < MIN_STEPS_PER_CONTACT
-    safe_dt = largest_stable_dt_s(cases["mass"].to_numpy(), cases["kappa"].to_numpy(), cases["eta"].to_numpy())
-    unstable = cases["dt"].to_numpy() > safe_dt
-    bad = coarse.to_numpy() | unstable
-    if bad.any():
-        first = cases[bad].iloc[0]
-        largest = min(first["t_contact"] / MIN_STEPS_PER_CONTACT, safe_dt[np.flatnonzero(bad)[0]])
+    coarse = (cases["steps_per_contact"] < MIN_STEPS_PER_CONTACT).to_numpy()
+    m, kappa, eta, dt = (cases[c].to_numpy() for c in ("mass", "kappa", "eta", "dt"))
+    unstable = ~is_stable(m, kappa, eta, dt)
+    bad = np.flatnonzero(coarse | unstable)
+    if bad.size:
+        first = cases.iloc[bad[0]]
+        safe_dt = float(largest_stable_dt_s(m[bad[0]], kappa[bad[0]], eta[bad[0]]))
+        largest = min(first["t_contact"] / MIN_STEPS_PER_CONTACT, safe_dt)
         raise ConfigError(
-            f"{int(bad.sum())} case(s) have a time step too large; first: {first['where']} kappa={first['kappa']:g} "
+            f"{bad.size} case(s) have a time step too large; first: {first['where']} kappa={first['kappa']:g} "
             f"rho={first['rho']:g} diameter={first['diameter']:g} eta={first['eta']:g}: dt = {first['dt']:.3g} s "
             f"gives {first['steps_per_contact']:.3g} steps per contact (minimum {MIN_STEPS_PER_CONTACT}) and the "
-            f"stability limit is dt < {safe_dt[np.flatnonzero(bad)[0]]:.3g} s; largest safe dt = {largest:.3g} s")
+            f"stability limit is dt < {safe_dt:.3g} s; largest safe dt = {largest:.3g} s")
 
 
-def _segments(cases):
-    """Assign segment and sphere (1-based atom type) numbers; one segment shares dt and n_steps.
+def _segments(cases, dt_bin_ratio):
+    """Group cases into segments; return ``(segment, sphere, dt, n_steps)`` per case.
+
+    A segment shares its scene, h0, contact law switches, time step and run
+    length; its spheres may differ in material and damping (each has its own
+    atom type and its own diameter and density).  Within a scene, cases are
+    binned by time step: a bin takes every case whose own ``dt`` lies within
+    ``dt_bin_ratio`` of the bin's largest, and runs them all at the bin's
+    smallest ``dt`` (so no case gets fewer steps per contact than asked for;
+    ``dt_bin_ratio = 1`` keeps each case's own dt).  Bins are then sorted by
+    run length and cut into segments of ``MAX_SPHERES_PER_SEGMENT``, so that
+    short contacts do not run as long as the longest.
 
     A full drop gets a segment of its own: its run ends at its own apex, and a
     sphere of a shared segment could fall back onto the wall before the
     highest bouncer reaches its apex.
     """
+    n = len(cases)
+    own_dt = cases["dt"].to_numpy()
+    t_run = cases["t_run"].to_numpy()
     solo = np.where(cases["scene"] == "full_drop", cases["case_id"], -1)
-    key = [cases[c] for c in ("scene", "kappa", "rho", "diameter", "h0", "limit_force", "dt")] + [pd.Series(solo)]
-    segment = np.empty(len(cases), dtype=np.int64)
-    sphere = np.empty(len(cases), dtype=np.int64)
+    key = [cases[c] for c in ("scene", "h0", "limit_force")] + [pd.Series(solo, index=cases.index)]
+    segment = np.empty(n, dtype=np.int64)
+    sphere = np.empty(n, dtype=np.int64)
+    dt = np.empty(n)
+    n_steps = np.empty(n, dtype=np.int64)
     next_segment = 0
     for _, idx in cases.groupby(key, sort=False).indices.items():
-        for start in range(0, len(idx), MAX_SPHERES_PER_SEGMENT):
-            chunk = idx[start:start + MAX_SPHERES_PER_SEGMENT]
-            segment[chunk] = next_segment
-            sphere[chunk] = np.arange(1, len(chunk) + 1)
-            next_segment += 1
-    return segment, sphere
+        idx = idx[np.argsort(-own_dt[idx], kind="stable")]
+        start = 0
+        while start < idx.size:
+            stop = start + int(np.searchsorted(-own_dt[idx[start:]], -own_dt[idx[start]] / dt_bin_ratio,
+                                                side="right"))
+            members = idx[start:stop]
+            dt_bin = own_dt[members].min()
+            steps = np.ceil(t_run[members] / dt_bin).astype(np.int64) + RUN_EXTRA_STEPS
+            members, steps = members[np.argsort(-steps, kind="stable")], np.sort(steps)[::-1]
+            for first in range(0, members.size, MAX_SPHERES_PER_SEGMENT):
+                chunk = members[first:first + MAX_SPHERES_PER_SEGMENT]
+                segment[chunk] = next_segment
+                sphere[chunk] = np.arange(1, chunk.size + 1)
+                dt[chunk] = dt_bin
+                n_steps[chunk] = steps[first]  # the longest of the chunk
+                next_segment += 1
+            start = stop
+    return segment, sphere, dt, n_steps
 
 
 def _batches(cases, batch_size, min_batches):
@@ -155,7 +187,7 @@ def plan_cases(config):
         are too coarse or unstable), naming the key and the valid range.
     """
     gravity = float(config.get("gravity", 9.81))
-    defaults = dict(h0=config.get("h0", 1.0), timestep=config.get("timestep", {"steps_per_contact": 2048}),
+    defaults = dict(h0=config.get("h0", 1.0), timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
                     limit_force=config.get("limit_force", False))
     rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
     if not rows:
@@ -184,10 +216,10 @@ def plan_cases(config):
     cases["z0"] = np.where(full, cases["radius"] + cases["h0"], cases["radius"])
     cases["vz0"] = np.where(full, 0.0, -cases["impact_speed"])
     cases["t_run"] = np.where(full, t_fall + contact_run + np.where(exact.leaves, t_rise, 0.0), contact_run)
-    steps_one = np.ceil(cases["t_run"] / cases["dt"]).astype(np.int64) + RUN_EXTRA_STEPS
     cases["case_id"] = np.arange(len(cases), dtype=np.int64)
-    cases["segment"], cases["sphere"] = _segments(cases)
-    cases["n_steps"] = pd.Series(steps_one).groupby(cases["segment"]).transform("max").to_numpy()
+    cases["segment"], cases["sphere"], cases["dt"], cases["n_steps"] = _segments(
+        cases, float(config.get("dt_bin_ratio", DT_BIN_RATIO)))
+    cases["steps_per_contact"] = cases["t_contact"] / cases["dt"]
     cases["batch"] = _batches(cases, int(config.get("batch_size", 2000)), int(config.get("min_batches", 2)))
     columns = ["case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "Pi", "h0", "gravity",
                "limit_force", "mass", "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0",

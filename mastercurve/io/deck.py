@@ -19,6 +19,7 @@ import numpy as np
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
 SEGMENT_TEMPLATE = "drop_linear.in"
 BATCH_TEMPLATE = "batch.in"
+INCLUDED_DECKS = ("place_spheres.in",)  # copied beside the rendered decks as they are
 PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 _FILE_NAME = re.compile(r"^[A-Za-z0-9_]+\.[A-Za-z0-9]+$")
 SPACING_PER_DIAMETER = 3.0  # sphere centres this many diameters apart: they never meet
@@ -92,38 +93,47 @@ def pair_table(n_types, wall_values, default=0.0):
 
 
 def segment_values(segment_cases, dump_file):
-    """Template values of one segment from its plan rows (all share material, dt and scene)."""
-    first = segment_cases.iloc[0]
-    n = len(segment_cases)
+    """Template values of one segment from its plan rows (they share dt, run length and scene).
+
+    Sphere ``k`` (atom type ``k``) gets the ``k``-th diameter, density, start
+    height, stiffness and damping, in the order of the plan's ``sphere`` column.
+    """
+    rows = segment_cases.sort_values("sphere")
+    first = rows.iloc[0]
+    n = len(rows)
+    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
+        raise DeckError(f"segment {first['segment']}: sphere numbers must be 1..{n}, got {rows['sphere'].tolist()}")
+    for column in ("dt", "n_steps", "vz0", "gravity", "limit_force"):
+        if rows[column].nunique() != 1:
+            raise DeckError(f"segment {first['segment']}: spheres of a segment must share {column}")
     n_types = n + 1
-    spheres = segment_cases["sphere"].to_numpy()
-    if not np.array_equal(np.sort(spheres), np.arange(1, n + 1)):
-        raise DeckError(f"segment {first['segment']}: sphere numbers must be 1..{n}, got {sorted(spheres)}")
-    order = np.argsort(spheres)
-    eta = segment_cases["eta"].to_numpy()[order]
-    diameter = float(first["diameter"])
-    travel = abs(float(first["vz0"])) * float(first["t_run"]) + math.sqrt(2.0 * first["gravity"] * first["h0"]) * float(
-        first["t_run"])
+    diameter = rows["diameter"].to_numpy(dtype=float)
+    z0 = rows["z0"].to_numpy(dtype=float)
+    d_max = float(diameter.max())
+    t_run = float(first["n_steps"]) * float(first["dt"])
+    # furthest any sphere can travel: at most its impact speed (or the speed of a
+    # fall from h0), and again as much for a sphere pushed through the wall
+    speed = abs(float(first["vz0"])) + math.sqrt(2.0 * float(first["gravity"]) * float(first["h0"]))
+    travel = speed * t_run
     return {
         "n_spheres": n,
         "n_types": n_types,
-        "diameter": diameter,
-        "radius": float(first["radius"]),
-        "density": float(first["rho"]),
-        "z0": float(first["z0"]),
+        "sphere_diameters": Table(diameter),
+        "sphere_densities": Table(rows["rho"].to_numpy(dtype=float)),
+        "sphere_z0s": Table(z0),
         "vz0": float(first["vz0"]),
         "gravity": float(first["gravity"]),
         "dt": float(first["dt"]),
         "n_steps": int(first["n_steps"]),
-        "spacing": SPACING_PER_DIAMETER * diameter,
-        "box_x": SPACING_PER_DIAMETER * diameter * n,
-        "box_y": SPACING_PER_DIAMETER * diameter,
-        "box_zlo": -(2.0 * diameter + 2.0 * travel),
-        "box_zhi": float(first["z0"]) + 2.0 * diameter + 2.0 * travel,
-        "skin": SKIN_PER_DIAMETER * diameter,
+        "spacing": SPACING_PER_DIAMETER * d_max,
+        "box_x": SPACING_PER_DIAMETER * d_max * n,
+        "box_y": SPACING_PER_DIAMETER * d_max,
+        "box_zlo": -(2.0 * d_max + 2.0 * travel),
+        "box_zhi": float(z0.max()) + 2.0 * d_max + 2.0 * travel,
+        "skin": SKIN_PER_DIAMETER * float(diameter.min()),
         "limit_force": bool(first["limit_force"]),
-        "kn_table": pair_table(n_types, np.full(n, float(first["kappa"]))),
-        "gamman_abs_table": pair_table(n_types, eta),
+        "kn_table": pair_table(n_types, rows["kappa"].to_numpy(dtype=float)),
+        "gamman_abs_table": pair_table(n_types, rows["eta"].to_numpy(dtype=float)),
         "zero_table": Table([0.0] * (n_types * n_types)),
         "dump_file": FileName(dump_file),
     }
@@ -146,11 +156,14 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     segments = sorted(batch_cases["segment"].unique())
     names = segment_file_names(len(segments))
     dumps = []
+    by_segment = dict(tuple(batch_cases.groupby("segment")))
     for segment, (deck_name, dump_name) in zip(segments, names):
-        rows = batch_cases[batch_cases["segment"] == segment]
+        rows = by_segment[segment]
         deck = render(segment_template, segment_values(rows, dump_name))
         (workdir / deck_name).write_text(deck)
         dumps.append((int(segment), workdir / dump_name))
+    for name in INCLUDED_DECKS:
+        (workdir / name).write_text(read_template(name, template_dir))
     driver = workdir / "batch.in"
     driver.write_text(render(read_template(BATCH_TEMPLATE, template_dir), {"n_segments": len(segments)}))
     return driver, dumps

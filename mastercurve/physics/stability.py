@@ -18,6 +18,8 @@ import numpy as np
 
 # Bisection halvings for the largest stable dt (relative precision 2^-50).
 _BISECTION_STEPS = 50
+# Eigenvalues of the undamped map lie on the unit circle; allow their round-off.
+_RADIUS_TOLERANCE = 1e-12
 
 
 def step_matrix(omega0_dt, damping_dt):
@@ -48,6 +50,14 @@ def spectral_radius(omega0_dt, damping_dt):
     return np.max(np.abs(np.linalg.eigvals(step_matrix(omega0_dt, damping_dt))), axis=-1)
 
 
+def is_stable(mass_kg, kappa_N_per_m, eta_N_s_per_m, dt_s):
+    """Whether the contact step at ``dt_s`` is stable (spectral radius <= 1, up to 1e-12)."""
+    m = np.asarray(mass_kg, dtype=float)
+    omega0 = np.sqrt(np.asarray(kappa_N_per_m, dtype=float) / m)
+    rate = np.asarray(eta_N_s_per_m, dtype=float) / m
+    return spectral_radius(omega0 * dt_s, rate * dt_s) <= 1.0 + _RADIUS_TOLERANCE
+
+
 def largest_stable_dt_s(mass_kg, kappa_N_per_m, eta_N_s_per_m):
     """Largest time step for which the contact step stays stable, per case (seconds).
 
@@ -61,7 +71,7 @@ def largest_stable_dt_s(mass_kg, kappa_N_per_m, eta_N_s_per_m):
     hi = 2.0 / omega0
     for _ in range(_BISECTION_STEPS):
         mid = 0.5 * (lo + hi)
-        stable = spectral_radius(omega0 * mid, rate * mid) <= 1.0 + 1e-12
+        stable = spectral_radius(omega0 * mid, rate * mid) <= 1.0 + _RADIUS_TOLERANCE
         lo = np.where(stable, mid, lo)
         hi = np.where(stable, hi, mid)
     return lo

@@ -48,6 +48,12 @@ properties:
   timestep: {$ref: "#/$defs/timestep"}
   limit_force: {type: boolean, description: "limitForce on: no attractive normal force"}
   batch_size: {type: integer, minimum: 1, description: "cases per LIGGGHTS process (Snakemake job), at most"}
+  dt_bin_ratio:
+    type: number
+    minimum: 1
+    description: >
+      cases whose own dt differ by less than this factor share a LIGGGHTS segment and
+      run at the smaller dt (1: every case at exactly t_c / steps_per_contact)
   min_batches: {type: integer, minimum: 1, description: "at least this many batches (keep the cores busy)"}
   liggghts: {type: string, pattern: "^[A-Za-z0-9_./+-]+$", description: "LIGGGHTS executable (name on PATH or path)"}
   sweep_groups:
