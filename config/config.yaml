@@ -14,12 +14,12 @@ sweep_groups: [fig1a_diameter, fig1b_kappa, fig1c_rho]
 
 groups:
   - name: grid
-    kappa: {start: 1.0e3, stop: 1.0e5, num: 3, spacing: log}
+    kappa: {start: 1.0e+3, stop: 1.0e+5, num: 3, spacing: log}
     rho: {start: 500, stop: 5000, num: 3, spacing: log}
     diameter: {start: 1.0e-4, stop: 1.0e-2, num: 3, spacing: log}
     Pi: {start: 0.0, stop: 1.0, num: 11}
   - name: pi_sweep
-    kappa: 1.0e4
+    kappa: 1.0e+4
     rho: 2500
     diameter: 1.0e-3
     Pi: {start: 0.0, stop: 1.6, num: 81}
@@ -44,3 +44,9 @@ groups:
     diameter: 0.01
     Pi: [0.0, 0.3, 0.6]
     full_drop: true
+  - name: pi_sweep_limit_force
+    kappa: 1.0e+4
+    rho: 2500
+    diameter: 1.0e-3
+    Pi: {start: 0.0, stop: 3.0, num: 31}
+    limit_force: true

@@ -19,8 +19,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from .physics.linear import (contact_time_s, eta_from_pi, exact_rebound, impact_speed_m_per_s, pi_group,
-                             sphere_mass_kg)
+from .physics.linear import (Rebound, contact_time_s, eta_from_pi, exact_rebound, impact_speed_m_per_s,
+                             pi_group, sphere_mass_kg)
 from .physics.stability import is_stable, largest_stable_dt_s
 
 SCENES = ("contact", "full_drop")
@@ -177,6 +177,18 @@ def _batches(cases, batch_size, min_batches):
     return cases["segment"].map(batch_of).to_numpy()
 
 
+def _exact_by_criterion(cases, gravity):
+    """Exact rebound of each case with its own contact-end criterion (``limit_force``)."""
+    lf = cases["limit_force"].to_numpy(dtype=bool)
+    fields = {}
+    for flag in (False, True):
+        part = cases[lf == flag]
+        r = exact_rebound(part["mass"], part["kappa"], part["eta"], part["impact_speed"], gravity, limit_force=flag)
+        for name, values in r._asdict().items():
+            fields.setdefault(name, np.empty(len(cases), dtype=values.dtype))[lf == flag] = values
+    return Rebound(**fields)
+
+
 def plan_cases(config):
     """The plan of a validated config, as a DataFrame with one row per case.
 
@@ -208,8 +220,8 @@ def plan_cases(config):
     _refuse_unstable(cases)
 
     cases["impact_speed"] = impact_speed_m_per_s(cases["h0"], gravity)
-    exact = exact_rebound(cases["mass"], cases["kappa"], cases["eta"], cases["impact_speed"], gravity)
-    contact_run = np.where(exact.leaves, exact.t_end_s, cases["t_contact"]) * (1.0 + RUN_MARGIN)
+    exact = _exact_by_criterion(cases, gravity)
+    contact_run = np.where(exact.leaves, exact.t_separation_s, cases["t_contact"]) * (1.0 + RUN_MARGIN)
     full = (cases["scene"] == "full_drop").to_numpy()
     t_fall = np.sqrt(2.0 * cases["h0"] / gravity)
     t_rise = exact.e * cases["impact_speed"] / gravity  # to the apex of the rebound

@@ -8,7 +8,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .physics.linear import PI_CRITICAL, restitution_of_damping_ratio  # noqa: E402
+from .physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
+                             restitution_of_damping_ratio)
 from .physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
 
 PI_AXIS_MAX = 1.6  # past critical damping (1.447); beyond it every case is stuck at e = 0
@@ -18,6 +19,8 @@ SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diamet
 def _curves(ax, pi_max, fit_coefficients=None):
     pi = np.linspace(0.0, pi_max, 801)
     ax.plot(pi, restitution_of_damping_ratio(pi / PI_CRITICAL), "k-", lw=1.2, label="exact, no gravity (Tsuji)")
+    ax.plot(pi, restitution_limit_force_of_damping_ratio(pi / PI_CRITICAL), "C5-", lw=1.0,
+            label="exact, no gravity, limitForce on")
     ax.plot(pi, restitution_eq11(pi), "C1--", lw=1.2, label="paper eq 11")
     ax.plot(pi, restitution_eq14_of_pi(pi), "C2:", lw=1.5, label="paper eq 14")
     if fit_coefficients is not None:
@@ -85,5 +88,41 @@ def sweep_figure(cases, sweep_groups, path):
         ax.set_ylim(-0.05, 1.05)
         ax.legend(fontsize=7, title="LIGGGHTS (o), exact (line)", title_fontsize=7)
     fig.suptitle("Calibration curves e(eta) (Lim 2008, Fig. 1)")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+METHOD_STYLE = {"liggghts": ("C0", "o", "LIGGGHTS (velocity Verlet)"),
+                "numpy_replica": ("C4", "+", "NumPy replica of LIGGGHTS' scheme"),
+                "numpy_rk4_event": ("C3", "s", "NumPy RK4, contact end located")}
+
+
+def work_precision_figure(records, path):
+    """Error against cost (left) and against steps per contact (right), one line per method, log-log."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), constrained_layout=True)
+    for method, (color, marker, label) in METHOD_STYLE.items():
+        rows = records[records["method"] == method]
+        ladder = rows[rows["steps_per_contact"].notna()].sort_values("steps_per_contact")
+        paper = rows[rows["dt_s"].notna()]
+        axes[0].loglog(ladder["seconds_per_case"], ladder["err_max"], marker=marker, color=color, mfc="none",
+                       label=label)
+        axes[1].loglog(ladder["steps_per_contact"], ladder["err_max"], marker=marker, color=color, mfc="none",
+                       label=label)
+        if len(paper):
+            axes[0].loglog(paper["seconds_per_case"], paper["err_max"], "*", color=color, ms=14, mec="k",
+                           label=f"{label} at the paper's dt = 1e-8 s")
+    n = np.array([8.0, 8192.0])
+    axes[1].loglog(n, 0.6 / n, "k:", lw=1, label=r"$0.6\,N^{-1}$")
+    axes[1].loglog(n, 0.5 * (8.0 / n) ** 4 * 1e-3, "k--", lw=1, label=r"$\propto N^{-4}$")
+    axes[1].axhline(1e-4, color="0.5", lw=0.8)
+    axes[0].axhline(1e-4, color="0.5", lw=0.8)
+    axes[0].set_xlabel("cost: seconds per case (minimum of repeats)")
+    axes[1].set_xlabel(r"steps per contact $N = t_c / \Delta t$")
+    for ax in axes:
+        ax.set_ylabel(r"max $|e - e_{exact}|$ over the representative cases")
+        ax.grid(True, which="major", alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_title("Work-precision (grey line: error target 1e-4)")
+    axes[1].set_title("Convergence in the time step")
     fig.savefig(path, dpi=130)
     plt.close(fig)

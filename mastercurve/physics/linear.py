@@ -119,12 +119,15 @@ class Rebound(NamedTuple):
     t_end_s : contact duration; ``inf`` where the sphere never leaves.
     overlap_max_m : largest overlap during the contact.
     leaves : False where the sphere stays on the wall for ever (``stuck``).
+    t_separation_s : when the overlap is back to zero: ``t_end_s``, or later
+        with the force criterion (the sphere still has to fly out of the overlap).
     """
 
     e: np.ndarray
     t_end_s: np.ndarray
     overlap_max_m: np.ndarray
     leaves: np.ndarray
+    t_separation_s: np.ndarray
 
 
 def _oscillator_basis(t, gamma, omega0_sq):
@@ -237,7 +240,8 @@ def exact_rebound(mass_kg, kappa_N_per_m, eta_N_s_per_m, impact_speed_m_per_s,
         slow_rate = gamma - w_over
         horizon = np.where(under, t_trough - t_peak_under, 10.0 / np.where(under, 1.0, slow_rate))
         return _force_zero_rebound(v0, gamma, omega0_sq, x_eq, kappa, eta, g, t_peak, horizon, overlap_max)
-    return Rebound(e=e, t_end_s=np.where(leaves, t_end, np.inf), overlap_max_m=overlap_max, leaves=leaves)
+    t_end = np.where(leaves, t_end, np.inf)
+    return Rebound(e=e, t_end_s=t_end, overlap_max_m=overlap_max, leaves=leaves, t_separation_s=t_end)
 
 
 # Samples of the force after the peak overlap, to find its first sign change
@@ -277,4 +281,21 @@ def _force_zero_rebound(v0, gamma, omega0_sq, x_eq, kappa, eta, g, t_peak, horiz
     climb = xdot_f * xdot_f - 2.0 * g * np.maximum(x_f, 0.0)
     leaves = has_zero & (xdot_f < 0.0) & (climb > 0.0)
     e = np.where(leaves, np.sqrt(np.where(leaves, climb, 0.0)) / v0, 0.0)
-    return Rebound(e=e, t_end_s=np.where(leaves, t_end, np.inf), overlap_max_m=overlap_max, leaves=leaves)
+    # free flight out of the remaining overlap: x_f - u tau + g tau^2 / 2 = 0, u = -x'_f
+    u = -xdot_f
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tau = np.where(g > 0.0, (u - np.sqrt(np.where(leaves, climb, 0.0))) / g, np.maximum(x_f, 0.0) / u)
+    t_end = np.where(leaves, t_end, np.inf)
+    return Rebound(e=e, t_end_s=t_end, overlap_max_m=overlap_max, leaves=leaves,
+                   t_separation_s=np.where(leaves, t_end + tau, np.inf))
+
+
+def restitution_limit_force_of_damping_ratio(zeta):
+    """Exact gravity-free e with the force criterion (``limitForce on``) as a function of ``zeta``.
+
+    The contact ends where ``kappa x + eta x'`` vanishes (Schwager & Poeschel
+    2007); e depends on the damping ratio alone, so a unit oscillator
+    (``m = kappa = v0 = 1``) gives it.
+    """
+    zeta = np.asarray(zeta, dtype=float)
+    return exact_rebound(1.0, 1.0, 2.0 * zeta, 1.0, gravity_m_per_s2=0.0, limit_force=True).e

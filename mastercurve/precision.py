@@ -1,0 +1,207 @@
+"""Work-precision study: error in e against cost, per method and time step.
+
+Methods, all run on the same representative cases at the same time steps:
+
+* ``liggghts``: the real LIGGGHTS (one process per setting, all cases in it);
+* ``numpy_replica``: :func:`~mastercurve.physics.integrator.liggghts_verlet`,
+  LIGGGHTS' scheme replayed in NumPy;
+* ``numpy_rk4_event``: :func:`~mastercurve.physics.accurate.accurate_rebound`.
+
+Error is ``|e - e_exact|`` against the exact solution with gravity; cost is
+seconds per case: one warm-up, then the
+minimum of ``repeats`` timed runs (one run where a run takes longer than
+``LONG_RUN_S``); the warm-up runs the method on the cheapest case.  A failed run is recorded with NaN, never dropped.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .io.batch import simulate_batch
+from .physics.accurate import accurate_rebound
+from .physics.integrator import liggghts_verlet, restitution_from_frame
+from .physics.laws import LinearSpringDashpot
+from .physics.linear import exact_rebound
+from .plan import plan_cases
+
+LADDER = tuple(8 * 2 ** k for k in range(11))  # 8 .. 8192 steps per contact
+PAPER_DT_S = 1e-8  # the paper's time step
+# Representative cases: soft/stiff, light/heavy, small/large, low/mid/high damping.
+REPRESENTATIVE = {"name": "representative", "kappa": [1.0e3, 1.0e5], "rho": [500.0, 5000.0],
+                  "diameter": [1.0e-4, 1.0e-2], "Pi": [0.1, 0.5, 0.9]}
+LONG_RUN_S = 5.0  # a setting whose first timed run is longer than this is not repeated
+METHODS = ("liggghts", "numpy_replica", "numpy_rk4_event")
+RECORD_COLUMNS = ["method", "setting", "steps_per_contact", "dt_s", "n_cases", "err_max", "err_rms",
+                  "time_steps", "seconds_per_case", "failed"]
+# Candidate defaults: powers of two and 1.5 times powers of two.
+DEFAULT_CANDIDATES = (1024, 1536, 2048, 3072, 4096, 5120, 6144, 8192)
+ERROR_TARGET = 1e-4
+
+
+def representative_plan(timestep, group=REPRESENTATIVE):
+    """Plan of the representative cases at one ``timestep`` (each case at exactly its own dt)."""
+    return plan_cases({"groups": [dict(group)], "timestep": dict(timestep), "dt_bin_ratio": 1.0,
+                       "min_batches": 1, "batch_size": 10 ** 9})
+
+
+def _timed(run, warm_up, repeats):
+    """``(result, seconds)``: warm up, then the minimum of ``repeats`` runs (one if a run is long)."""
+    warm_up()
+    best, result = np.inf, None
+    for k in range(repeats):
+        start = time.perf_counter()
+        result = run()
+        best = min(best, time.perf_counter() - start)
+        if best > LONG_RUN_S:
+            break
+    return result, best
+
+
+def _valid(plan):
+    """Cases every method is scored on: the exact contact leaves and the overlap stays below the radius."""
+    exact = exact_rebound(plan["mass"], plan["kappa"], plan["eta"], plan["impact_speed"],
+                          float(plan["gravity"].iloc[0]))
+    return exact, exact.leaves & (exact.overlap_max_m < plan["radius"].to_numpy())
+
+
+def _cheapest(plan):
+    """The case with the fewest steps, as a one-row plan (for warm-up runs)."""
+    return plan.loc[[plan["n_steps"].idxmin()]]
+
+
+def run_method(method, plan, workdir, repeats=3):
+    """``(e per case, seconds per case, time steps in total)`` of one method on ``plan``."""
+    g = float(plan["gravity"].iloc[0])
+    if method == "liggghts":
+        def run(rows=plan):
+            states = simulate_batch(rows, Path(workdir) / method)
+            e, _ = restitution_from_frame(states["z"], states["vz"], rows["radius"].to_numpy(),
+                                          rows["h0"].to_numpy(), g)
+            return e, int(rows["n_steps"].sum())
+        warm = lambda: run(_cheapest(plan).assign(sphere=1))  # noqa: E731
+    elif method == "numpy_replica":
+        def run(rows=plan):
+            f = liggghts_verlet(rows["mass"], rows["radius"], rows["kappa"], rows["eta"], rows["z0"], rows["vz0"],
+                                rows["dt"], rows["n_steps"], gravity_m_per_s2=g, replay=True)
+            e, _ = restitution_from_frame(f.z_m, f.vz_m_per_s, rows["radius"].to_numpy(), rows["h0"].to_numpy(), g)
+            return e, int(rows["n_steps"].sum())
+        warm = lambda: run(_cheapest(plan))  # noqa: E731
+    elif method == "numpy_rk4_event":
+        def run(rows=plan):
+            n = len(rows)
+            r = accurate_rebound(rows["mass"], LinearSpringDashpot.of(rows["kappa"], rows["eta"], n),
+                                 rows["impact_speed"], rows["dt"], contact_time_s=rows["t_contact"],
+                                 gravity_m_per_s2=g)
+            return r.e, int(r.steps.sum())
+        warm = lambda: run(_cheapest(plan))  # noqa: E731
+    else:
+        raise ValueError(f"method {method!r}: valid are {METHODS}")
+    (e, steps), seconds = _timed(run, warm, repeats)
+    return e, seconds / len(plan), steps
+
+
+def work_precision(workdir, repeats=3, ladder=LADDER, paper_dt_s=PAPER_DT_S, log=None):
+    """Records of every method at every rung of ``ladder`` and at the paper's dt (DataFrame)."""
+    settings = [({"steps_per_contact": n}, f"N={n}") for n in ladder] + [({"dt_s": paper_dt_s}, "paper dt")]
+    records = []
+    for timestep, label in settings:
+        plan = representative_plan(timestep)
+        exact, valid = _valid(plan)
+        for method in METHODS:
+            if method == "numpy_rk4_event" and "dt_s" in timestep:
+                continue  # a fourth-order scheme at 1e-8 s is pointless: it is exact to round-off by N = 512
+            start = time.perf_counter()
+            try:
+                e, seconds, steps = run_method(method, plan, Path(workdir) / label.replace("=", "").replace(" ", "_"),
+                                               repeats)
+                err = np.abs(np.asarray(e) - exact.e)[valid]
+                err_max, err_rms, failed = float(err.max()), float(np.sqrt(np.mean(err ** 2))), ""
+            except Exception as exc:  # recorded as NaN, never dropped
+                err_max = err_rms = seconds = np.nan
+                steps, failed = 0, f"{type(exc).__name__}: {exc}"
+            records.append(dict(method=method, setting=label, steps_per_contact=timestep.get("steps_per_contact", np.nan),
+                                dt_s=timestep.get("dt_s", np.nan), n_cases=int(valid.sum()), err_max=err_max,
+                                err_rms=err_rms, time_steps=steps, seconds_per_case=seconds, failed=failed))
+            if log is not None:
+                print(f"{method:16s} {label:10s} max err {err_max:.3e}  {seconds:.3e} s/case  "
+                      f"({time.perf_counter() - start:.1f} s)", file=log, flush=True)
+    return pd.DataFrame(records, columns=RECORD_COLUMNS)
+
+
+def convergence_order(records, method, floor=1e-12):
+    """Observed order ``p`` of ``err_max ~ N^-p`` on the ladder, from a log-log least-squares fit.
+
+    Points at or below ``floor`` (round-off) are left out.
+    """
+    rows = records[(records["method"] == method) & records["steps_per_contact"].notna()
+                   & (records["err_max"] > floor)]
+    if len(rows) < 3:
+        return float("nan")
+    slope = np.polyfit(np.log(rows["steps_per_contact"]), np.log(rows["err_max"]), 1)[0]
+    return float(-slope)
+
+
+def replica_errors_over_grid(plan):
+    """``|e - e_exact|`` of LIGGGHTS' scheme (the NumPy replica) for every valid case of ``plan``."""
+    g = float(plan["gravity"].iloc[0])
+    f = liggghts_verlet(plan["mass"], plan["radius"], plan["kappa"], plan["eta"], plan["z0"], plan["vz0"],
+                        plan["dt"], plan["n_steps"], gravity_m_per_s2=g)
+    e, _ = restitution_from_frame(f.z_m, f.vz_m_per_s, plan["radius"].to_numpy(), plan["h0"].to_numpy(), g)
+    exact, valid = _valid(plan)
+    return np.abs(e - exact.e)[valid]
+
+
+def choose_default(grid_config, candidates=DEFAULT_CANDIDATES, target=ERROR_TARGET, log=None):
+    """Smallest candidate steps per contact with max error <= ``target`` over the grid; and the scan."""
+    scan = []
+    for n in candidates:
+        cfg = dict(grid_config, timestep={"steps_per_contact": n}, dt_bin_ratio=1.0)
+        err = replica_errors_over_grid(plan_cases(cfg))
+        scan.append({"steps_per_contact": n, "err_max": float(err.max()), "err_rms": float(np.sqrt(np.mean(err ** 2))),
+                     "n_cases": int(err.size)})
+        if log is not None:
+            print(f"grid scan N={n}: max err {err.max():.3e}", file=log, flush=True)
+    chosen = next((s["steps_per_contact"] for s in scan if s["err_max"] <= target), None)
+    return chosen, scan
+
+
+def paper_dt_over_grid(grid_config, default_steps, paper_dt_s=PAPER_DT_S, max_replayed_steps=4096):
+    """The paper's fixed dt over the grid: steps per contact, worst error and total steps against ours.
+
+    The worst error is measured with the replica on the cases the paper's dt
+    resolves with at most ``max_replayed_steps`` steps per contact (its error
+    falls as ``1/N``, so the rest cannot hold the worst case; their bound is
+    reported too).
+    """
+    paper = plan_cases(dict(grid_config, timestep={"dt_s": paper_dt_s}, dt_bin_ratio=1.0))
+    ours = plan_cases(dict(grid_config, timestep={"steps_per_contact": default_steps}))
+    coarse = paper[paper["steps_per_contact"] <= max_replayed_steps]
+    err = replica_errors_over_grid(coarse)
+    exact, valid = _valid(coarse)
+    worst = int(np.argmax(err))
+    worst_case = coarse[valid].iloc[worst]
+    return {
+        "dt_s": paper_dt_s,
+        "steps_per_contact_min": float(paper["steps_per_contact"].min()),
+        "steps_per_contact_max": float(paper["steps_per_contact"].max()),
+        "worst_error": float(err.max()),
+        "worst_case": {k: float(worst_case[k]) for k in ("kappa", "rho", "diameter", "Pi", "steps_per_contact")},
+        "cases_replayed": int(len(coarse)),
+        "time_steps_total_paper_dt": int(paper["n_steps"].sum()),
+        "time_steps_total_default": int(ours["n_steps"].sum()),
+        "time_steps_ratio": float(paper["n_steps"].sum() / ours["n_steps"].sum()),
+    }
+
+
+def overlap_shares(grid_config):
+    """Share of grid cases whose exact peak overlap exceeds 0.1 radius and the radius."""
+    plan = plan_cases(grid_config)
+    exact = exact_rebound(plan["mass"], plan["kappa"], plan["eta"], plan["impact_speed"],
+                          float(plan["gravity"].iloc[0]))
+    ratio = exact.overlap_max_m / plan["radius"].to_numpy()
+    return {"n_cases": int(ratio.size), "share_overlap_above_0.1_radius": float(np.mean(ratio > 0.1)),
+            "share_overlap_above_radius": float(np.mean(ratio > 1.0))}
