@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 DEFAULT_BINARY = "liggghts"
@@ -60,3 +61,23 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
         detail = error or (proc.stdout.strip().splitlines() or ["(no output)"])[-1]
         raise LiggghtsError(f"{label}: LIGGGHTS failed (exit code {proc.returncode}): {detail}; log: {log_path}")
     return log_path
+
+
+def liggghts_version(binary=None):
+    """Resolved path and banner line of the LIGGGHTS executable (``$MASTERCURVE_LIGGGHTS`` wins).
+
+    Runs ``liggghts -h`` in a scratch directory (it writes ``log.liggghts``) and
+    returns ``{"binary": path, "version": "LIGGGHTS (Version ...)"}``.
+
+    Raises
+    ------
+    LiggghtsError
+        If the binary is missing or prints no ``LIGGGHTS (Version`` line.
+    """
+    exe = resolve_binary(binary)
+    with tempfile.TemporaryDirectory() as scratch:
+        proc = subprocess.run([exe, "-h"], cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    for line in proc.stdout.splitlines():
+        if line.startswith("LIGGGHTS (Version"):
+            return {"binary": exe, "version": line.strip()}
+    raise LiggghtsError(f"{exe} -h printed no 'LIGGGHTS (Version' line (exit code {proc.returncode})")
