@@ -1,11 +1,12 @@
 # Two commands (README):  make run   - install what is missing, run the default config
 #                         make test  - install what is missing, run the tests
+# make regression (in make test): the coefficient regression against tests/golden/ (docs/regression.md)
 VENV ?= .venv
 PYTHON ?= python3
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 SNAKEMAKE = $(VENV)/bin/snakemake
 
-.PHONY: install liggghts run test lint paper clean
+.PHONY: install liggghts run test lint paper regression regression-update clean
 
 install: liggghts $(VENV)/.installed
 
@@ -27,6 +28,13 @@ paper: install
 test: install
 	$(VENV)/bin/python -m pytest -q
 	$(SNAKEMAKE) --lint
+	$(SNAKEMAKE) --cores 2 regression
+
+regression: install
+	$(SNAKEMAKE) --cores 2 regression
+
+regression-update: install
+	$(SNAKEMAKE) --cores 2 regression_update
 
 clean:
 	rm -rf results/* .snakemake

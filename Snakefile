@@ -1,6 +1,7 @@
 # The master-curve pipeline (Lim 2008) on the real LIGGGHTS.
 #   snakemake --cores 2                               default config
 #   snakemake --cores 2 --configfile config/paper.yaml   the paper's grid
+#   snakemake --cores 2 regression                    CI regression of the coefficients (docs/regression.md)
 # Rules live in workflow/rules/; the config is validated in common.smk.
 
 import os
@@ -15,6 +16,7 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
+include: "workflow/rules/regression.smk"
 
 
 rule all:

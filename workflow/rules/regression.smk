@@ -1,0 +1,74 @@
+# CI regression of the master-curve coefficients (docs/regression.md).
+#   snakemake --cores 2 regression          re-run config/regression.yaml, refit, compare with the golden
+#   snakemake --cores 2 regression_update   the same run, then rewrite the golden (shows old and new)
+# The regression config runs as its own pipeline, nested in results/regression/ (its own
+# results/, .snakemake/ and logs), so the default run's results/cases.csv is never touched.
+# Paths are relative to the working directory (the repository root), as results/ is.
+# LIGGGHTS: the config's `liggghts` key, or $MASTERCURVE_LIGGGHTS (wins).
+from mastercurve.io.runner import liggghts_version
+from mastercurve.regression import SOURCE_PATTERNS, read_yaml, sources_digest
+
+REGRESSION_CONFIG = "config/regression.yaml"
+REGRESSION_GOLDEN = "tests/golden/coefficients.json"
+REGRESSION_DIR = "results/regression"
+
+
+rule regression_pipeline:
+    input:
+        config=REGRESSION_CONFIG,
+    output:
+        cases=f"{REGRESSION_DIR}/results/cases.csv",
+        fit=f"{REGRESSION_DIR}/results/fit.json",
+        liggghts=f"{REGRESSION_DIR}/liggghts.json",
+    log:
+        "results/logs/regression_pipeline.log",
+    threads: workflow.cores
+    conda:
+        "../envs/mastercurve.yaml"
+    params:
+        snakefile=workflow.main_snakefile,
+        directory=lambda wildcards, output: os.path.dirname(output.liggghts),
+        # the binary the nested run will use, its version, and a digest of every source that
+        # can move the coefficients: as params, a change to any of them re-runs the regression
+        liggghts=lambda wildcards: liggghts_version(read_yaml(REGRESSION_CONFIG).get("liggghts")),
+        sources=lambda wildcards: sources_digest(workflow.basedir, SOURCE_PATTERNS),
+    script:
+        "../../scripts/regression_pipeline.py"
+
+
+rule regression:
+    input:
+        cases=f"{REGRESSION_DIR}/results/cases.csv",
+        fit=f"{REGRESSION_DIR}/results/fit.json",
+        liggghts=f"{REGRESSION_DIR}/liggghts.json",
+        config=REGRESSION_CONFIG,
+        golden=REGRESSION_GOLDEN,
+    log:
+        "results/logs/regression.log",
+    localrule: True
+    conda:
+        "../envs/mastercurve.yaml"
+    params:
+        mode="compare",
+        report=f"{REGRESSION_DIR}/comparison.txt",
+    script:
+        "../../scripts/regression.py"
+
+
+rule regression_update:
+    input:
+        cases=f"{REGRESSION_DIR}/results/cases.csv",
+        fit=f"{REGRESSION_DIR}/results/fit.json",
+        liggghts=f"{REGRESSION_DIR}/liggghts.json",
+        config=REGRESSION_CONFIG,
+    log:
+        "results/logs/regression_update.log",
+    localrule: True
+    conda:
+        "../envs/mastercurve.yaml"
+    params:
+        mode="update",
+        golden=REGRESSION_GOLDEN,
+        report=f"{REGRESSION_DIR}/comparison.txt",
+    script:
+        "../../scripts/regression.py"
