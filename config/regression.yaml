@@ -9,6 +9,7 @@ timestep:
   steps_per_contact: 2048
 limit_force: false
 batch_size: 2000
+dt_bin_ratio: 1.0  # every case at exactly t_c / steps_per_contact, as the tolerances assume
 min_batches: 2
 liggghts: liggghts
 sweep_groups: []
