@@ -6,7 +6,7 @@ PYTHON ?= python3
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 SNAKEMAKE = $(VENV)/bin/snakemake
 
-.PHONY: install liggghts run test lint paper regression regression-update clean
+.PHONY: install liggghts run test lint paper bench precision regression regression-update clean
 
 install: liggghts $(VENV)/.installed
 
@@ -29,6 +29,12 @@ test: install
 	$(VENV)/bin/python -m pytest -q
 	$(SNAKEMAKE) --lint
 	$(SNAKEMAKE) --cores 2 regression
+
+bench: install
+	$(VENV)/bin/python -m mastercurve.bench --out results/bench.json
+
+precision: install
+	$(SNAKEMAKE) --cores 2 precision
 
 regression: install
 	$(SNAKEMAKE) --cores 2 regression

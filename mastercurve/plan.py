@@ -30,7 +30,7 @@ MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be 
 DEFAULT_STEPS_PER_CONTACT = 6144
 MAX_SPHERES_PER_SEGMENT = 64  # peratomtypepair tables grow as (spheres + 1)^2
 DT_BIN_RATIO = 1.25  # cases whose dt differ by less than this share a segment (at the smaller dt)
-RUN_MARGIN = 0.1  # run past the exact contact end by this fraction of it, plus a few steps
+RUN_MARGIN = 0.02  # run past the exact contact end by this fraction of it, plus a few steps
 RUN_EXTRA_STEPS = 4
 # Cost model used to balance batches (seconds): per sphere-step and per segment.
 COST_PER_SPHERE_STEP_S = 1e-7

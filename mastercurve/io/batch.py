@@ -9,41 +9,64 @@ import numpy as np
 import pandas as pd
 
 from .deck import TEMPLATE_DIR, render_batch
-from .dump import read_last_frame
+from .dump import DumpError, read_last_frame
 from .runner import run_liggghts
 
 STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
 
 
-def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
+def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None):
     """Simulate the plan rows of one batch with LIGGGHTS; return the final state of each case.
 
     Returns a DataFrame with columns ``case_id, z, vz, timestep`` (m, m/s, steps),
-    sorted by ``case_id``.
+    sorted by ``case_id``.  If ``timings`` is a dict it receives the wall
+    seconds of ``render``, ``liggghts`` (the process) and ``parse``, and
+    ``stepping`` (LIGGGHTS' own loop time, summed over the segments).
     """
     workdir = Path(workdir)
+    clock = time.perf_counter()
     driver, dumps = render_batch(batch_cases, workdir, template_dir)
-    run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
+    t_render = time.perf_counter()
+    log_path = run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
+    t_run = time.perf_counter()
+    by_segment = dict(tuple(batch_cases.groupby("segment")))
     states = []
     for segment, dump in dumps:
-        rows = batch_cases[batch_cases["segment"] == segment].sort_values("sphere")
+        rows = by_segment[segment].sort_values("sphere")
         frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
         # atom k was created k-th with type k: map by type (= sphere), checked
         types = frame.columns["type"].astype(np.int64)
         if not np.array_equal(types, rows["sphere"].to_numpy()):
-            raise ValueError(f"{dump}: atom types {types.tolist()} do not match the spheres of segment {segment}")
+            raise DumpError(f"{dump}: atom types {types.tolist()} do not match the spheres of segment {segment}")
         states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), "z": frame.columns["z"],
                                     "vz": frame.columns["vz"], "timestep": frame.timestep}))
-    return pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
+    result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
+    if timings is not None:
+        timings.update(render=t_render - clock, liggghts=t_run - t_render, parse=time.perf_counter() - t_run,
+                       stepping=loop_seconds(log_path))
+    return result
+
+
+def loop_seconds(log_path):
+    """Sum of LIGGGHTS' ``Loop time of X`` lines in a log: the seconds spent time stepping."""
+    total = 0.0
+    with open(log_path, errors="replace") as log:
+        for line in log:
+            if line.startswith("Loop time of "):
+                total += float(line.split()[3])
+    return total
 
 
 def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
-    """:func:`simulate_batch` with a progress line (cases, segments, steps, wall time) written to ``log``."""
+    """:func:`simulate_batch` with progress lines (cases, segments, steps, where the time went) in ``log``."""
     start = time.perf_counter()
     n_segments = batch_cases["segment"].nunique()
     sphere_steps = int(batch_cases["n_steps"].sum())
     print(f"{label}: {len(batch_cases)} cases in {n_segments} segments, {sphere_steps} sphere-steps: running LIGGGHTS",
           file=log, flush=True)
-    states = simulate_batch(batch_cases, workdir, binary, template_dir, label)
-    print(f"{label}: done in {time.perf_counter() - start:.2f} s", file=log, flush=True)
+    timings = {}
+    states = simulate_batch(batch_cases, workdir, binary, template_dir, label, timings)
+    print(f"{label}: done in {time.perf_counter() - start:.2f} s (render {timings['render']:.2f} s, LIGGGHTS "
+          f"{timings['liggghts']:.2f} s of which stepping {timings['stepping']:.2f} s, parse {timings['parse']:.2f} s)",
+          file=log, flush=True)
     return states

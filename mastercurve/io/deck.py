@@ -30,8 +30,17 @@ class DeckError(ValueError):
     """A value that may not go into a deck, or a template/value mismatch."""
 
 
-class Table(tuple):
-    """A table of numbers for a ``peratomtypepair`` property (row-major)."""
+class Table:
+    """A table (or list) of numbers for a deck, e.g. a ``peratomtypepair`` property (row-major)."""
+
+    def __init__(self, values):
+        self.values = np.asarray(values, dtype=float).ravel()
+
+    def __iter__(self):
+        return iter(self.values.tolist())
+
+    def __len__(self):
+        return self.values.size
 
 
 class FileName(str):
@@ -47,7 +56,13 @@ def format_value(name, value):
             raise DeckError(f"{name} = {value!r}: a file name in a deck must match {_FILE_NAME.pattern}")
         return str(value)
     if isinstance(value, Table):
-        return " ".join(format_value(f"{name}[{i}]", v) for i, v in enumerate(value))
+        # a table holds few distinct values (mostly zeros): format each once
+        numbers_ = value.values
+        if not np.isfinite(numbers_).all():
+            raise DeckError(f"{name}: a deck table must hold finite numbers only")
+        distinct, where = np.unique(numbers_, return_inverse=True)
+        text = np.array([repr(float(v)) for v in distinct], dtype=object)
+        return " ".join(text[where.ravel()])
     if isinstance(value, numbers.Integral):
         return str(int(value))
     if isinstance(value, numbers.Real):
@@ -89,7 +104,7 @@ def pair_table(n_types, wall_values, default=0.0):
     table[k, n_types - 1] = wall_values
     table[n_types - 1, k] = wall_values
     table[n_types - 1, n_types - 1] = default
-    return Table(float(v) for v in table.ravel())
+    return Table(table)
 
 
 def segment_values(segment_cases, dump_file):
@@ -134,7 +149,7 @@ def segment_values(segment_cases, dump_file):
         "limit_force": bool(first["limit_force"]),
         "kn_table": pair_table(n_types, rows["kappa"].to_numpy(dtype=float)),
         "gamman_abs_table": pair_table(n_types, rows["eta"].to_numpy(dtype=float)),
-        "zero_table": Table([0.0] * (n_types * n_types)),
+        "zero_table": Table(np.zeros(n_types * n_types)),
         "dump_file": FileName(dump_file),
     }
 

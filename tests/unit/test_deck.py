@@ -40,7 +40,7 @@ def test_template_and_values_must_agree():
 
 
 def test_pair_table_puts_damping_on_the_wall_pair():
-    t = np.array(pair_table(3, [0.1, 0.2])).reshape(3, 3)
+    t = pair_table(3, [0.1, 0.2]).values.reshape(3, 3)
     assert t[0, 2] == t[2, 0] == 0.1 and t[1, 2] == t[2, 1] == 0.2
     assert (t == t.T).all() and t[0, 1] == 0.0 and t[2, 2] == 0.0
 

@@ -16,13 +16,13 @@ rule precision_study:
         summary="results/precision.json",
     log:
         "results/logs/precision_study.log",
-    params:
-        repeats=3,
+    conda:
+        "../envs/mastercurve.yaml"
     resources:
         runtime=30,
         mem_mb=4000,
-    conda:
-        "../envs/mastercurve.yaml"
+    params:
+        repeats=3,
     script:
         "../../scripts/precision.py"
 

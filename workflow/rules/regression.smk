@@ -22,15 +22,17 @@ rule regression_pipeline:
         liggghts=f"{REGRESSION_DIR}/liggghts.json",
     log:
         "results/logs/regression_pipeline.log",
-    threads: workflow.cores
     conda:
         "../envs/mastercurve.yaml"
+    threads: workflow.cores
     params:
         snakefile=workflow.main_snakefile,
         directory=lambda wildcards, output: os.path.dirname(output.liggghts),
         # the binary the nested run will use, its version, and a digest of every source that
         # can move the coefficients: as params, a change to any of them re-runs the regression
-        liggghts=lambda wildcards: liggghts_version(read_yaml(REGRESSION_CONFIG).get("liggghts")),
+        liggghts=lambda wildcards: liggghts_version(
+            read_yaml(REGRESSION_CONFIG).get("liggghts")
+        ),
         sources=lambda wildcards: sources_digest(workflow.basedir, SOURCE_PATTERNS),
     script:
         "../../scripts/regression_pipeline.py"

@@ -28,5 +28,7 @@ rule simulate_batch:
     resources:
         runtime=60,
         mem_mb=1000,
+    message:
+        "LIGGGHTS batch {wildcards.batch} (progress in {log})"
     script:
         "../../scripts/simulate_batch.py"
