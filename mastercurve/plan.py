@@ -25,6 +25,7 @@ from .physics.stability import largest_stable_dt_s
 
 SCENES = ("contact", "full_drop")
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
+DEFAULT_STEPS_PER_CONTACT = 4096  # as config/config.yaml's timestep; used when a config gives none
 MAX_SPHERES_PER_SEGMENT = 64  # peratomtypepair tables grow as (spheres + 1)^2
 RUN_MARGIN = 0.1  # run past the exact contact end by this fraction of it, plus a few steps
 RUN_EXTRA_STEPS = 4
@@ -155,7 +156,7 @@ def plan_cases(config):
         are too coarse or unstable), naming the key and the valid range.
     """
     gravity = float(config.get("gravity", 9.81))
-    defaults = dict(h0=config.get("h0", 1.0), timestep=config.get("timestep", {"steps_per_contact": 2048}),
+    defaults = dict(h0=config.get("h0", 1.0), timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
                     limit_force=config.get("limit_force", False))
     rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
     if not rows:

@@ -18,6 +18,19 @@ import numpy as np
 
 # Bisection halvings for the largest stable dt (relative precision 2^-50).
 _BISECTION_STEPS = 50
+# LIGGGHTS' scheme is first order: |e - e_exact| is about this / N at N steps
+# per contact, measured over the paper's grid (README, "Accuracy": 0.58).
+SCHEME_ERROR_COEFFICIENT = 0.6
+
+
+def expected_restitution_error(steps_per_contact):
+    """Expected ``|e_liggghts - e_exact|`` at ``N`` steps per contact: ``0.6 / N`` (first order)."""
+    return SCHEME_ERROR_COEFFICIENT / np.asarray(steps_per_contact, dtype=float)
+
+
+def steps_for_restitution_error(error_target):
+    """Steps per contact for an expected error of ``error_target``: ``0.6 / error_target``."""
+    return SCHEME_ERROR_COEFFICIENT / float(error_target)
 
 
 def step_matrix(omega0_dt, damping_dt):

@@ -1,0 +1,92 @@
+"""What LIGGGHTS' linear normal models put into the contact: ``kn`` (N/m) and ``gamman`` (N s/m).
+
+Derived from the LIGGGHTS 3.8 source (read, not copied):
+
+* ``model hooke`` (``normal_model_hooke.h``, ``surfacesIntersect``) computes
+  the spring and the dashpot per contact from material properties,
+
+      kn     = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5),
+      gamman = sqrt(4 m* kn ln(e)^2 / (ln(e)^2 + pi^2)),
+
+  with ``V`` the ``characteristicVelocity``, ``e`` the
+  ``coefficientRestitution`` of the type pair, ``Y*`` of
+  :func:`effective_youngs_modulus_Pa` (``global_properties.cpp``,
+  ``createYeff``) and ``m*``, ``R*`` of :func:`effective_mass_kg`,
+  :func:`effective_radius_m` (``pair_gran_base.h`` for two spheres,
+  ``fix_wall_gran_base.h`` for a wall: the sphere's own mass and radius).
+  ``gamman`` is Tsuji's inverse: it gives exactly ``e`` *without* gravity.
+* ``model hooke/stiffness`` (``normal_model_hooke_stiffness.h``) takes ``kn``
+  from the ``kn`` table and the dashpot from ``gamman_abs`` (N s/m) with
+  ``absolute_damping on``, or from ``gamman`` (1/s) times ``m*`` with
+  ``absolute_damping off``: :func:`hooke_stiffness_gamman_N_s_per_m`.
+
+In SI units LIGGGHTS' ``force->nktv2p`` is 1, so no conversion enters.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def effective_youngs_modulus_Pa(youngs_i_Pa, poisson_i, youngs_j_Pa, poisson_j):
+    """``Y* = 1 / ((1 - nu_i^2) / Y_i + (1 - nu_j^2) / Y_j)`` (``global_properties.cpp``, ``createYeff``)."""
+    yi, vi, yj, vj = (np.asarray(a, dtype=float) for a in (youngs_i_Pa, poisson_i, youngs_j_Pa, poisson_j))
+    return 1.0 / ((1.0 - vi ** 2) / yi + (1.0 - vj ** 2) / yj)
+
+
+def effective_mass_kg(mass_i_kg, mass_j_kg=None):
+    """``m* = m_i m_j / (m_i + m_j)`` for two spheres (``pair_gran_base.h``); ``m_i`` against a wall."""
+    mi = np.asarray(mass_i_kg, dtype=float)
+    if mass_j_kg is None:
+        return mi
+    mj = np.asarray(mass_j_kg, dtype=float)
+    return mi * mj / (mi + mj)
+
+
+def effective_radius_m(radius_i_m, radius_j_m=None):
+    """``R* = R_i R_j / (R_i + R_j)`` for two spheres; ``R_i`` against a wall (``normal_model_hooke.h``)."""
+    ri = np.asarray(radius_i_m, dtype=float)
+    if radius_j_m is None:
+        return ri
+    rj = np.asarray(radius_j_m, dtype=float)
+    return ri * rj / (ri + rj)
+
+
+def hooke_kn_N_per_m(youngs_eff_Pa, radius_eff_m, mass_eff_kg, characteristic_velocity_m_per_s):
+    """Spring ``kn`` of ``model hooke`` (``normal_model_hooke.h``).
+
+    ``kn = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^0.2``: the
+    linear spring whose peak overlap at impact speed ``V`` equals Hertz's.
+    """
+    y = np.asarray(youngs_eff_Pa, dtype=float)
+    sqrt_r = np.sqrt(np.asarray(radius_eff_m, dtype=float))
+    m = np.asarray(mass_eff_kg, dtype=float)
+    v = np.asarray(characteristic_velocity_m_per_s, dtype=float)
+    return 16.0 / 15.0 * sqrt_r * y * (15.0 * m * v * v / (16.0 * sqrt_r * y)) ** 0.2
+
+
+def hooke_gamman_N_s_per_m(mass_eff_kg, kn_N_per_m, restitution):
+    """Dashpot ``gamman`` of ``model hooke`` (``normal_model_hooke.h``).
+
+    ``gamman = sqrt(4 m* kn ln(e)^2 / (ln(e)^2 + pi^2))``, an absolute
+    dashpot in N s/m.  Raises ``ValueError`` unless ``0 < e <= 1`` (LIGGGHTS
+    takes ``log(e)``: ``e = 0`` gives NaN there).
+    """
+    e = np.asarray(restitution, dtype=float)
+    if np.any(~((e > 0.0) & (e <= 1.0))):
+        bad = float(np.atleast_1d(e)[~((np.atleast_1d(e) > 0.0) & (np.atleast_1d(e) <= 1.0))][0])
+        raise ValueError(f"coefficientRestitution = {bad!r}: model hooke needs 0 < e <= 1 (it takes log(e))")
+    log_sq = np.log(e) ** 2
+    return np.sqrt(4.0 * np.asarray(mass_eff_kg, dtype=float) * np.asarray(kn_N_per_m, dtype=float) * log_sq
+                   / (log_sq + np.pi * np.pi))
+
+
+def hooke_stiffness_gamman_N_s_per_m(gamman_table_value, mass_eff_kg, absolute_damping):
+    """Dashpot of ``model hooke/stiffness`` in N s/m (``normal_model_hooke_stiffness.h``).
+
+    ``absolute_damping on``: the ``gamman_abs`` table value as is (N s/m).
+    ``absolute_damping off`` (the default): the ``gamman`` table value (1/s)
+    times ``m*``, so the same table gives different dashpots to different masses.
+    """
+    value = np.asarray(gamman_table_value, dtype=float)
+    return value if absolute_damping else value * np.asarray(mass_eff_kg, dtype=float)
