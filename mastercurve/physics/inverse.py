@@ -28,6 +28,11 @@ from .paper import EQ11_COEFFICIENTS
 # Bisection halvings on eta: the bracket [0, eta_critical] shrinks to the
 # spacing of doubles after ~60; 100 leave a margin and cost nothing.
 _BISECTION_STEPS = 100
+# With limitForce on an over-damped contact still ends (where the force
+# vanishes), so e(eta) only reaches 0 (stuck, with gravity) well past critical
+# damping: bracket up to this many times eta_c.  Not a power of two, so that
+# no midpoint lands exactly on eta_c.
+LIMIT_FORCE_BRACKET = 50.0
 # Samples of eq 11's derivative on [0, 1] to decide monotonicity.
 _MONOTONE_SAMPLES = 1001
 
@@ -101,23 +106,28 @@ def eta_exact(mass_kg, kappa_N_per_m, e, impact_speed_m_per_s, gravity_m_per_s2=
     ``e(eta)`` of :func:`~mastercurve.physics.linear.exact_rebound` decreases
     monotonically from 1 at ``eta = 0`` to 0 (stuck) before or at critical
     damping ``2 sqrt(kappa m)``, so bisection on that bracket converges to
-    the unique root.  Near the sticking boundary ``e(eta)`` is steep (its
+    the unique root.  With ``limit_force`` the contact also ends when
+    over-damped, and the bracket extends to ``LIMIT_FORCE_BRACKET`` times
+    critical damping.  Near the sticking boundary ``e(eta)`` is steep (its
     slope diverges), so the doubles closest to the root may miss a tiny
     target by more than ``tolerance``; those are reported unreachable.
     """
     m, kappa, target, v0 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
         mass_kg, kappa_N_per_m, _check_restitution(e, allow_zero=False), impact_speed_m_per_s)))
     lo = np.zeros(m.shape)
-    hi = critical_eta_N_s_per_m(m, kappa)
+    hi = critical_eta_N_s_per_m(m, kappa) * (LIMIT_FORCE_BRACKET if limit_force else 1.0)
+
+    def e_of(eta):
+        with np.errstate(invalid="ignore", over="ignore"):
+            return exact_rebound(m, kappa, eta, v0, gravity_m_per_s2, limit_force=limit_force).e
+
     for _ in range(_BISECTION_STEPS):
         mid = 0.5 * (lo + hi)
-        e_mid = exact_rebound(m, kappa, mid, v0, gravity_m_per_s2, limit_force=limit_force).e
-        above = e_mid > target  # too little damping
+        above = e_of(mid) > target  # too little damping
         lo = np.where(above, mid, lo)
         hi = np.where(above, hi, mid)
     # the closer of the two bracket ends
-    e_lo = exact_rebound(m, kappa, lo, v0, gravity_m_per_s2, limit_force=limit_force).e
-    e_hi = exact_rebound(m, kappa, hi, v0, gravity_m_per_s2, limit_force=limit_force).e
+    e_lo, e_hi = e_of(lo), e_of(hi)
     use_lo = np.abs(e_lo - target) <= np.abs(e_hi - target)
     eta = np.where(use_lo, lo, hi)
     achieved = np.where(use_lo, e_lo, e_hi)
