@@ -156,7 +156,8 @@ def plan_cases(config):
         are too coarse or unstable), naming the key and the valid range.
     """
     gravity = float(config.get("gravity", 9.81))
-    defaults = dict(h0=config.get("h0", 1.0), timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
+    defaults = dict(h0=config.get("h0", 1.0),
+                    timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
                     limit_force=config.get("limit_force", False))
     rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
     if not rows:

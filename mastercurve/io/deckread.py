@@ -45,7 +45,8 @@ NEUTRAL_COMMANDS = {
     "atom_style", "atom_modify", "boundary", "newton", "processors", "region", "neighbor", "neigh_modify",
     "communicate", "comm_modify", "thermo", "thermo_style", "thermo_modify", "compute", "compute_modify",
     "uncompute", "dump", "dump_modify", "undump", "unfix", "run", "write_dump", "write_restart", "write_data",
-    "restart", "velocity", "group", "echo", "log", "print", "modify_timing", "run_style", "lattice", "mass", "reset_timestep", "fix_modify", "pair_coeff", "timer",
+    "restart", "velocity", "group", "echo", "log", "print", "modify_timing", "run_style", "lattice", "mass",
+    "reset_timestep", "fix_modify", "pair_coeff", "timer",
     "orient", "delete_atoms", "displace_atoms", "partition", "package", "suffix", "dimension",
 }
 CONTROL_COMMANDS = {"jump", "label", "next", "if", "loop"}
