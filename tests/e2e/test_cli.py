@@ -1,0 +1,150 @@
+"""End to end: the `mastercurve` console script (calibrate, check) with the real LIGGGHTS binary.
+
+Tolerances follow from the steps per contact N: LIGGGHTS' scheme is first
+order, |e - e_exact| is about 0.6 / N (README, "Accuracy"), so 1 / N is used.
+Where two LIGGGHTS runs simulate the same contact with the same doubles (the
+test deck itself, and our single-sphere scene built from what `check` read)
+they agree to round-off: 1e-12 (measured: 3e-14; the scene's drop height
+v^2 / (2 g) is rounded once more than the deck's start velocity).
+"""
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from mastercurve.io.dump import read_last_frame
+from mastercurve.physics.integrator import restitution_from_frame
+
+pytestmark = pytest.mark.liggghts
+
+DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+MASTERCURVE = Path(sys.executable).with_name("mastercurve")
+SAME_RUN_TOLERANCE = 1e-12  # two LIGGGHTS runs of the same contact and dt (module docstring)
+G = 9.81
+
+
+@pytest.fixture(scope="module", autouse=True)
+def need_liggghts():
+    if shutil.which("liggghts") is None:
+        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+    assert MASTERCURVE.exists(), f"console script not installed at {MASTERCURVE} (pip install -e .)"
+
+
+def mastercurve(*args, cwd=None):
+    return subprocess.run([str(MASTERCURVE), *map(str, args)], capture_output=True, text=True, cwd=cwd)
+
+
+def run_json(*args):
+    proc = mastercurve(*args, "--json")
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def run_deck_itself(deck, tmp_path, radius_m, impact_speed_m_per_s):
+    """Reference for the test: run the test deck in LIGGGHTS and take e = sqrt(h / h0) of its last frame."""
+    work = tmp_path / deck
+    work.mkdir()
+    shutil.copy(DECKS / deck, work / deck)
+    proc = subprocess.run(["liggghts", "-in", deck, "-log", "log.liggghts", "-screen", "none", "-nocite"], cwd=work,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, (work / "log.liggghts").read_text()[-2000:]
+    frame = read_last_frame(work / "rebound.dump", required=("id", "z", "vz"), n_atoms=1)
+    e, in_contact = restitution_from_frame(frame.columns["z"], frame.columns["vz"], radius_m,
+                                           impact_speed_m_per_s ** 2 / (2 * G), G)
+    assert not in_contact[0], "the deck's run must end after the rebound"
+    return float(e[0])
+
+
+def test_calibrate_json_against_liggghts_and_exact():
+    n = 512
+    (res,) = run_json("calibrate", "--rho", 2500, "--diameter", 1e-3, "--kappa", 1e4, "--e", 0.5, "--h0", 1.0,
+                      "--steps-per-contact", n)
+    assert res["eta_exact_reachable"] and res["liggghts_status"] == "ok"
+    # the exact inverse round-trips (1e-10, as required)
+    assert abs(res["e_of_exact"] - 0.5) <= 1e-10
+    # LIGGGHTS with that eta at t_c / 512: within 1 / N of the exact (and target) e
+    assert abs(res["e_liggghts"] - 0.5) <= 1.0 / n
+    # eq 11 and eq 14 are correlations: their eta miss the target by more than the LIGGGHTS error here
+    assert abs(res["e_of_eq11"] - 0.5) > abs(res["e_liggghts"] - 0.5)
+    assert res["dt_recommended_s"] == pytest.approx(res["contact_time_s"] / n, rel=1e-12)  # round-off
+
+
+def test_calibrate_csv_table_and_snippet_round_trip(tmp_path):
+    csv = tmp_path / "materials.csv"
+    csv.write_text("label,rho,diameter,kappa,e,impact_velocity\nglass,2500,0.002,2e4,0.7,1.5\n"
+                   "steel,7800,0.004,1e5,0.3,0.5\n")
+    n = 256
+    results = run_json("calibrate", "--csv", csv, "--steps-per-contact", n)
+    assert [r["material"]["label"] for r in results] == ["glass", "steel"]
+    for res in results:
+        target = res["material"]["e_target"]
+        assert abs(res["e_of_exact"] - target) <= 1e-10  # exact round trip
+        assert abs(res["e_liggghts"] - target) <= 1.0 / n  # LIGGGHTS within 1/N
+    # the snippet pasted into a deck (plus gravity) and read back by `check`: same contact, same dt
+    glass = results[0]
+    deck = tmp_path / "snippet.in"
+    deck.write_text(glass["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
+    report = run_json("check", deck, "--impact-velocity", repr(glass["material"]["impact_speed_m_per_s"]))
+    wall = [c for c in report["contacts"] if c["kind"] == "wall"][0]
+    assert wall["eta_N_s_per_m"] == glass["eta_exact_N_s_per_m"]  # 17 digits through the deck text: the same double
+    assert abs(wall["e_exact"] - glass["material"]["e_target"]) <= 1e-10  # exact round trip
+    assert abs(wall["e_liggghts"] - glass["e_liggghts"]) <= SAME_RUN_TOLERANCE
+    assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)  # dt = t_c / n, printed with 17 digits
+    # the terminal table of the same calibration (no LIGGGHTS: format only)
+    proc = mastercurve("calibrate", "--csv", csv, "--no-liggghts")
+    assert proc.returncode == 0, proc.stderr
+    assert "exact, gravity (recommended)" in proc.stdout and "LIGGGHTS snippet:" in proc.stdout
+    assert "fix m2 all property/global gamman_abs peratomtypepair 1 " in proc.stdout
+
+
+@pytest.mark.parametrize("deck, radius_m, impact_speed", [
+    ("hooke_stiffness_abs.in", 0.001, 1.0),
+    ("hooke_stiffness_mass.in", 0.002, 2.0),
+    ("hooke.in", 0.0015, 1.0),
+])
+def test_check_against_the_deck_run_and_exact(deck, radius_m, impact_speed, tmp_path):
+    report = run_json("check", DECKS / deck, "--impact-velocity", impact_speed)
+    wall = [c for c in report["contacts"] if c["kind"] == "wall"]
+    assert len(wall) == 1 and wall[0]["liggghts_status"] == "ok"
+    wall = wall[0]
+    n = wall["steps_per_contact"]
+    # our single-sphere scene, built from what `check` read, against the exact e: within 1 / N
+    assert abs(wall["e_liggghts"] - wall["e_exact"]) <= 1.0 / n
+    # ... and against LIGGGHTS running the deck itself: the same contact to round-off
+    e_deck = run_deck_itself(deck, tmp_path, radius_m, impact_speed)
+    assert abs(wall["e_liggghts"] - e_deck) <= SAME_RUN_TOLERANCE
+    pairs = [c for c in report["contacts"] if c["kind"] == "pair"]
+    assert len(pairs) == 1 and pairs[0]["liggghts_status"] == "not measured"
+
+
+def test_check_polydisperse_table():
+    report = run_json("check", DECKS / "polydisperse.in")
+    assert report["impact_speed_m_per_s"] == 2.0  # the deck's characteristicVelocity
+    walls = [c for c in report["contacts"] if c["kind"] == "wall"]
+    assert len(walls) == 3
+    for c in walls:
+        # 25 to 132 steps per contact at the deck's dt = 1e-6 s: within 1 / N of the exact e
+        assert c["liggghts_status"] == "ok"
+        assert abs(c["e_liggghts"] - c["e_exact"]) <= 1.0 / c["steps_per_contact"]
+    proc = mastercurve("check", DECKS / "polydisperse.in", "--no-liggghts")
+    assert proc.returncode == 0
+    assert "pts3 (type 1) / wall (type 2)" in proc.stdout and "steps per contact" in proc.stdout
+
+
+def test_strict_exit_codes_and_bad_input(tmp_path):
+    hostile = mastercurve("check", DECKS / "hostile.in", "--strict", cwd=tmp_path)
+    assert hostile.returncode == 1
+    assert "line 4: WARNING: 'shell' command not executed" in hostile.stdout
+    # a coarse target: the only warnings (dt too coarse for 1e-4) go away, strict passes
+    clean = mastercurve("check", DECKS / "hooke_stiffness_abs.in", "--strict", "--error-target", 1e-2, "--no-liggghts")
+    assert clean.returncode == 0, clean.stdout
+    missing = mastercurve("check", tmp_path / "nope.in")
+    assert missing.returncode == 2 and "no such deck file" in missing.stderr
+    bad = mastercurve("calibrate", "--rho", 2500, "--diameter", 1e-3, "--kappa", 1e4, "--e", 1.2, "--no-liggghts")
+    assert bad.returncode == 2 and "e = 1.2" in bad.stderr and "0 < e < 1" in bad.stderr
+    incomplete = mastercurve("calibrate", "--rho", 2500)
+    assert incomplete.returncode == 2 and "--diameter, --kappa, --e" in incomplete.stderr
