@@ -191,12 +191,18 @@ class _Reader:
         self.file = outer
 
     def logical_lines(self, text):
-        """``(first line number, text)`` of each command, continuation lines joined."""
+        """``(first line number, text)`` of each command, continuation lines joined.
+
+        As in LIGGGHTS' ``input.cpp``: trailing blanks are dropped, and a
+        line whose last character is then ``&`` continues with the next line,
+        which replaces the ``&`` (no blank is added).  Comments are stripped
+        after joining, so a comment ending in ``&`` swallows the next line.
+        """
         pending, start = None, 0
         for number, raw in enumerate(text.splitlines(), start=1):
             line = raw.rstrip()
             if pending is not None:
-                line = pending + " " + line
+                line = pending + line  # LIGGGHTS overwrites the '&' with the next line (input.cpp)
             else:
                 start = number
             if line.endswith("&"):

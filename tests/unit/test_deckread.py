@@ -203,3 +203,12 @@ def test_missing_property_and_bad_types_are_reported(tmp_path):
     assert any(i.line == 10 and "fix x unknown/style: fix style not interpreted" in i.message
                for i in report.issues)
     assert report.n_warnings() >= 3
+
+
+def test_continuation_joins_as_liggghts_does(tmp_path):
+    # input.cpp: the next line replaces the '&' (no blank added); comments are stripped after joining
+    path = tmp_path / "cont.in"
+    path.write_text("timestep 1e-&   \n6\n# a comment ending in &\ntimestep 5\nunits si\n")
+    deck = read_deck(path)
+    assert deck.timestep_s == 1e-6  # '1e-' + '6'; 'timestep 5' was swallowed by the comment
+    assert deck.units == "si"
