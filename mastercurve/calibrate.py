@@ -110,7 +110,11 @@ def calibrate(materials, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, steps_per_c
     mass = sphere_mass_kg(rho, d)
 
     eta_chosen, reachable = _eta_exact_by_limit(mass, kappa, e, v0, g, limit)
+    # without gravity: Tsuji's closed form; with limitForce the contact end differs, so bisect the exact form
     eta_ng = eta_no_gravity(mass, kappa, e)
+    if limit.any():
+        eta_ng[limit] = eta_exact(mass[limit], kappa[limit], e[limit], v0[limit], 0.0,
+                                  limit_force=True).eta_N_s_per_m
     eq11 = pi_eq11(e)
     pi14 = pi_eq14(e)
     eta_11 = eta_from_pi(eq11.pi, rho, kappa, d)
@@ -146,8 +150,8 @@ def calibrate(materials, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, steps_per_c
             pi_eq14=float(pi14[k]), e_of_exact=float(e_exact_of["exact"][k]),
             e_of_no_gravity=float(e_exact_of["no_gravity"][k]), e_of_eq11=float(e_exact_of["eq11"][k]),
             e_of_eq14=float(e_exact_of["eq14"][k]),
-            e_no_gravity_of_exact=float(restitution_no_gravity(mass[k], kappa[k], eta_chosen[k])),
-            e_pair_of_exact=float(restitution_no_gravity(0.5 * mass[k], kappa[k], eta_chosen[k])),
+            e_no_gravity_of_exact=_e_no_gravity(mass[k], kappa[k], eta_chosen[k], v0[k], limit[k]),
+            e_pair_of_exact=_e_no_gravity(0.5 * mass[k], kappa[k], eta_chosen[k], v0[k], limit[k]),
             contact_time_s=float(t_c[k]), steps_per_contact=float(steps_per_contact),
             dt_recommended_s=float(dt[k]), dt_stability_limit_s=float(safe[k]),
             expected_error=float(expected_restitution_error(steps_per_contact)),
@@ -159,6 +163,15 @@ def calibrate(materials, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, steps_per_c
     for res in results:
         res.snippet = snippet(res)
     return results
+
+
+def _e_no_gravity(mass, kappa, eta, v0, limit_force):
+    """Exact e without gravity (Tsuji's closed form; the force-zero contact end with limitForce)."""
+    if not np.isfinite(eta):
+        return float("nan")
+    if limit_force:
+        return float(exact_rebound([mass], [kappa], [eta], [v0], 0.0, limit_force=True).e[0])
+    return float(restitution_no_gravity(mass, kappa, eta))
 
 
 def _eta_exact_by_limit(mass, kappa, e, v0, g, limit):
@@ -229,7 +242,7 @@ def snippet(res):
         f"# particle-wall contacts give e = {res.e_of_exact:.6g} (exact, gravity {res.gravity_m_per_s2:g} m/s^2); "
         f"particle-particle contacts with the same kn and gamman_abs give e = {res.e_pair_of_exact:.6g} "
         "(m* = m/2, no gravity)",
-        "units           si",
+        "# SI units; paste after 'units si' and 'create_box' (atom type 1: particles and wall)",
         f"fix m1 all property/global kn peratomtypepair 1 {mat['kappa_N_per_m']!r}",
         f"fix m2 all property/global gamman_abs peratomtypepair 1 {eta!r}",
         "# tangential: zero here (normal contact only, as calibrated); set your own kt, gammat_abs, friction",

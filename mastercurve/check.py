@@ -28,7 +28,7 @@ from .physics.hooke import (effective_mass_kg, effective_radius_m, effective_you
                             hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
 from .physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_rebound, restitution_no_gravity,
                              sphere_mass_kg)
-from .physics.stability import expected_restitution_error, largest_stable_dt_s
+from .physics.stability import expected_restitution_error, largest_stable_dt_s, steps_for_restitution_error
 from .verify import SceneCase, measure_restitution
 
 DEFAULT_ERROR_TARGET = 1e-4  # |e - e_exact| a deck's dt should reach (LIGGGHTS' error is about 0.6 / N)
@@ -203,7 +203,10 @@ def _physics(report, mass_eff, kn, eta, v, g, dt, radius_for_overlap, error_targ
     report.impact_speed_m_per_s, report.gravity_normal_m_per_s2 = v, g
     exact = exact_rebound([mass_eff], [kn], [eta], [v], g, limit_force=report.limit_force)
     report.e_exact = float(exact.e[0])
-    report.e_exact_no_gravity = float(restitution_no_gravity(mass_eff, kn, eta))
+    if report.limit_force:  # the contact ends where the force vanishes: not Tsuji's closed form
+        report.e_exact_no_gravity = float(exact_rebound([mass_eff], [kn], [eta], [v], 0.0, limit_force=True).e[0])
+    else:
+        report.e_exact_no_gravity = float(restitution_no_gravity(mass_eff, kn, eta))
     report.overlap_max_over_radius = float(exact.overlap_max_m[0] / radius_for_overlap)
     w = report.warnings
     if not bool(exact.leaves[0]):
@@ -215,7 +218,7 @@ def _physics(report, mass_eff, kn, eta, v, g, dt, radius_for_overlap, error_targ
         if report.expected_error > error_target:
             w.append(f"dt = {dt:.3g} s gives {report.steps_per_contact:.3g} steps per contact: expected error in e "
                      f"about {report.expected_error:.2g} (0.6/N) > target {error_target:g}; dt <= "
-                     f"{t_c * error_target / 0.6:.3g} s would reach it")
+                     f"{t_c / steps_for_restitution_error(error_target):.3g} s would reach it")
         safe = float(largest_stable_dt_s(mass_eff, kn, eta))
         if dt > safe:
             w.append(f"dt = {dt:.3g} s is past the stability limit {safe:.3g} s of this contact: LIGGGHTS blows up")

@@ -174,7 +174,7 @@ def print_calibration(results, out):
         rows = [
             ["exact, gravity (recommended)", _g(res.eta_exact_N_s_per_m, 8), _g(res.pi_exact), _g(res.e_of_exact, 8),
              _g(res.e_of_exact - mat["e_target"], 3)],
-            ["exact, no gravity (Tsuji)", _g(res.eta_no_gravity_N_s_per_m, 8), _g(res.pi_no_gravity),
+            ["exact, no gravity" + ("" if mat["limit_force"] else " (Tsuji)"), _g(res.eta_no_gravity_N_s_per_m, 8), _g(res.pi_no_gravity),
              _g(res.e_of_no_gravity, 8), _g(res.e_of_no_gravity - mat["e_target"], 3)],
             ["paper eq 11" + ("" if res.eq11_in_range else " (out of range)"), _g(res.eta_eq11_N_s_per_m, 8),
              _g(res.pi_eq11), _g(res.e_of_eq11, 8), _g(res.e_of_eq11 - mat["e_target"], 3)],
@@ -297,6 +297,9 @@ def main(argv=None):
     except LiggghtsError as err:
         print(f"mastercurve {args.command}: LIGGGHTS error: {err}", file=sys.stderr)
         return EXIT_LIGGGHTS
+    except BrokenPipeError:  # e.g. piped into head: stop quietly
+        sys.stderr.close()
+        return EXIT_OK
 
 
 if __name__ == "__main__":

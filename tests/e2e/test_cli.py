@@ -87,7 +87,7 @@ def test_calibrate_csv_table_and_snippet_round_trip(tmp_path):
     # the snippet pasted into a deck (plus gravity) and read back by `check`: same contact, same dt
     glass = results[0]
     deck = tmp_path / "snippet.in"
-    deck.write_text(glass["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
+    deck.write_text("units si\n" + glass["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
     report = run_json("check", deck, "--impact-velocity", repr(glass["material"]["impact_speed_m_per_s"]))
     wall = [c for c in report["contacts"] if c["kind"] == "wall"][0]
     assert wall["eta_N_s_per_m"] == glass["eta_exact_N_s_per_m"]  # 17 digits through the deck text: the same double
