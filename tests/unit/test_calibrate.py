@@ -1,4 +1,7 @@
-"""Inverses (exact, Tsuji, eq 11, eq 14), the model hooke derivation and `calibrate` without LIGGGHTS."""
+"""Inverses (exact, Tsuji, eq 11, eq 14), the model hooke derivation and `calibrate` without LIGGGHTS.
+
+Tolerances are stated inline; flags, statuses and messages are compared exactly.
+"""
 
 import math
 from pathlib import Path

@@ -1,4 +1,8 @@
-"""The deck reader, its safe formula evaluator and the contact analysis of `check` (no LIGGGHTS)."""
+"""The deck reader, its safe formula evaluator and the contact analysis of `check` (no LIGGGHTS).
+
+Tolerances: values parsed from deck text are compared exactly (the same text
+gives the same double, as in LIGGGHTS); computed values state theirs inline.
+"""
 
 import math
 from pathlib import Path
