@@ -213,6 +213,8 @@ def exact_rebound(mass_kg, kappa_N_per_m, eta_N_s_per_m, impact_speed_m_per_s,
         ratio = np.where(q > 0.0, v0 * w_over / q, np.inf)
         has_root = ratio < 1.0
         t_peak_over = np.where(has_root, np.arctanh(np.where(has_root, ratio, 0.0)) / w_over, np.inf)
+        # critical damping (w -> 0): S = t, C = 1, so v0 = q t at the peak
+        t_peak_over = np.where(has_root & (w_over == 0.0), v0 / np.where(q > 0.0, q, 1.0), t_peak_over)
     t_peak = np.where(under, t_peak_under, t_peak_over)
     finite_peak = np.isfinite(t_peak)
     x_peak, _ = _overlap_and_rate(np.where(finite_peak, t_peak, 0.0), v0, gamma, omega0_sq, x_eq)
