@@ -34,22 +34,23 @@ def effective_youngs_modulus_Pa(youngs_i_Pa, poisson_i, youngs_j_Pa, poisson_j):
     return 1.0 / ((1.0 - vi ** 2) / yi + (1.0 - vj ** 2) / yj)
 
 
+def _reduced(a, b):
+    """``a b / (a + b)``, or ``a`` when ``b`` is None (a wall: infinite mass and radius)."""
+    a = np.asarray(a, dtype=float)
+    if b is None:
+        return a
+    b = np.asarray(b, dtype=float)
+    return a * b / (a + b)
+
+
 def effective_mass_kg(mass_i_kg, mass_j_kg=None):
     """``m* = m_i m_j / (m_i + m_j)`` for two spheres (``pair_gran_base.h``); ``m_i`` against a wall."""
-    mi = np.asarray(mass_i_kg, dtype=float)
-    if mass_j_kg is None:
-        return mi
-    mj = np.asarray(mass_j_kg, dtype=float)
-    return mi * mj / (mi + mj)
+    return _reduced(mass_i_kg, mass_j_kg)
 
 
 def effective_radius_m(radius_i_m, radius_j_m=None):
     """``R* = R_i R_j / (R_i + R_j)`` for two spheres; ``R_i`` against a wall (``normal_model_hooke.h``)."""
-    ri = np.asarray(radius_i_m, dtype=float)
-    if radius_j_m is None:
-        return ri
-    rj = np.asarray(radius_j_m, dtype=float)
-    return ri * rj / (ri + rj)
+    return _reduced(radius_i_m, radius_j_m)
 
 
 def hooke_kn_N_per_m(youngs_eff_Pa, radius_eff_m, mass_eff_kg, characteristic_velocity_m_per_s):
