@@ -45,17 +45,21 @@ class FinalState(NamedTuple):
     overlap_max_m: np.ndarray
 
 
-def _wall_force_z(z, vz, radius, kappa, eta, limit_force):
-    """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact)."""
-    gap = np.where(z > 0.0, z - radius, (0.0 - z) - radius)
-    contact = gap <= 0.0
-    overlap = -gap
+def _wall_force_z(z, vz, radius, kappa, neg_eta, limit_force):
+    """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact), and the overlap.
+
+    ``neg_eta`` is ``-eta`` (LIGGGHTS' ``-gamman * vn``).  The gap
+    ``|z| - r`` is bit for bit LIGGGHTS' two branches (``z - 0 - r`` above the
+    plane, ``0 - z - r`` below) and the overlap ``r - |z|`` is its negation.
+    """
+    overlap = radius - np.abs(z)
+    contact = overlap >= 0.0
     en_z = z * (1.0 / (radius - overlap))
-    vn = vz * en_z
-    fn = -eta * vn + kappa * overlap
+    fn = neg_eta * (vz * en_z) + kappa * overlap
     if limit_force:
-        fn = np.where(fn < 0.0, 0.0, fn)
-    return np.where(contact, fn * en_z, 0.0), np.where(contact, overlap, 0.0)
+        np.maximum(fn, 0.0, out=fn)
+    fn *= en_z
+    return np.where(contact, fn, 0.0), np.where(contact, overlap, 0.0)
 
 
 def _flight_jump(m, r, z, vz, dt, steps, g):
@@ -120,21 +124,22 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
     if not replay:
         steps_left -= _flight_jump(m, r, z, vz, dt, steps_left, g)
 
-    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force)
+    neg_eta = -eta
+    f_wall, overlap = _wall_force_z(z, vz, r, kappa, neg_eta, limit_force)
     f = f_wall + gravity_force
     overlap_max = overlap.copy()
     touched = overlap > 0.0
     out_z, out_vz, out_overlap = z.copy(), vz.copy(), overlap_max.copy()
     alive = np.flatnonzero(steps_left > 0)
-    state = [a[alive] for a in (m, r, kappa, eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
+    state = [a[alive] for a in (m, r, kappa, neg_eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
                                 steps_left)]
     while alive.size:
-        m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
+        m_, r_, kappa_, neta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
         chunk = int(min(left_.min(), _CHUNK_STEPS))
         for _ in range(chunk):
             vz_ += dtf_m_ * f_
             z_ += dt_ * vz_
-            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force)
+            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, neta_, limit_force)
             f_ = f_wall + fg_
             vz_ += dtf_m_ * f_
             np.maximum(ovmax_, ov, out=ovmax_)
@@ -147,7 +152,7 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
         keep = ~done
         alive = alive[keep]
-        state = [a[keep] for a in (m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
+        state = [a[keep] for a in (m_, r_, kappa_, neta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
     shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
                       overlap_max_m=out_overlap.reshape(shape))
