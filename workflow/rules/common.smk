@@ -1,14 +1,12 @@
 # Validate the config, then plan: the batches are known before any job runs.
 import os
 
-from snakemake.utils import validate
-
-from mastercurve.config import coerce_numbers
+from mastercurve.config import load_schema, validated_config
 from mastercurve.plan import ConfigError, batch_names, plan_cases
 
-config.update(coerce_numbers(dict(config)))
-validate(config, schema="../schemas/config.schema.yaml")
+SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
 try:
+    config.update(validated_config(config, load_schema(SCHEMA)))
     PLAN = plan_cases(config)
 except ConfigError as err:
     raise WorkflowError(f"invalid config: {err}") from None

@@ -40,7 +40,7 @@ $defs:
     minProperties: 1
     maxProperties: 1
     properties:
-      steps_per_contact: {type: number, minimum: 8}
+      steps_per_contact: {type: number, minimum: 8, description: "t_c / dt, at least 8 (the rebound is not resolved below)"}
       dt_s: {$ref: "#/$defs/positive"}
 properties:
   h0: {$ref: "#/$defs/positive", description: "drop height in m (impact speed sqrt(2 g h0))"}
@@ -55,10 +55,11 @@ properties:
       cases whose own dt differ by less than this factor share a LIGGGHTS segment and
       run at the smaller dt (1: every case at exactly t_c / steps_per_contact)
   min_batches: {type: integer, minimum: 1, description: "at least this many batches (keep the cores busy)"}
-  liggghts: {type: string, pattern: "^[A-Za-z0-9_./+-]+$", description: "LIGGGHTS executable (name on PATH or path)"}
+  # "$(?!\n)": Python's "$" also matches before a final newline, ECMA-262's does not
+  liggghts: {type: string, pattern: "^[A-Za-z0-9_./+-]+$(?!\\n)", description: "LIGGGHTS executable (name on PATH or path)"}
   sweep_groups:
     type: array
-    items: {type: string}
+    items: {type: string, pattern: "^[A-Za-z0-9_]+$(?!\\n)"}
     description: groups drawn in results/sweeps.png (paper Fig. 1)
   groups:
     type: array
@@ -68,7 +69,7 @@ properties:
       additionalProperties: false
       required: [name, kappa, rho, diameter]
       properties:
-        name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        name: {type: string, pattern: "^[A-Za-z0-9_]+$(?!\\n)", description: "letters, digits and _"}
         kappa: {$ref: "#/$defs/positive_values"}
         rho: {$ref: "#/$defs/positive_values"}
         diameter: {$ref: "#/$defs/positive_values"}
