@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
 SEGMENT_TEMPLATE = "drop_linear.in"
@@ -92,6 +93,16 @@ def pair_table(n_types, wall_values, default=0.0):
     return Table(float(v) for v in table.ravel())
 
 
+_NUMERIC_COLUMNS = ("kappa", "rho", "diameter", "eta", "h0", "gravity", "dt", "z0", "vz0", "n_steps")
+
+
+def _flag(name, value):
+    """A true boolean (a plan read back from CSV gives numpy bools), never a truthy string."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise DeckError(f"{name} = {value!r}: must be true or false")
+
+
 def segment_values(segment_cases, dump_file):
     """Template values of one segment from its plan rows (they share dt, run length and scene).
 
@@ -103,9 +114,17 @@ def segment_values(segment_cases, dump_file):
     n = len(rows)
     if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
         raise DeckError(f"segment {first['segment']}: sphere numbers must be 1..{n}, got {rows['sphere'].tolist()}")
-    for column in ("dt", "n_steps", "vz0", "gravity", "limit_force"):
-        if rows[column].nunique() != 1:
+    for column in ("dt", "n_steps", "vz0", "gravity", "h0", "limit_force"):
+        if rows[column].nunique(dropna=False) != 1:
             raise DeckError(f"segment {first['segment']}: spheres of a segment must share {column}")
+    for column in _NUMERIC_COLUMNS:  # every row, not only the first: a plan may come from a CSV
+        values = rows[column]
+        if (not pd.api.types.is_numeric_dtype(values) or pd.api.types.is_bool_dtype(values)
+                or not np.isfinite(values.to_numpy(dtype=float)).all()):
+            raise DeckError(f"segment {first['segment']}: plan column {column} must hold finite numbers, got "
+                            f"{values.tolist()[:3]}")
+    for value in rows["limit_force"]:
+        _flag("limit_force", value)
     n_types = n + 1
     diameter = rows["diameter"].to_numpy(dtype=float)
     z0 = rows["z0"].to_numpy(dtype=float)
@@ -131,7 +150,7 @@ def segment_values(segment_cases, dump_file):
         "box_zlo": -(2.0 * d_max + 2.0 * travel),
         "box_zhi": float(z0.max()) + 2.0 * d_max + 2.0 * travel,
         "skin": SKIN_PER_DIAMETER * float(diameter.min()),
-        "limit_force": bool(first["limit_force"]),
+        "limit_force": _flag("limit_force", first["limit_force"]),
         "kn_table": pair_table(n_types, rows["kappa"].to_numpy(dtype=float)),
         "gamman_abs_table": pair_table(n_types, rows["eta"].to_numpy(dtype=float)),
         "zero_table": Table([0.0] * (n_types * n_types)),
