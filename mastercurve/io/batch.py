@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -9,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from .deck import TEMPLATE_DIR, render_batch
-from .dump import read_last_frame
+from .dump import DumpError, read_last_frame
 from .runner import run_liggghts
 
 STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
@@ -20,18 +21,32 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
 
     Returns a DataFrame with columns ``case_id, z, vz, timestep`` (m, m/s, steps),
     sorted by ``case_id``.
+
+    Raises
+    ------
+    LiggghtsError
+        LIGGGHTS missing or failed (see :func:`run_liggghts`).
+    DumpError
+        A dump of the batch is missing or cannot be trusted; the message names
+        ``label``, the file and the frame.
     """
     workdir = Path(workdir)
     driver, dumps = render_batch(batch_cases, workdir, template_dir)
+    for _, dump in dumps:  # a dump left by an earlier (interrupted) run must not pass for this run's
+        dump.unlink(missing_ok=True)
     run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
     states = []
     for segment, dump in dumps:
         rows = batch_cases[batch_cases["segment"] == segment].sort_values("sphere")
-        frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+        try:
+            frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+        except DumpError as err:
+            raise DumpError(f"{label}: {err}; log: {workdir / 'liggghts.log'}") from None
         # atom k was created k-th with type k: map by type (= sphere), checked
         types = frame.columns["type"].astype(np.int64)
         if not np.array_equal(types, rows["sphere"].to_numpy()):
-            raise ValueError(f"{dump}: atom types {types.tolist()} do not match the spheres of segment {segment}")
+            raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
+                            f"{segment}")
         states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), "z": frame.columns["z"],
                                     "vz": frame.columns["vz"], "timestep": frame.timestep}))
     return pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
@@ -47,3 +62,11 @@ def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=T
     states = simulate_batch(batch_cases, workdir, binary, template_dir, label)
     print(f"{label}: done in {time.perf_counter() - start:.2f} s", file=log, flush=True)
     return states
+
+
+def write_states(states, path):
+    """Write ``states`` to the CSV ``path`` atomically: a killed job leaves the whole file or none."""
+    path = Path(path)
+    partial = path.with_name(path.name + ".partial")
+    states.to_csv(partial, index=False)
+    os.replace(partial, path)

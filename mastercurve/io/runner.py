@@ -50,11 +50,17 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
         If the binary is missing, exits non-zero or writes an ``ERROR`` line;
         the message names ``label``, the error line and the log path.
     """
-    exe = resolve_binary(binary)
     workdir = Path(workdir)
     log_path = Path(log_path).resolve()
+    try:
+        exe = resolve_binary(binary)
+    except LiggghtsError as err:
+        raise LiggghtsError(f"{label}: {err}; log: {log_path} (not written)") from None
     cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", "none", "-nocite"]
-    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    except OSError as err:  # found but not executable, not a program, ...
+        raise LiggghtsError(f"{label}: cannot run LIGGGHTS {exe!r}: {err}; log: {log_path} (not written)") from None
     error = first_error_line(log_path)
     if proc.returncode != 0 or error is not None:
         detail = error or (proc.stdout.strip().splitlines() or ["(no output)"])[-1]
