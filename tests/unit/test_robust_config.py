@@ -2,7 +2,7 @@
 
 These call what ``workflow/rules/common.smk`` calls (``validated_config`` then
 ``plan_cases``) on the config Snakemake would build (the bad file merged over
-``config/config.yaml``); tests/e2e/test_robust_config.py runs the same inputs
+``config/config.yaml``); tests/e2e/test_robust_snakemake_config.py runs the same inputs
 through ``snakemake --dry-run``.
 """
 
