@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -22,22 +23,36 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     sorted by ``case_id``.  If ``timings`` is a dict it receives the wall
     seconds of ``render``, ``liggghts`` (the process) and ``parse``, and
     ``stepping`` (LIGGGHTS' own loop time, summed over the segments).
+
+    Raises
+    ------
+    LiggghtsError
+        LIGGGHTS missing or failed (see :func:`run_liggghts`).
+    DumpError
+        A dump of the batch is missing or cannot be trusted; the message names
+        ``label``, the file and the frame.
     """
     workdir = Path(workdir)
     clock = time.perf_counter()
     driver, dumps = render_batch(batch_cases, workdir, template_dir)
     t_render = time.perf_counter()
+    for _, dump in dumps:  # a dump left by an earlier (interrupted) run must not pass for this run's
+        dump.unlink(missing_ok=True)
     log_path = run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
     t_run = time.perf_counter()
     by_segment = dict(tuple(batch_cases.groupby("segment")))
     states = []
     for segment, dump in dumps:
         rows = by_segment[segment].sort_values("sphere")
-        frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+        try:
+            frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+        except DumpError as err:
+            raise DumpError(f"{label}: {err}; log: {log_path}") from None
         # atom k was created k-th with type k: map by type (= sphere), checked
         types = frame.columns["type"].astype(np.int64)
         if not np.array_equal(types, rows["sphere"].to_numpy()):
-            raise DumpError(f"{dump}: atom types {types.tolist()} do not match the spheres of segment {segment}")
+            raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
+                            f"{segment}")
         states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), "z": frame.columns["z"],
                                     "vz": frame.columns["vz"], "timestep": frame.timestep}))
     result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
@@ -70,3 +85,11 @@ def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=T
           f"{timings['liggghts']:.2f} s of which stepping {timings['stepping']:.2f} s, parse {timings['parse']:.2f} s)",
           file=log, flush=True)
     return states
+
+
+def write_states(states, path):
+    """Write ``states`` to the CSV ``path`` atomically: a killed job leaves the whole file or none."""
+    path = Path(path)
+    partial = path.with_name(path.name + ".partial")
+    states.to_csv(partial, index=False)
+    os.replace(partial, path)
