@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .io.files import atomic_path  # noqa: E402
 from .physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
                              restitution_of_damping_ratio)
 from .physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
@@ -61,7 +62,8 @@ def master_curve_figure(cases, fit_coefficients, path):
     axes[1].set_yscale("log")
     axes[1].set_ylim(1e-4, 1.5)
     axes[1].set_title(r"low-$e$ end (log scale); grey line: critical damping")
-    fig.savefig(path, dpi=130)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=130)
     plt.close(fig)
 
 
@@ -88,7 +90,8 @@ def sweep_figure(cases, sweep_groups, path):
         ax.set_ylim(-0.05, 1.05)
         ax.legend(fontsize=7, title="LIGGGHTS (o), exact (line)", title_fontsize=7)
     fig.suptitle("Calibration curves e(eta) (Lim 2008, Fig. 1)")
-    fig.savefig(path, dpi=130)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=130)
     plt.close(fig)
 
 
@@ -124,5 +127,6 @@ def work_precision_figure(records, path):
         ax.legend(fontsize=7)
     axes[0].set_title("Work-precision (grey line: error target 1e-4)")
     axes[1].set_title("Convergence in the time step")
-    fig.savefig(path, dpi=130)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=130)
     plt.close(fig)

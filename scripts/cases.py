@@ -4,11 +4,12 @@ import sys
 import pandas as pd
 
 from mastercurve.analysis import assemble_cases
+from mastercurve.io.files import write_csv
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:
     sys.stderr = log
     states = pd.concat([pd.read_csv(p) for p in sm.input.states], ignore_index=True)
     cases = assemble_cases(pd.read_csv(sm.input.plan), states, pd.read_csv(sm.input.references))
-    cases.to_csv(sm.output[0], index=False)
+    write_csv(cases, sm.output[0])
     print(cases["status"].value_counts().to_string(), file=log)

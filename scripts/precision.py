@@ -6,6 +6,7 @@ from pathlib import Path
 import yaml
 
 from mastercurve.config import coerce_numbers
+from mastercurve.io.files import write_csv, write_text
 from mastercurve.plan import DEFAULT_STEPS_PER_CONTACT
 from mastercurve.precision import (METHODS, choose_default, convergence_order, overlap_shares, paper_dt_over_grid,
                                    work_precision)
@@ -15,7 +16,7 @@ with open(sm.log[0], "w") as log:
     sys.stderr = log
     workdir = Path(sm.output.records).with_name("precision")  # LIGGGHTS decks and dumps of the study
     records = work_precision(workdir, repeats=sm.params.repeats, log=log)
-    records.to_csv(sm.output.records, index=False)
+    write_csv(records, sm.output.records)
     with open(sm.input.grid) as f:
         grid = coerce_numbers(yaml.safe_load(f))
     grid = dict(grid, groups=[g for g in grid["groups"] if g["name"] == "grid"])
@@ -27,6 +28,4 @@ with open(sm.log[0], "w") as log:
         "paper_dt_over_grid": paper_dt_over_grid(grid, DEFAULT_STEPS_PER_CONTACT),
         "overlap_over_paper_grid": overlap_shares(grid),
     }
-    with open(sm.output.summary, "w") as f:
-        json.dump(summary, f, indent=2, sort_keys=True)
-        f.write("\n")
+    write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n", sm.output.summary)

@@ -4,6 +4,7 @@ import time
 
 import pandas as pd
 
+from mastercurve.io.files import write_csv
 from mastercurve.references import compute_references
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
@@ -11,5 +12,5 @@ with open(sm.log[0], "w") as log:
     sys.stderr = log
     start = time.perf_counter()
     plan = pd.read_csv(sm.input.plan)
-    compute_references(plan).to_csv(sm.output[0], index=False)
+    write_csv(compute_references(plan), sm.output[0])
     print(f"{len(plan)} cases in {time.perf_counter() - start:.2f} s", file=log)

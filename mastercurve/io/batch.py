@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import time
 from pathlib import Path
 
@@ -11,6 +10,7 @@ import pandas as pd
 
 from .deck import TEMPLATE_DIR, render_batch
 from .dump import DumpError, read_last_frame
+from .files import write_csv
 from .runner import run_liggghts
 
 STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
@@ -89,7 +89,4 @@ def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=T
 
 def write_states(states, path):
     """Write ``states`` to the CSV ``path`` atomically: a killed job leaves the whole file or none."""
-    path = Path(path)
-    partial = path.with_name(path.name + ".partial")
-    states.to_csv(partial, index=False)
-    os.replace(partial, path)
+    write_csv(states, path)

@@ -103,7 +103,8 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     subprocess.run(command(tmp_path, "--unlock"), check=True, capture_output=True, timeout=120)
     log = run(tmp_path)
     # only the missing batches ran again; the finished ones were not touched
-    assert log.count("rule simulate_batch:") == N_BATCHES - len(done), log[-3000:]
+    # each batch job announces itself with the rule's message: "LIGGGHTS batch b00k (progress in ...)"
+    assert log.count("LIGGGHTS batch b") == N_BATCHES - len(done), log[-3000:]
     for name, (mtime, data) in done.items():
         path = batches / name / "states.csv"
         assert path.stat().st_mtime_ns == mtime and path.read_bytes() == data
