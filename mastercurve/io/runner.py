@@ -9,6 +9,11 @@ from pathlib import Path
 
 DEFAULT_BINARY = "liggghts"
 BINARY_ENV = "MASTERCURVE_LIGGGHTS"  # overrides the config's binary, e.g. in a user's CI
+# Variables by which an MPI library (Debian's LIGGGHTS links Open MPI) takes a process
+# started by `srun` for one rank of a direct launch and then needs Slurm's PMI; a
+# batch is one serial process, so LIGGGHTS runs without them, as an MPI singleton.
+STEP_VARIABLES = ("SLURM_STEP_ID", "SLURM_STEPID")
+STEP_PREFIXES = ("PMI_", "PMIX_")
 
 
 class LiggghtsError(RuntimeError):
@@ -41,6 +46,20 @@ def first_error_line(log_path):
     return None
 
 
+def singleton_env(environ=None):
+    """``environ`` (default ``os.environ``) without the Slurm job-step and PMI variables.
+
+    Inside a Slurm job step (the Slurm executor runs each job through ``srun``)
+    Open MPI sees ``SLURM_STEP_ID`` and expects a PMI wire-up, which a cluster with
+    ``MpiDefault=none`` does not provide: ``MPI_Init`` aborts.  Without these
+    variables LIGGGHTS starts as an MPI singleton, as it does outside Slurm; the
+    job's resource limits and process tracking are unaffected.
+    """
+    environ = os.environ if environ is None else environ
+    return {key: value for key, value in environ.items()
+            if key not in STEP_VARIABLES and not key.startswith(STEP_PREFIXES)}
+
+
 def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     """Run ``liggghts -in deck`` in ``workdir``, writing its log to ``log_path``.
 
@@ -54,7 +73,8 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     workdir = Path(workdir)
     log_path = Path(log_path).resolve()
     cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", "none", "-nocite"]
-    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          env=singleton_env())
     error = first_error_line(log_path)
     if proc.returncode != 0 or error is not None:
         detail = error or (proc.stdout.strip().splitlines() or ["(no output)"])[-1]

@@ -1,0 +1,21 @@
+"""Running LIGGGHTS: the environment it gets inside a Slurm job step."""
+
+from mastercurve.io.runner import singleton_env
+
+
+def test_singleton_env_drops_job_step_and_pmi():
+    # what `srun --mpi=pmi2` puts around a task (seen on slurm-wlm 22.05)
+    environ = {"PATH": "/usr/bin", "HOME": "/root", "SLURM_JOB_ID": "7", "SLURM_CPUS_ON_NODE": "2",
+               "SLURM_STEP_ID": "0", "SLURM_STEPID": "0", "PMI_FD": "11", "PMI_RANK": "0", "PMIX_RANK": "0",
+               "OMPI_MCA_btl": "self"}
+    env = singleton_env(environ)
+    assert env == {"PATH": "/usr/bin", "HOME": "/root", "SLURM_JOB_ID": "7", "SLURM_CPUS_ON_NODE": "2",
+                   "OMPI_MCA_btl": "self"}
+    assert "SLURM_STEP_ID" in environ  # the caller's mapping is left alone
+
+
+def test_singleton_env_defaults_to_process_environment(monkeypatch):
+    monkeypatch.setenv("SLURM_STEP_ID", "3")
+    monkeypatch.setenv("MASTERCURVE_TEST_MARK", "kept")
+    env = singleton_env()
+    assert "SLURM_STEP_ID" not in env and env["MASTERCURVE_TEST_MARK"] == "kept"
