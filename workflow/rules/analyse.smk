@@ -8,6 +8,7 @@ rule references:
         "results/references.csv",
     log:
         "results/logs/references.log",
+    localrule: True
     conda:
         "../envs/mastercurve.yaml"
     script:

@@ -25,8 +25,5 @@ rule simulate_batch:
         "results/logs/simulate_batch/{batch}.log",
     conda:
         "../envs/mastercurve.yaml"
-    resources:
-        runtime=60,
-        mem_mb=1000,
     script:
         "../../scripts/simulate_batch.py"

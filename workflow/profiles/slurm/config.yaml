@@ -1,0 +1,27 @@
+# Workflow profile for a Slurm cluster: Snakemake's own Slurm executor
+# (snakemake-executor-plugin-slurm), one Slurm job per LIGGGHTS batch.
+#   snakemake --workflow-profile workflow/profiles/slurm [--configfile config/paper.yaml]
+# Site-specific values live here, not in the rules: set slurm_partition (and
+# slurm_account, or pass --slurm-no-account) for your cluster; see docs/cluster.md.
+# The small rules (plan, references, cases, fit, plots) are `localrule`s and run
+# on the submitting host; only `simulate_batch` is submitted.
+executor: slurm
+jobs: 100              # at most this many Slurm jobs queued or running at once
+local-cores: 2         # the local rules on the submitting (login) host
+latency-wait: 60       # seconds to wait for outputs to appear on a shared file system
+rerun-incomplete: true
+
+default-resources:
+  slurm_partition: "compute"
+  # slurm_account: "my_project"
+  runtime: 15          # minutes
+  mem_mb: 1000
+
+set-resources:
+  # One LIGGGHTS process, serial: measured about 1.5 s per 400 cases on the default
+  # config and 35 MB resident (LIGGGHTS) + 140 MB (Snakemake job step); batch_size
+  # in the workflow config sets the cases per job.
+  simulate_batch:
+    cpus_per_task: 1
+    runtime: 30        # minutes
+    mem_mb: 1000
