@@ -1,16 +1,24 @@
 # Two commands (README):  make run   - install what is missing, run the default config
 #                         make test  - install what is missing, run the tests
+# CI (.ci/run) also runs `make slurm`: Debian's munge and slurm-wlm for the Slurm test.
 VENV ?= .venv
 PYTHON ?= python3
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 SNAKEMAKE = $(VENV)/bin/snakemake
 
-.PHONY: install liggghts run test lint paper clean
+.PHONY: install liggghts slurm run test lint paper clean
 
 install: liggghts $(VENV)/.installed
 
 liggghts:
 	@command -v liggghts >/dev/null 2>&1 || { $(SUDO) apt-get update && $(SUDO) apt-get install -y liggghts; }
+
+# The Slurm test (tests/e2e/test_slurm.py) starts its own throwaway cluster from these
+# packages; without them it is skipped.  Daemons live in /usr/sbin.
+SLURM_BINARIES = munged slurmctld slurmd sbatch squeue
+slurm:
+	@missing=0; for b in $(SLURM_BINARIES); do PATH="$$PATH:/usr/sbin" command -v $$b >/dev/null 2>&1 || missing=1; done; \
+	if [ $$missing -eq 1 ]; then $(SUDO) apt-get update && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y munge slurm-wlm; fi
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,7 +33,7 @@ paper: install
 	$(SNAKEMAKE) --cores 2 --configfile config/paper.yaml
 
 test: install
-	$(VENV)/bin/python -m pytest -q
+	$(VENV)/bin/python -m pytest -q -rs
 	$(SNAKEMAKE) --lint
 
 clean:
