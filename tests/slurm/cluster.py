@@ -11,7 +11,8 @@ this cluster through ``SLURM_CONF`` (`SlurmCluster.env`).
 be started here (not root, packages missing, a daemon dies); `SlurmCluster.stop`
 cancels the cluster's jobs and stops the daemons it started, by their pid.  Use it
 as a context manager, or stop it in a fixture finalizer; an ``atexit`` hook stops
-it too if the interpreter exits first.
+it too if the interpreter exits first, and the daemons get SIGTERM from the kernel
+if the process that started them dies without either (``PR_SET_PDEATHSIG``).
 
 Run a command inside a throwaway cluster (measurements, debugging)::
 
@@ -19,6 +20,7 @@ Run a command inside a throwaway cluster (measurements, debugging)::
 """
 import argparse
 import atexit
+import ctypes
 import os
 import shutil
 import signal
@@ -40,6 +42,8 @@ MEMORY_MARGIN_MB = 1024
 # Seconds finished jobs stay in slurmctld (squeue --states=all shows them); the
 # Slurm executor falls back to sacct when this is below 3x its check interval.
 MIN_JOB_AGE_S = 86400
+# prctl(2) option: a signal for the child when its parent exits (linux/prctl.h).
+PR_SET_PDEATHSIG = 1
 
 SLURM_CONF = """\
 # Written by tests/slurm/cluster.py: a throwaway single-node cluster.
@@ -80,6 +84,14 @@ KillWait=5
 NodeName={host} NodeAddr=127.0.0.1 {topology} RealMemory={memory_mb} State=UNKNOWN
 PartitionName={partition} Nodes={host} Default=YES MaxTime=INFINITE State=UP
 """
+
+
+def _die_with_parent():
+    """In the child before exec: SIGTERM when the parent dies, even by SIGKILL (Linux)."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+    except (OSError, AttributeError):
+        pass
 
 
 class SlurmUnavailable(RuntimeError):
@@ -191,7 +203,8 @@ class SlurmCluster:
     def _spawn(self, name, cmd):
         log = open(self.root / "log" / f"{name}.out", "wb")
         self._procs[name] = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
-                                             env=self.env, start_new_session=True)
+                                             env=self.env, start_new_session=True,
+                                             preexec_fn=_die_with_parent)
         log.close()
 
     def _wait_idle(self):
