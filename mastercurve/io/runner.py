@@ -10,6 +10,11 @@ from pathlib import Path
 
 DEFAULT_BINARY = "liggghts"
 BINARY_ENV = "MASTERCURVE_LIGGGHTS"  # overrides the config's binary, e.g. in a user's CI
+# Variables by which an MPI library (Debian's LIGGGHTS links Open MPI) takes a process
+# started by `srun` for one rank of a direct launch and then needs Slurm's PMI; a
+# batch is one serial process, so LIGGGHTS runs without them, as an MPI singleton.
+STEP_VARIABLES = ("SLURM_STEP_ID", "SLURM_STEPID")
+STEP_PREFIXES = ("PMI_", "PMIX_")
 
 
 class LiggghtsError(RuntimeError):
@@ -42,6 +47,20 @@ def first_error_line(log_path):
     return None
 
 
+def singleton_env(environ=None):
+    """``environ`` (default ``os.environ``) without the Slurm job-step and PMI variables.
+
+    Inside a Slurm job step (the Slurm executor runs each job through ``srun``)
+    Open MPI sees ``SLURM_STEP_ID`` and expects a PMI wire-up, which a cluster with
+    ``MpiDefault=none`` does not provide: ``MPI_Init`` aborts.  Without these
+    variables LIGGGHTS starts as an MPI singleton, as it does outside Slurm; the
+    job's resource limits and process tracking are unaffected.
+    """
+    environ = os.environ if environ is None else environ
+    return {key: value for key, value in environ.items()
+            if key not in STEP_VARIABLES and not key.startswith(STEP_PREFIXES)}
+
+
 def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     """Run ``liggghts -in deck`` in ``workdir``, writing its log to ``log_path``.
 
@@ -59,7 +78,8 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
         raise LiggghtsError(f"{label}: {err}; log: {log_path} (not written)") from None
     cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", "none", "-nocite"]
     try:
-        proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              env=singleton_env())
     except OSError as err:  # found but not executable, not a program, ...
         raise LiggghtsError(f"{label}: cannot run LIGGGHTS {exe!r}: {err}; log: {log_path} (not written)") from None
     error = first_error_line(log_path)

@@ -25,9 +25,6 @@ rule simulate_batch:
         "results/logs/simulate_batch/{batch}.log",
     conda:
         "../envs/mastercurve.yaml"
-    resources:
-        runtime=60,
-        mem_mb=1000,
     message:
         "LIGGGHTS batch {wildcards.batch} (progress in {log})"
     script:
