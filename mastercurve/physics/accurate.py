@@ -39,13 +39,15 @@ _MAX_CONTACT_TIMES = 40  # give up (stuck, e = 0) after this many time scales t_
 
 class AccurateRebound(NamedTuple):
     """Rebound per case: ``e``, contact duration ``t_end_s`` (inf if stuck),
-    ``leaves``, ``steps`` taken and ``force_evaluations``."""
+    ``leaves``, ``steps`` taken, ``force_evaluations`` and the largest overlap
+    ``overlap_max_m`` at any step end."""
 
     e: np.ndarray
     t_end_s: np.ndarray
     leaves: np.ndarray
     steps: np.ndarray
     force_evaluations: int
+    overlap_max_m: np.ndarray
 
 
 def _rk4(law, m, g, x, v, h):
@@ -103,7 +105,7 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
         scale (cases still in contact after ``_MAX_CONTACT_TIMES`` of it are
         stuck).
     law : contact law (see :mod:`mastercurve.physics.laws`) with ``n`` cases.
-    gravity_m_per_s2 : float
+    gravity_m_per_s2 : float or array_like, shape (n,)
     limit_force : bool
         Force criterion (``limitForce on``) instead of the overlap criterion.
 
@@ -114,30 +116,32 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
     m, v0, dt, tc = (a.ravel().copy() for a in np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
         mass_kg, impact_speed_m_per_s, dt_s, contact_time_s))))
     n = m.size
-    g = float(gravity_m_per_s2)
+    g_all = np.broadcast_to(np.asarray(gravity_m_per_s2, dtype=float), (n,)).copy()
     e = np.zeros(n)
     t_end = np.full(n, np.inf)
     leaves = np.zeros(n, dtype=bool)
     steps = np.zeros(n, dtype=np.int64)
+    overlap_max = np.zeros(n)
     max_steps = np.ceil(_MAX_CONTACT_TIMES * tc / dt).astype(np.int64)
     alive = np.arange(n)
     x, v, t = np.zeros(n), v0.copy(), np.zeros(n)
     evaluations = 0
     while alive.size:
         lw = law.take(alive)
-        mm, hh = m[alive], dt[alive]
+        mm, hh, g = m[alive], dt[alive], g_all[alive]
         x_new, v_new = _rk4(lw, mm, g, x, v, hh)
         evaluations += 4 * alive.size
         steps[alive] += 1
+        overlap_max[alive] = np.maximum(overlap_max[alive], x_new)
         ended = _event_value(lw, x_new, v_new, limit_force) <= 0.0
         energy = 0.5 * mm * v_new * v_new + lw.elastic_potential(x_new) - mm * g * x_new
         stuck = ~ended & ((energy < 0.0) | (steps[alive] >= max_steps[alive]))
         if ended.any():
             idx = np.flatnonzero(ended)
-            tau, x_f, v_f = _locate(lw.take(idx), mm[idx], g, x[idx], v[idx], hh[idx], limit_force)
+            tau, x_f, v_f = _locate(lw.take(idx), mm[idx], g[idx], x[idx], v[idx], hh[idx], limit_force)
             evaluations += 4 * (_EVENT_ITERATIONS + 2) * idx.size
             if limit_force:  # free flight from overlap x_f at outward speed -v_f
-                climb = v_f * v_f - 2.0 * g * np.maximum(x_f, 0.0)
+                climb = v_f * v_f - 2.0 * g[idx] * np.maximum(x_f, 0.0)
                 out = (v_f < 0.0) & (climb > 0.0)
                 e_case = np.where(out, np.sqrt(np.where(out, climb, 0.0)), 0.0) / v0[alive[idx]]
             else:
@@ -150,4 +154,5 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
         done = ended | stuck
         keep = ~done
         alive, x, v, t = alive[keep], x_new[keep], v_new[keep], (t + hh)[keep]
-    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations)
+    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
+                          overlap_max_m=overlap_max)

@@ -45,14 +45,24 @@ class FinalState(NamedTuple):
     overlap_max_m: np.ndarray
 
 
-def _wall_force_z(z, vz, radius, kappa, eta, limit_force):
-    """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact)."""
+def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
+    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``)."""
+    return -eta * vn + kappa * overlap
+
+
+def _wall_force_z(z, vz, radius, kappa, eta, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):
+    """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact).
+
+    ``kappa`` and ``eta`` are the two per-case parameters of ``normal_force``
+    (``Y*`` and ``beta`` for Hertz, ``kn`` and ``gamman`` for hertz/stiffness).
+    """
     gap = np.where(z > 0.0, z - radius, (0.0 - z) - radius)
     contact = gap <= 0.0
     overlap = -gap
     en_z = z * (1.0 / (radius - overlap))
     vn = vz * en_z
-    fn = -eta * vn + kappa * overlap
+    with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked below
+        fn = normal_force(overlap, vn, kappa, eta, radius, mass)
     if limit_force:
         fn = np.where(fn < 0.0, 0.0, fn)
     return np.where(contact, fn * en_z, 0.0), np.where(contact, overlap, 0.0)
@@ -82,7 +92,7 @@ def _flight_jump(m, r, z, vz, dt, steps, g):
 
 def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s,
                     dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
-                    replay=False):
+                    replay=False, normal_force=hooke_stiffness_wall_force):
     """Run LIGGGHTS' velocity-Verlet scheme for every case at once.
 
     Parameters
@@ -104,6 +114,11 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         moving up (its rebound height is then fixed, see
         :func:`rebound_height_m`), so its returned frame is the first one
         after separation.  The rebound e agrees with the replay to round-off.
+    normal_force : callable
+        ``Fn(overlap, vn, p1, p2, radius, mass)`` of the contact model, with
+        ``p1, p2 = kappa_N_per_m, eta_N_s_per_m``; the default is
+        ``hooke/stiffness``, :mod:`mastercurve.physics.hertz` has the Hertz models
+        (then ``p1, p2`` are ``Y*, beta`` or ``kn, gamman``).
 
     Returns
     -------
@@ -120,7 +135,7 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
     if not replay:
         steps_left -= _flight_jump(m, r, z, vz, dt, steps_left, g)
 
-    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force)
+    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force, m, normal_force)
     f = f_wall + gravity_force
     overlap_max = overlap.copy()
     touched = overlap > 0.0
@@ -134,7 +149,7 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         for _ in range(chunk):
             vz_ += dtf_m_ * f_
             z_ += dt_ * vz_
-            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force)
+            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force, m_, normal_force)
             f_ = f_wall + fg_
             vz_ += dtf_m_ * f_
             np.maximum(ovmax_, ov, out=ovmax_)

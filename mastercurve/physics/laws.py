@@ -41,3 +41,39 @@ class LinearSpringDashpot(NamedTuple):
         """Law with both parameters broadcast to ``n`` cases."""
         return cls(np.broadcast_to(np.asarray(kappa_N_per_m, dtype=float), (n,)).copy(),
                    np.broadcast_to(np.asarray(eta_N_s_per_m, dtype=float), (n,)).copy())
+
+
+class HertzDamped(NamedTuple):
+    """Hertzian spring with a power-law dashpot: ``F = k x^(3/2) + c x^a v``.
+
+    ``k_N_per_m1_5`` (N/m^1.5), ``c`` (N s/m^(1 + a)) and the exponent
+    ``a`` are arrays of shape ``(n,)``.  With ``a = 1/4`` this is LIGGGHTS'
+    ``model hertz`` (Tsuji et al. 1992 damping, ``gamma_n ~ delta^(1/4)``),
+    with ``a = 1/2`` its ``model hertz/stiffness`` (viscoelastic damping,
+    Brilliantov et al. 1996); :mod:`mastercurve.physics.hertz` turns material
+    or deck values into ``k`` and ``c``.  Overlaps ``x < 0`` (RK4 stages past
+    the contact end) give zero force.
+    """
+
+    k_N_per_m1_5: np.ndarray
+    c: np.ndarray
+    a: np.ndarray
+
+    def force(self, x, v):
+        """Normal force in N at overlap ``x`` (m) and overlap rate ``v`` (m/s)."""
+        xp = np.maximum(x, 0.0)
+        return self.k_N_per_m1_5 * xp * np.sqrt(xp) + self.c * xp ** self.a * v
+
+    def elastic_potential(self, x):
+        """Energy stored in the spring, ``2/5 k x^(5/2)`` (J)."""
+        xp = np.maximum(x, 0.0)
+        return 0.4 * self.k_N_per_m1_5 * xp * xp * np.sqrt(xp)
+
+    def take(self, index):
+        """The law of the cases ``index``."""
+        return HertzDamped(self.k_N_per_m1_5[index], self.c[index], self.a[index])
+
+    @classmethod
+    def of(cls, k_N_per_m1_5, c, a, n):
+        """Law with all parameters broadcast to ``n`` cases."""
+        return cls(*(np.broadcast_to(np.asarray(p, dtype=float), (n,)).copy() for p in (k_N_per_m1_5, c, a)))

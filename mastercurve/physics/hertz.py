@@ -1,0 +1,238 @@
+"""Hertzian contact of a sphere on a wall: LIGGGHTS' ``model hertz`` and ``model hertz/stiffness``.
+
+Both models give a normal force of the form (overlap ``x >= 0``, rate ``v = x'``)
+
+    F = k_H x^(3/2) + c x^a v,                                            (1)
+
+assembled by LIGGGHTS as ``Fn = kn x - gamman vn`` with ``kn`` and ``gamman``
+depending on the overlap (``vn = -v`` for a sphere above a wall; read from
+``normal_model_hertz.h`` and ``normal_model_hertz_stiffness.h``):
+
+* ``model hertz`` (``a = 1/4``): ``kn = 4/3 Y* sqrt(R* x)``,
+  ``Sn = 2 Y* sqrt(R* x)``, ``gamman = -2 sqrt(5/6) beta sqrt(Sn m*)``,
+  ``beta = ln e / sqrt(ln^2 e + pi^2)``; so ``k_H = 4/3 Y* sqrt(R*)`` and
+  ``c = -2 sqrt(5/6) beta sqrt(2 Y* sqrt(R*) m*)`` (Tsuji et al. 1992).
+  ``1/Y* = (1 - nu_1^2)/Y_1 + (1 - nu_2^2)/Y_2`` (``global_properties.cpp``,
+  ``createYeff``); for a wall ``R* = r`` and ``m* = m`` of the sphere
+  (``fix_wall_gran_base.h``).
+* ``model hertz/stiffness`` (``a = 1/2``): ``kn = k_n sqrt(R* x)``,
+  ``gamman = sqrt(R* x) m* gamma_n`` with the deck's ``kn`` (Pa) and
+  ``gamman`` (1/(m s)); so ``k_H = k_n sqrt(R*)`` and ``c = gamma_n m* sqrt(R*)``
+  (viscoelastic damping, Brilliantov et al. 1996).
+
+Scaling.  With the overlap scale ``X = (m v0^2 / k_H)^(2/5)`` and time scale
+``X / v0``, eq (1) without gravity becomes ``s'' = -s^(3/2) - alpha s^a s'``,
+``s(0) = 0``, ``s'(0) = 1``, with the single group
+
+    alpha = c X^(a - 1/4) / sqrt(m k_H).                                 (2)
+
+So ``e`` is a function of ``alpha`` alone (and of ``g X / v0^2`` with gravity).
+For ``model hertz`` (``a = 1/4``) ``alpha = sqrt(5) |beta|``: no impact speed,
+no material, only the requested ``e``.  For ``hertz/stiffness`` (``a = 1/2``)
+``alpha = gamma_n m^(3/5) R^(1/5) v0^(1/5) / k_n^(3/5)`` grows as ``v0^(1/5)``.
+The Hertzian analogue of Lim's ``Pi = eta / sqrt(rho kappa D^3)`` is
+
+    Pi_H = c X^(a - 1/4) / sqrt(rho D^3 k_H) = sqrt(pi / 6) alpha,       (3)
+
+the same prefactor that links ``Pi`` to ``eta / sqrt(m kappa)``.
+
+References
+----------
+Hertz, H. (1882). J. reine angew. Math. 92, 156-171; Johnson, K. L. (1985).
+    Contact Mechanics, Cambridge University Press, sec. 11.4 (contact time).
+Tsuji, Y., Tanaka, T., Ishida, T. (1992). Powder Technol. 71, 239-250.
+Brilliantov, N. V., Spahn, F., Hertzsch, J.-M., Poeschel, T. (1996). Phys.
+    Rev. E 53, 5382-5392.
+Antypov, D., Elliott, J. A. (2011). On an analytical solution for the damped
+    Hertzian spring. EPL 94, 50004.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from .accurate import accurate_rebound
+from .laws import HertzDamped
+
+# sqrtFiveOverSix of normal_model_hertz.h, as LIGGGHTS spells it (rounds to the same double)
+SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875
+TSUJI_EXPONENT = 0.25  # model hertz: gamman ~ delta^(1/4)
+VISCOELASTIC_EXPONENT = 0.5  # model hertz/stiffness: gamman ~ delta^(1/2)
+# int_0^1 (1 - u^(5/2))^(-1/2) du = (2/5) B(2/5, 1/2): half the undamped contact in units of x_max / v0
+_HALF_CONTACT_INTEGRAL = 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)
+HERTZ_CONTACT_CONSTANT = 2.0 * _HALF_CONTACT_INTEGRAL * (15.0 / 16.0) ** 0.4  # 2.8683..., eq (t_c) below
+# RK4 steps per Hertz contact time for the reference e: the x^(1/4) dashpot makes RK4 first order here,
+# |e - e_exact| ~ 0.018 / N (tests/unit/test_hertz.py), so 8000 steps give < 3e-6
+REFERENCE_STEPS_PER_CONTACT = 8000
+
+
+class HertzParameters(NamedTuple):
+    """The Hertz law of eq (1) for each case, as LIGGGHTS computes it (SI units).
+
+    ``youngs_effective_Pa`` is ``Y*``, ``beta`` the damping factor of the
+    requested restitution, ``k_N_per_m1_5`` is ``k_H`` and ``c`` (N s/m^1.25)
+    the dashpot prefactor: ``kn = k_H sqrt(delta)``, ``gamman = c delta^(1/4)``.
+    """
+
+    youngs_effective_Pa: np.ndarray
+    beta: np.ndarray
+    k_N_per_m1_5: np.ndarray
+    c: np.ndarray
+
+
+def _libm(fn, values):
+    """``fn`` (a :mod:`math` function, i.e. the C library's) applied element by element."""
+    arr = np.asarray(values, dtype=float)
+    return np.array([fn(float(v)) for v in arr.ravel()]).reshape(arr.shape)
+
+
+def effective_youngs_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall):
+    """``Y* = 1 / ((1 - nu^2)/Y + (1 - nu_w^2)/Y_w)``, operation for operation as ``createYeff``."""
+    y1, n1, y2, n2 = (np.asarray(v, dtype=float) for v in (youngs_Pa, poisson, youngs_wall_Pa, poisson_wall))
+    return 1.0 / ((1.0 - n1 * n1) / y1 + (1.0 - n2 * n2) / y2)
+
+
+def beta_from_restitution(e):
+    """``beta = ln e / sqrt(ln^2 e + pi^2)`` (``createBetaEff``; ``ln`` of the C library, as LIGGGHTS)."""
+    log_e = _libm(math.log, e)
+    return log_e / np.sqrt(log_e * log_e + math.pi * math.pi)
+
+
+def hertz_parameters_from_material(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall, e, mass_kg, radius_m):
+    """``k_H`` and the dashpot prefactor of LIGGGHTS' ``model hertz`` for a sphere on a wall.
+
+    Parameters
+    ----------
+    youngs_Pa, poisson : array_like
+        Sphere material (``youngsModulus``, ``poissonsRatio`` of its type).
+    youngs_wall_Pa, poisson_wall : array_like
+        Wall material (of the wall's type).
+    e : array_like
+        Requested ``coefficientRestitution`` of the pair (LIGGGHTS needs 0.05 < e <= 1).
+    mass_kg, radius_m : array_like
+        Sphere (``m* = m``, ``R* = r`` for a wall).
+
+    Returns
+    -------
+    HertzParameters
+        ``kn = k_H sqrt(delta) = 4/3 Y* sqrt(R* delta)`` and
+        ``gamman = c delta^(1/4) = -2 sqrt(5/6) beta sqrt(2 Y* sqrt(R* delta) m*)``.
+    """
+    y_eff = effective_youngs_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall)
+    beta = beta_from_restitution(e)
+    sqrt_r = np.sqrt(np.asarray(radius_m, dtype=float))
+    k = 4.0 / 3.0 * y_eff * sqrt_r
+    c = -2.0 * SQRT_FIVE_OVER_SIX * beta * np.sqrt(2.0 * y_eff * sqrt_r * mass_kg)
+    return HertzParameters(youngs_effective_Pa=y_eff, beta=beta, k_N_per_m1_5=k, c=c)
+
+
+def hertz_stiffness_parameters(kn_Pa, gamman_per_m_s, mass_kg, radius_m):
+    """``(k_H, c)`` of LIGGGHTS' ``model hertz/stiffness`` from the deck's ``kn`` and ``gamman``.
+
+    ``kn(delta) = kn sqrt(R* delta)`` and ``gamman(delta) = sqrt(R* delta) m* gamman``
+    (``normal_model_hertz_stiffness.h``): ``k_H = kn sqrt(R*)``, ``c = gamman m* sqrt(R*)``.
+    """
+    sqrt_r = np.sqrt(np.asarray(radius_m, dtype=float))
+    return np.asarray(kn_Pa, dtype=float) * sqrt_r, np.asarray(gamman_per_m_s, dtype=float) * mass_kg * sqrt_r
+
+
+def hertz_contact_time_s(mass_kg, k_N_per_m1_5, impact_speed_m_per_s):
+    """Undamped Hertz contact time ``t_c = 2.868 (4 m / (3 k_H))^(2/5) v0^(-1/5)`` (Johnson 1985, sec. 11.4).
+
+    From ``t_c = 2 (x_max / v0) int_0^1 (1 - u^(5/2))^(-1/2) du`` with
+    ``x_max = (5 m v0^2 / (4 k_H))^(2/5)``; with ``k_H = 4/3 Y* sqrt(R*)`` this is
+    the textbook ``t_c = 2.868 (m*^2 / (R* Y*^2 v0))^(1/5)``.
+    """
+    m, k, v0 = (np.asarray(a, dtype=float) for a in (mass_kg, k_N_per_m1_5, impact_speed_m_per_s))
+    # 2.868 (m^2 / (R Y*^2 v0))^(1/5) with Y* sqrt(R) = 3 k_H / 4
+    return HERTZ_CONTACT_CONSTANT * (4.0 / 3.0 * m / k) ** 0.4 * v0 ** -0.2
+
+
+def overlap_scale_m(mass_kg, k_N_per_m1_5, impact_speed_m_per_s):
+    """``X = (m v0^2 / k_H)^(2/5)``; the undamped peak overlap is ``(5/4)^(2/5) X``."""
+    m, k, v0 = (np.asarray(a, dtype=float) for a in (mass_kg, k_N_per_m1_5, impact_speed_m_per_s))
+    return (m * v0 * v0 / k) ** 0.4
+
+
+def damping_group(mass_kg, k_N_per_m1_5, c, a, impact_speed_m_per_s):
+    """The one group ``alpha = c X^(a - 1/4) / sqrt(m k_H)`` on which e depends (eq 2)."""
+    m, k, c, a = (np.asarray(v, dtype=float) for v in (mass_kg, k_N_per_m1_5, c, a))
+    x = overlap_scale_m(m, k, impact_speed_m_per_s)
+    return c * x ** (a - 0.25) / np.sqrt(m * k)
+
+
+def pi_hertz(c, density_kg_per_m3, diameter_m, k_N_per_m1_5, a, impact_speed_m_per_s):
+    """Hertzian analogue of Lim's Pi (eq 3): ``c X^(a - 1/4) / sqrt(rho D^3 k_H)``.
+
+    ``X`` is :func:`overlap_scale_m` with the sphere's mass ``rho pi D^3 / 6``;
+    for ``model hertz`` (``a = 1/4``) it drops out and ``Pi_H = sqrt(pi/6) sqrt(5) |beta|``.
+    """
+    rho, d = np.asarray(density_kg_per_m3, dtype=float), np.asarray(diameter_m, dtype=float)
+    m = rho * np.pi * d ** 3 / 6.0
+    return damping_group(m, k_N_per_m1_5, c, a, impact_speed_m_per_s) * np.sqrt(np.pi / 6.0)
+
+
+def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
+                      steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+    """Rebound e of eq (1) in scaled form, ``s'' = g' - s^(3/2) - alpha s^a s'``, by accurate RK4.
+
+    Parameters
+    ----------
+    alpha, a : array_like
+        Damping group (eq 2) and its exponent (1/4 ``hertz``, 1/2 ``hertz/stiffness``).
+    gravity_group : array_like
+        ``g X / v0^2`` (0: no gravity during contact).
+    limit_force : bool
+        Contact ends where the force vanishes (``limitForce on``) instead of the overlap.
+    steps_per_contact : float
+        RK4 steps per undamped contact time (the default: error < 3e-6 in e).
+
+    Returns
+    -------
+    numpy.ndarray
+        e per case (0 if the sphere stays on the wall).
+    """
+    alpha, a, gg = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (alpha, a, gravity_group)))
+    n = alpha.size
+    tc = float(hertz_contact_time_s(1.0, 1.0, 1.0))
+    law = HertzDamped.of(1.0, alpha.ravel(), a.ravel(), n)
+    out = np.empty(n)
+    for g in np.unique(gg):  # accurate_rebound takes one gravity
+        sel = gg.ravel() == g
+        r = accurate_rebound(np.ones(sel.sum()), law.take(sel), 1.0, tc / steps_per_contact, contact_time_s=tc,
+                             gravity_m_per_s2=float(g), limit_force=limit_force)
+        out[sel] = r.e
+    return out.reshape(alpha.shape)
+
+
+def restitution_model_hertz(e_requested, *, limit_force=False, steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+    """The e that LIGGGHTS' ``model hertz`` really gives (no gravity, dt -> 0) for a requested e.
+
+    ``alpha = sqrt(5) |beta(e_requested)|`` in :func:`restitution_hertz`; no other
+    parameter enters (eq 2).
+    """
+    alpha = math.sqrt(5.0) * np.abs(beta_from_restitution(e_requested))
+    return restitution_hertz(alpha, TSUJI_EXPONENT, limit_force=limit_force, steps_per_contact=steps_per_contact)
+
+
+def hertz_wall_force(overlap, vn, youngs_effective_Pa, beta, radius, mass):
+    """``Fn`` of ``normal_model_hertz.h`` for a wall, operation for operation (before ``limitForce``).
+
+    ``vn`` is LIGGGHTS' normal relative velocity (negative on approach).
+    """
+    sqrtval = np.sqrt(radius * overlap)
+    sn = 2.0 * youngs_effective_Pa * sqrtval
+    kn = 4.0 / 3.0 * youngs_effective_Pa * sqrtval
+    gamman = -2.0 * SQRT_FIVE_OVER_SIX * beta * np.sqrt(sn * mass)
+    return -gamman * vn + kn * overlap
+
+
+def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass):
+    """``Fn`` of ``normal_model_hertz_stiffness.h`` for a wall, operation for operation (before ``limitForce``)."""
+    polyhertz = np.sqrt(radius * overlap)
+    kn = polyhertz * kn_Pa
+    gamman = polyhertz * mass * gamman_per_m_s
+    return -gamman * vn + kn * overlap
