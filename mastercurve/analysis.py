@@ -13,6 +13,9 @@ CASE_COLUMNS = [
     "dt", "steps_per_contact", "n_steps", "t_contact", "t_end_exact",
     "e_liggghts", "e_numpy", "e_exact", "e_exact_no_gravity",
     "status", "reason", "overlap_max_over_radius", "z_liggghts", "vz_liggghts", "batch",
+    # Hertz models (docs/hertz.md; NaN for hooke_stiffness rows), appended so the columns above keep their places
+    "model", "impact_speed", "youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall",
+    "e_requested", "kn_hertz", "gamman_hertz", "k_hertz", "damping_hertz", "damping_exponent", "Pi_hertz",
 ]
 OVERLAP_LIMIT = 1.0  # peak overlap / radius beyond which the plane wall flips its normal
 

@@ -22,8 +22,10 @@ import pandas as pd
 from .physics.linear import (Rebound, contact_time_s, eta_from_pi, exact_rebound, impact_speed_m_per_s,
                              pi_group, sphere_mass_kg)
 from .physics.stability import is_stable, largest_stable_dt_s
+from .plan_hertz import HERTZ_COLUMNS, HERTZ_MODELS, derive_hertz, hertz_group_rows, hertz_segment_key
 
 SCENES = ("contact", "full_drop")
+MODELS = ("hooke_stiffness",) + HERTZ_MODELS  # a group's `model` (default hooke_stiffness)
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
 # Smallest steps per contact keeping max |e_liggghts - e_exact| <= 1e-4 over the paper grid
 # (precision study, README "Choosing the time step"): the error is about 0.58 / N.
@@ -70,6 +72,11 @@ def _group_rows(group, index, defaults):
     """Cartesian product of one config group, as a list of dicts."""
     name = group.get("name", f"group{index}")
     where = f"groups[{index}] ({name})"
+    model = group.get("model", "hooke_stiffness")
+    if model in HERTZ_MODELS:
+        return hertz_group_rows(dict(group, name=name), where, defaults, expand_values, ConfigError)
+    if model != "hooke_stiffness":
+        raise ConfigError(f"{where}.model = {model!r}: valid are {list(MODELS)}")
     values = {k: expand_values(group[k], f"{where}.{k}") for k in ("kappa", "rho", "diameter")}
     damping_keys = [k for k in ("eta", "Pi") if k in group]
     if len(damping_keys) != 1:
@@ -81,16 +88,16 @@ def _group_rows(group, index, defaults):
         if bad.size:
             valid = "> 0" if key in ("kappa", "rho", "diameter") else ">= 0"
             raise ConfigError(f"{where}.{key} = {float(bad[0])!r}: must be {valid}")
-    h0 = float(group.get("h0", defaults["h0"]))
-    if not h0 > 0:
-        raise ConfigError(f"{where}.h0 = {h0!r}: the drop height must be > 0 m")
+    h0s = expand_values(group.get("h0", defaults["h0"]), f"{where}.h0")
+    if not (h0s > 0).all():
+        raise ConfigError(f"{where}.h0 = {float(h0s[~(h0s > 0)][0])!r}: the drop height must be > 0 m")
     timestep = group.get("timestep", defaults["timestep"])
     limit_force = bool(group.get("limit_force", defaults["limit_force"]))
     scenes = ("contact", "full_drop") if group.get("full_drop", False) else ("contact",)
     rows = []
-    for scene, kappa, rho, diameter, d in itertools.product(scenes, values["kappa"], values["rho"],
-                                                            values["diameter"], damping):
-        rows.append(dict(group=name, scene=scene, kappa=kappa, rho=rho, diameter=diameter,
+    for h0, scene, kappa, rho, diameter, d in itertools.product(h0s, scenes, values["kappa"], values["rho"],
+                                                                values["diameter"], damping):
+        rows.append(dict(group=name, scene=scene, model=model, kappa=kappa, rho=rho, diameter=diameter,
                          damping_key=damping_key, damping=d, h0=h0, limit_force=limit_force,
                          steps_per_contact_requested=timestep.get("steps_per_contact", np.nan),
                          dt_requested=timestep.get("dt_s", np.nan), where=where))
@@ -135,7 +142,8 @@ def _segments(cases, dt_bin_ratio):
     own_dt = cases["dt"].to_numpy()
     t_run = cases["t_run"].to_numpy()
     solo = np.where(cases["scene"] == "full_drop", cases["case_id"], -1)
-    key = [cases[c] for c in ("scene", "h0", "limit_force")] + [pd.Series(solo, index=cases.index)]
+    key = ([cases[c] for c in ("scene", "h0", "limit_force")] + [pd.Series(solo, index=cases.index)]
+           + [hertz_segment_key(cases)])
     segment = np.empty(n, dtype=np.int64)
     sphere = np.empty(n, dtype=np.int64)
     dt = np.empty(n)
@@ -204,7 +212,34 @@ def plan_cases(config):
     rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
     if not rows:
         raise ConfigError("groups: the config defines no cases")
-    cases = pd.DataFrame(rows)
+    all_rows = pd.DataFrame(rows)
+    linear = (all_rows["model"] == "hooke_stiffness").to_numpy()
+    parts = []
+    if linear.any():
+        parts.append(_derive_linear(all_rows[linear].drop(columns=[c for c in HERTZ_COLUMNS if c in all_rows
+                                                                    and c != "model"]), gravity))
+    if (~linear).any():
+        hertz, t_end = derive_hertz(all_rows[~linear], gravity, ConfigError, MIN_STEPS_PER_CONTACT)
+        hertz["t_run"] = t_end * (1.0 + RUN_MARGIN)
+        parts.append(hertz)
+    cases = pd.concat(parts).sort_index(kind="stable").reset_index(drop=True)
+    for column in HERTZ_COLUMNS:
+        if column not in cases:
+            cases[column] = np.nan
+    cases["case_id"] = np.arange(len(cases), dtype=np.int64)
+    cases["segment"], cases["sphere"], cases["dt"], cases["n_steps"] = _segments(
+        cases, float(config.get("dt_bin_ratio", DT_BIN_RATIO)))
+    cases["steps_per_contact"] = cases["t_contact"] / cases["dt"]
+    cases["batch"] = _batches(cases, int(config.get("batch_size", 2000)), int(config.get("min_batches", 2)))
+    columns = ["case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "Pi", "h0", "gravity",
+               "limit_force", "mass", "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0",
+               "vz0", "t_run", "n_steps", "segment", "sphere", "batch"] + HERTZ_COLUMNS
+    return cases[columns]
+
+
+def _derive_linear(cases, gravity):
+    """Derived columns of the linear (``hooke_stiffness``) rows: eta and Pi, dt, start state and run length."""
+    cases = cases.copy()
     cases["gravity"] = gravity
     cases["mass"] = sphere_mass_kg(cases["rho"].to_numpy(), cases["diameter"].to_numpy())
     cases["radius"] = 0.5 * cases["diameter"]
@@ -228,15 +263,7 @@ def plan_cases(config):
     cases["z0"] = np.where(full, cases["radius"] + cases["h0"], cases["radius"])
     cases["vz0"] = np.where(full, 0.0, -cases["impact_speed"])
     cases["t_run"] = np.where(full, t_fall + contact_run + np.where(exact.leaves, t_rise, 0.0), contact_run)
-    cases["case_id"] = np.arange(len(cases), dtype=np.int64)
-    cases["segment"], cases["sphere"], cases["dt"], cases["n_steps"] = _segments(
-        cases, float(config.get("dt_bin_ratio", DT_BIN_RATIO)))
-    cases["steps_per_contact"] = cases["t_contact"] / cases["dt"]
-    cases["batch"] = _batches(cases, int(config.get("batch_size", 2000)), int(config.get("min_batches", 2)))
-    columns = ["case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "Pi", "h0", "gravity",
-               "limit_force", "mass", "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0",
-               "vz0", "t_run", "n_steps", "segment", "sphere", "batch"]
-    return cases[columns]
+    return cases
 
 
 def batch_names(plan):

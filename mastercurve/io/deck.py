@@ -18,6 +18,9 @@ import numpy as np
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
 SEGMENT_TEMPLATE = "drop_linear.in"
+# the segment deck of each contact model (the plan's `model` column)
+SEGMENT_TEMPLATES = {"hooke_stiffness": SEGMENT_TEMPLATE, "hertz": "drop_hertz.in",
+                     "hertz_stiffness": "drop_hertz_stiffness.in"}
 BATCH_TEMPLATE = "batch.in"
 INCLUDED_DECKS = ("place_spheres.in",)  # copied beside the rendered decks as they are
 PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
@@ -115,7 +118,7 @@ def segment_values(segment_cases, dump_file):
     # fall from h0), and again as much for a sphere pushed through the wall
     speed = abs(float(first["vz0"])) + math.sqrt(2.0 * float(first["gravity"]) * float(first["h0"]))
     travel = speed * t_run
-    return {
+    common = {
         "n_spheres": n,
         "n_types": n_types,
         "sphere_diameters": Table(diameter),
@@ -132,11 +135,40 @@ def segment_values(segment_cases, dump_file):
         "box_zhi": float(z0.max()) + 2.0 * d_max + 2.0 * travel,
         "skin": SKIN_PER_DIAMETER * float(diameter.min()),
         "limit_force": bool(first["limit_force"]),
-        "kn_table": pair_table(n_types, rows["kappa"].to_numpy(dtype=float)),
-        "gamman_abs_table": pair_table(n_types, rows["eta"].to_numpy(dtype=float)),
         "zero_table": Table([0.0] * (n_types * n_types)),
         "dump_file": FileName(dump_file),
     }
+    return dict(common, **_model_values(rows, segment_model(rows), n_types))
+
+
+def segment_model(rows):
+    """The contact model of a segment's plan rows (``hooke_stiffness`` if the plan has no ``model``)."""
+    models = rows["model"].fillna("hooke_stiffness").unique() if "model" in rows else ["hooke_stiffness"]
+    if len(models) != 1:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share the model, got {list(models)}")
+    if models[0] not in SEGMENT_TEMPLATES:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: model {models[0]!r}: valid are {list(SEGMENT_TEMPLATES)}")
+    return str(models[0])
+
+
+def _model_values(rows, model, n_types):
+    """The contact-law values of a segment's template (per-type and per-type-pair tables)."""
+    def column(name):
+        return rows[name].to_numpy(dtype=float)
+
+    if model == "hooke_stiffness":
+        return {"kn_table": pair_table(n_types, column("kappa")),
+                "gamman_abs_table": pair_table(n_types, column("eta"))}
+    if model == "hertz":
+        wall_y, wall_nu = np.unique(column("youngs_modulus_wall")), np.unique(column("poisson_ratio_wall"))
+        if wall_y.size != 1 or wall_nu.size != 1:
+            raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share the wall material")
+        # sphere-sphere pairs never touch; 1.0 keeps LIGGGHTS' check 0.05 < e <= 1 happy
+        return {"youngs_moduli": Table(list(column("youngs_modulus")) + [float(wall_y[0])]),
+                "poisson_ratios": Table(list(column("poisson_ratio")) + [float(wall_nu[0])]),
+                "restitution_table": pair_table(n_types, column("e_requested"), default=1.0)}
+    return {"kn_table": pair_table(n_types, column("kn_hertz")),
+            "gamman_table": pair_table(n_types, column("gamman_hertz"))}
 
 
 def segment_file_names(n_segments):
@@ -152,14 +184,14 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
-    segment_template = read_template(SEGMENT_TEMPLATE, template_dir)
     segments = sorted(batch_cases["segment"].unique())
     names = segment_file_names(len(segments))
     dumps = []
     by_segment = dict(tuple(batch_cases.groupby("segment")))
     for segment, (deck_name, dump_name) in zip(segments, names):
         rows = by_segment[segment]
-        deck = render(segment_template, segment_values(rows, dump_name))
+        template = read_template(SEGMENT_TEMPLATES[segment_model(rows)], template_dir)
+        deck = render(template, segment_values(rows, dump_name))
         (workdir / deck_name).write_text(deck)
         dumps.append((int(segment), workdir / dump_name))
     for name in INCLUDED_DECKS:

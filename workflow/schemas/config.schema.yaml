@@ -34,7 +34,9 @@ $defs:
           - $ref: "#/$defs/range"
           - properties: {start: {$ref: "#/$defs/nonnegative"}, stop: {$ref: "#/$defs/nonnegative"}}
   timestep:
-    description: "dt = t_c / steps_per_contact (t_c = pi sqrt(m / kappa)), or a fixed dt_s in s"
+    description: >
+      dt = t_c / steps_per_contact (t_c = pi sqrt(m / kappa); Hertz: the undamped Hertz contact
+      time at the impact speed), or a fixed dt_s in s
     type: object
     additionalProperties: false
     minProperties: 1
@@ -66,18 +68,41 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [name, kappa, rho, diameter]
+      required: [name, rho, diameter]
       properties:
         name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        model:
+          enum: [hooke_stiffness, hertz, hertz_stiffness]
+          description: >
+            LIGGGHTS contact model (default hooke_stiffness): hooke/stiffness with absolute damping
+            (kappa, eta or Pi), hertz (youngs_modulus, poisson_ratio, the wall's, e) or
+            hertz/stiffness (kn, gamman); docs/hertz.md
         kappa: {$ref: "#/$defs/positive_values"}
         rho: {$ref: "#/$defs/positive_values"}
         diameter: {$ref: "#/$defs/positive_values"}
         eta: {$ref: "#/$defs/nonnegative_values"}
         Pi: {$ref: "#/$defs/nonnegative_values"}
-        h0: {$ref: "#/$defs/positive"}
+        youngs_modulus: {$ref: "#/$defs/positive_values", description: "sphere's Young's modulus in Pa (model hertz)"}
+        poisson_ratio: {$ref: "#/$defs/nonnegative_values", description: "sphere's Poisson's ratio, < 0.5"}
+        youngs_modulus_wall: {$ref: "#/$defs/positive", description: "wall's Young's modulus in Pa"}
+        poisson_ratio_wall: {$ref: "#/$defs/nonnegative", description: "wall's Poisson's ratio, < 0.5"}
+        e: {$ref: "#/$defs/positive_values", description: "requested coefficientRestitution, 0.05 < e <= 1"}
+        kn: {$ref: "#/$defs/positive_values", description: "hertz/stiffness kn in Pa: kn(delta) = kn sqrt(R delta)"}
+        gamman:
+          $ref: "#/$defs/nonnegative_values"
+          description: "hertz/stiffness gamman in 1/(m s): gamman(delta) = gamman m sqrt(R delta)"
+        h0:
+          $ref: "#/$defs/positive_values"
+          description: "drop height(s) in m; a list gives several impact speeds"
         timestep: {$ref: "#/$defs/timestep"}
         limit_force: {type: boolean}
         full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
       oneOf:
-        - required: [eta]
-        - required: [Pi]
+        - required: [kappa, eta]
+          properties: {model: {const: hooke_stiffness}}
+        - required: [kappa, Pi]
+          properties: {model: {const: hooke_stiffness}}
+        - required: [model, youngs_modulus, poisson_ratio, youngs_modulus_wall, poisson_ratio_wall, e]
+          properties: {model: {const: hertz}}
+        - required: [model, kn, gamman]
+          properties: {model: {const: hertz_stiffness}}
