@@ -2,6 +2,7 @@
 #   snakemake --cores 2                               default config
 #   snakemake --cores 2 --configfile config/paper.yaml   the paper's grid
 #   snakemake --cores 2 regression                    CI regression of the coefficients (docs/regression.md)
+#   snakemake --cores 2 hertz                         the Hertzian master curve (docs/hertz.md)
 # Rules live in workflow/rules/; the config is validated in common.smk.
 
 import os
@@ -18,6 +19,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/precision.smk"
 include: "workflow/rules/regression.smk"
+include: "workflow/rules/hertz.smk"
 
 
 rule all:
