@@ -43,9 +43,9 @@ def master_curve_hertz_figure(hertz, linear, summary, path):
                 label=f"model hertz, limitForce on ({len(hz_lf)})")
         ax.plot(pi, linear_curve(LAMBDA_HERTZ_THEORY * pi, limit_force=True), "C5:", lw=1.0,
                 label="linear limitForce curve at lambda Pi_H")
-    ax.set_xlabel("Pi (linear) = eta / sqrt(rho kappa D^3);   Pi_H (Hertz) = c / sqrt(rho D^3 k_H)")
+    ax.set_xlabel("Pi = eta / sqrt(rho kappa D^3) (linear);  Pi_H = c / sqrt(rho D^3 k_H) (Hertz)")
     ax.set_ylabel("e")
-    ax.set_title("Hertzian master curve beside the linear one (Y, nu, rho, D, e, v0 varied)")
+    ax.set_title("model hertz (Y, nu, rho, D, e, v0 varied) beside the linear curve")
     ax.legend(fontsize=7)
     ax.set_xlim(0, 1.6)
     ax.set_ylim(-0.02, 1.02)
@@ -57,15 +57,15 @@ def master_curve_hertz_figure(hertz, linear, summary, path):
     c = summary.get("hertz", {}).get("collapse")
     if c:
         ax.plot(LAMBDA_HERTZ_THEORY * hz["Pi_hertz"], hz["e_liggghts"], "s", mfc="none", mec="C0", ms=6,
-                label=f"model hertz at 2/sqrt(5) Pi_H; lambda fitted to the reference without gravity "
-                      f"{summary['hertz']['collapse_no_gravity']['lambda_fitted']:.6f} (residual "
-                      f"{summary['hertz']['collapse_no_gravity']['residual_max']:.0e}); LIGGGHTS (gravity, dt): "
-                      f"max residual {c['theory_residual']['max']:.1e}")
+                label=f"model hertz, LIGGGHTS, at 2/sqrt(5) Pi_H: max residual {c['theory_residual']['max']:.1e}"
+                      f" (gravity)\nRK4 without gravity: fitted lambda = "
+                      f"{summary['hertz']['collapse_no_gravity']['lambda_fitted']:.6f}, max residual "
+                      f"{summary['hertz']['collapse_no_gravity']['residual_max']:.0e}")
     cs = summary.get("hertz_stiffness", {}).get("collapse")
     if cs:
         ax.plot(cs["lambda_fitted"] * hs["Pi_hertz"], hs["e_liggghts"], "x", color="C3", ms=5,
-                label=f"hertz/stiffness at lambda Pi_H, best lambda = {cs['lambda_fitted']:.4f} "
-                      f"(max residual {cs['residual_max']:.2f})")
+                label=f"hertz/stiffness at its best lambda = {cs['lambda_fitted']:.4f}:\n"
+                      f"max residual {cs['residual_max']:.3f} (no collapse)")
     ax.set_xlabel("Pi, or lambda Pi_H")
     ax.set_ylabel("e")
     ax.set_title("Collapse onto the linear curve by a constant rescaling of Pi_H")
