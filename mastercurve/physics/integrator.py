@@ -45,17 +45,25 @@ class FinalState(NamedTuple):
     overlap_max_m: np.ndarray
 
 
-def _wall_force_z(z, vz, radius, kappa, neg_eta, limit_force):
+def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
+    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``)."""
+    return -eta * vn + kappa * overlap
+
+
+def _wall_force_z(z, vz, radius, kappa, eta, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):
     """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact), and the overlap.
 
-    ``neg_eta`` is ``-eta`` (LIGGGHTS' ``-gamman * vn``).  The gap
-    ``|z| - r`` is bit for bit LIGGGHTS' two branches (``z - 0 - r`` above the
-    plane, ``0 - z - r`` below) and the overlap ``r - |z|`` is its negation.
+    ``kappa`` and ``eta`` are the two per-case parameters of ``normal_force``
+    (``Y*`` and ``beta`` for Hertz, ``kn`` and ``gamman`` for hertz/stiffness).
+    The gap ``|z| - r`` is bit for bit LIGGGHTS' two branches (``z - 0 - r``
+    above the plane, ``0 - z - r`` below) and the overlap ``r - |z|`` its negation.
     """
     overlap = radius - np.abs(z)
     contact = overlap >= 0.0
     en_z = z * (1.0 / (radius - overlap))
-    fn = neg_eta * (vz * en_z) + kappa * overlap
+    vn = vz * en_z
+    with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked below
+        fn = normal_force(overlap, vn, kappa, eta, radius, mass)
     if limit_force:
         np.maximum(fn, 0.0, out=fn)
     fn *= en_z
@@ -86,7 +94,7 @@ def _flight_jump(m, r, z, vz, dt, steps, g):
 
 def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s,
                     dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
-                    replay=False):
+                    replay=False, normal_force=hooke_stiffness_wall_force):
     """Run LIGGGHTS' velocity-Verlet scheme for every case at once.
 
     Parameters
@@ -108,6 +116,11 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         moving up (its rebound height is then fixed, see
         :func:`rebound_height_m`), so its returned frame is the first one
         after separation.  The rebound e agrees with the replay to round-off.
+    normal_force : callable
+        ``Fn(overlap, vn, p1, p2, radius, mass)`` of the contact model, with
+        ``p1, p2 = kappa_N_per_m, eta_N_s_per_m``; the default is
+        ``hooke/stiffness``, :mod:`mastercurve.physics.hertz` has the Hertz models
+        (then ``p1, p2`` are ``Y*, beta`` or ``kn, gamman``).
 
     Returns
     -------
@@ -124,22 +137,21 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
     if not replay:
         steps_left -= _flight_jump(m, r, z, vz, dt, steps_left, g)
 
-    neg_eta = -eta
-    f_wall, overlap = _wall_force_z(z, vz, r, kappa, neg_eta, limit_force)
+    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force, m, normal_force)
     f = f_wall + gravity_force
     overlap_max = overlap.copy()
     touched = overlap > 0.0
     out_z, out_vz, out_overlap = z.copy(), vz.copy(), overlap_max.copy()
     alive = np.flatnonzero(steps_left > 0)
-    state = [a[alive] for a in (m, r, kappa, neg_eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
+    state = [a[alive] for a in (m, r, kappa, eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
                                 steps_left)]
     while alive.size:
-        m_, r_, kappa_, neta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
+        m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
         chunk = int(min(left_.min(), _CHUNK_STEPS))
         for _ in range(chunk):
             vz_ += dtf_m_ * f_
             z_ += dt_ * vz_
-            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, neta_, limit_force)
+            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force, m_, normal_force)
             f_ = f_wall + fg_
             vz_ += dtf_m_ * f_
             np.maximum(ovmax_, ov, out=ovmax_)
@@ -152,7 +164,7 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
         keep = ~done
         alive = alive[keep]
-        state = [a[keep] for a in (m_, r_, kappa_, neta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
+        state = [a[keep] for a in (m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
     shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
                       overlap_max_m=out_overlap.reshape(shape))
