@@ -1,0 +1,6 @@
+# Default workflow profile: Snakemake reads it for every run of this Snakefile
+# (it looks for profiles/default beside the Snakefile). After a killed run,
+# outputs of jobs that were running are flagged incomplete; re-run them instead
+# of stopping (every output is written atomically, so none is ever half written).
+# The Slurm profile is workflow/profiles/slurm (README, "On a cluster").
+rerun-incomplete: true
