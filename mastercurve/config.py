@@ -78,12 +78,22 @@ def _description(error, root):
     return found
 
 
-def _exactly_one_of(schema):
-    """Key names of a ``oneOf: [{required: [a]}, {required: [b]}]``, or None."""
+def _exactly_one_of(schema, instance=None):
+    """Keys of which a ``oneOf`` of ``required`` branches wants exactly one, or None.
+
+    Branches may also pin a ``model`` (``properties: {model: {const: ...}}``);
+    only those of the instance's model (default ``hooke_stiffness``) count, and
+    the keys they all require (``kappa``) are left out: ``['eta', 'Pi']``.
+    """
     branches = schema.get("oneOf", []) if isinstance(schema, dict) else []
-    if branches and all(set(b) == {"required"} for b in branches):
-        return [k for b in branches for k in b["required"]]
-    return None
+    if not branches or not all("required" in b and set(b) <= {"required", "properties"} for b in branches):
+        return None
+    model = instance.get("model", "hooke_stiffness") if isinstance(instance, dict) else "hooke_stiffness"
+    same = [b for b in branches if b.get("properties", {}).get("model", {}).get("const", model) == model]
+    if len(same) < 2:
+        return None
+    common = set.intersection(*(set(b["required"]) for b in same))
+    return [k for b in same for k in b["required"] if k not in common]
 
 
 def _problem(error):
@@ -111,7 +121,7 @@ def _problem(error):
         return f"{v!r} needs at least {limit} item(s)"
     if error.validator in ("minProperties", "maxProperties"):
         return f"{v!r}: give exactly one of {', '.join(error.schema.get('properties', {}))}"
-    one_of = _exactly_one_of(error.schema) if error.validator == "oneOf" else None
+    one_of = _exactly_one_of(error.schema, v) if error.validator == "oneOf" else None
     if one_of:
         given = [k for k in one_of if isinstance(v, dict) and k in v]
         return f"give exactly one of {' or '.join(map(repr, one_of))} (given: {', '.join(given) or 'neither'})"

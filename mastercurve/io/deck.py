@@ -46,6 +46,9 @@ class Table:
     def __len__(self):
         return self.values.size
 
+    def __getitem__(self, index):
+        return self.values[index]
+
 
 class FileName(str):
     """A plain file name (letters, digits, underscore, one extension) for a deck."""

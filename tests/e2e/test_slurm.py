@@ -91,7 +91,8 @@ def test_batches_ran_as_slurm_jobs(cluster, runs):
         batch = job["comment"].rsplit("_", 1)[1]
         # the job's own output: Snakemake's job step ran the batch inside the Slurm job
         log = (remote / ".snakemake" / "slurm_logs" / "rule_simulate_batch" / batch / f"{job['id']}.log").read_text()
-        assert f"wildcards: batch={batch}" in log and "1 of 1 steps (100%) done" in log
+        # the rule's message names the batch (it replaces the "wildcards: ..." block)
+        assert f"LIGGGHTS batch {batch}" in log and "1 of 1 steps (100%) done" in log
         assert (remote / "results" / "batches" / batch / "states.csv").stat().st_size > 0
 
 

@@ -25,7 +25,10 @@ rule hertz_pipeline:
         cases=f"{HERTZ_DIR}/results/cases.csv",
     log:
         "results/logs/hertz_pipeline.log",
-    threads: workflow.cores
+    # a nested run on all the cores Snakemake gives it (a claim above --cores is scaled down;
+    # workflow.cores would fail where no --cores is set, as with the Slurm executor)
+    threads: 1024
+    localrule: True
     conda:
         "../envs/mastercurve.yaml"
     params:

@@ -24,7 +24,10 @@ rule regression_pipeline:
         "results/logs/regression_pipeline.log",
     conda:
         "../envs/mastercurve.yaml"
-    threads: workflow.cores
+    # a nested run on all the cores Snakemake gives it (a claim above --cores is scaled down;
+    # workflow.cores would fail where no --cores is set, as with the Slurm executor)
+    threads: 1024
+    localrule: True
     params:
         snakefile=workflow.main_snakefile,
         directory=lambda wildcards, output: os.path.dirname(output.liggghts),
