@@ -1,7 +1,7 @@
 # The paper's grid (Lim 2008): kappa 1e3-1e5 N/m, rho 500-5000 kg/m^3, D 1e-4-1e-2 m,
 # 11 x 10 x 11 materials x 16 values of Pi = 19,360 cases (the paper had 19,145),
 # plus its three sweeps (Fig. 1). Use with: snakemake --cores 2 --configfile config/paper.yaml
-batch_size: 5000
+batch_size: 4000
 groups:
   - name: grid
     kappa: {start: 1.0e+3, stop: 1.0e+5, num: 11, spacing: log}

@@ -77,5 +77,5 @@ def assemble_cases(plan, states, references):
 def read_cases(path):
     """``results/cases.csv`` as a DataFrame (reason as empty strings, not NaN)."""
     cases = pd.read_csv(path)
-    cases["reason"] = cases["reason"].fillna("")
+    cases["reason"] = cases["reason"].astype(object).fillna("")
     return cases

@@ -165,5 +165,7 @@ def test_csv_errors_name_line_and_value(tmp_path):
 
 
 def test_default_steps_per_contact_is_the_configs():
-    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
-    assert config["timestep"]["steps_per_contact"] == DEFAULT_STEPS_PER_CONTACT
+    text = (REPO / "config" / "config.yaml").read_text()
+    # the default config leaves the time step to the planner and says which it is
+    assert "timestep" not in yaml.safe_load(text)
+    assert f"timestep: {{steps_per_contact: {DEFAULT_STEPS_PER_CONTACT}}} is the default" in text

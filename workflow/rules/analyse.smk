@@ -8,6 +8,8 @@ rule references:
         "results/references.csv",
     log:
         "results/logs/references.log",
+    # start it first, beside the first LIGGGHTS batch: it is the longest single job
+    priority: 10
     localrule: True
     conda:
         "../envs/mastercurve.yaml"
