@@ -6,24 +6,13 @@ shares files with the default run; its output goes to the log.
 """
 import contextlib
 import json
-import os
-import subprocess
-import sys
-import time
+
+from mastercurve.io.files import write_text
+from mastercurve.nested import run_nested_pipeline
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):
-    directory = os.path.abspath(sm.params.directory)
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", os.path.abspath(sm.params.snakefile),
-           "--directory", directory, "--configfile", os.path.abspath(sm.input.config), "--cores", str(sm.threads),
-           "--forceall", "results/cases.csv", "results/fit.json"]
     print(f"LIGGGHTS: {sm.params.liggghts['version']} ({sm.params.liggghts['binary']})", file=log)
-    print("$ " + " ".join(cmd), file=log, flush=True)
-    start = time.perf_counter()
-    proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT)
-    print(f"nested snakemake: exit code {proc.returncode} after {time.perf_counter() - start:.1f} s", file=log)
-    if proc.returncode != 0:
-        sys.exit(f"the regression pipeline failed (exit code {proc.returncode}); see {sm.log[0]}")
-    with open(sm.output.liggghts, "w") as out:
-        json.dump(sm.params.liggghts, out, indent=2, sort_keys=True)
-        out.write("\n")
+    run_nested_pipeline(sm.params.snakefile, sm.params.directory, sm.input.config, sm.threads,
+                        ["results/cases.csv", "results/fit.json"], log, "regression pipeline", extra=["--forceall"])
+    write_text(json.dumps(sm.params.liggghts, indent=2, sort_keys=True) + "\n", sm.output.liggghts)
