@@ -14,6 +14,15 @@ and then into:
 * LIGGGHTS' own e on the single-sphere scene at the deck's dt and impact
   speed (particle-wall only: the scene is a sphere on a wall);
 * steps per contact, peak overlap over radius, and warnings.
+
+``model hertz`` and ``model hertz/stiffness`` contacts go through the pure
+functions of :mod:`mastercurve.physics.hertz` instead: the law
+``F = k_H x^(3/2) + c x^a x'`` as LIGGGHTS builds it from the deck, the
+reference e by accurate RK4 (with gravity towards the wall, and the force-zero
+contact end with ``limitForce on``), steps per undamped Hertz contact time at
+the impact speed, the expected error ``C / N`` (``C`` = 0.24 hertz, 0.15
+hertz/stiffness; ``docs/hertz.md``), and LIGGGHTS' e on the same single-sphere
+scene through the planner's Hertz groups.
 """
 
 from __future__ import annotations
@@ -24,6 +33,9 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from .io.deckread import read_deck
+from .physics.hertz import (TSUJI_EXPONENT, VISCOELASTIC_EXPONENT, expected_restitution_error_hertz, hertz_contact_time_s,
+                             hertz_parameters_from_material, hertz_rebound, hertz_stiffness_parameters, pi_hertz,
+                             steps_for_restitution_error_hertz)
 from .physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
                             hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
 from .physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_rebound, restitution_no_gravity,
@@ -31,6 +43,9 @@ from .physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_r
 from .physics.stability import expected_restitution_error, largest_stable_dt_s, steps_for_restitution_error
 from .verify import SceneCase, measure_restitution
 
+HERTZ_MODELS = ("hertz", "hertz/stiffness")
+SCENE_MODEL = {"hooke": "hooke_stiffness", "hooke/stiffness": "hooke_stiffness", "hertz": "hertz",
+               "hertz/stiffness": "hertz_stiffness"}  # deck model -> the planner's group model
 DEFAULT_ERROR_TARGET = 1e-4  # |e - e_exact| a deck's dt should reach (LIGGGHTS' error is about 0.6 / N)
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the linear contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
@@ -82,6 +97,12 @@ class ContactReport:
     steps_per_contact: float = math.nan
     expected_error: float = math.nan
     overlap_max_over_radius: float = math.nan
+    # Hertz models: F = k_H x^(3/2) + c x^a x' (kn_N_per_m, eta_N_s_per_m, pi stay NaN)
+    k_hertz_N_per_m1_5: float = math.nan
+    c_hertz: float = math.nan
+    damping_exponent: float = math.nan
+    pi_hertz: float = math.nan
+    scene_law: dict = field(default_factory=dict)  # the planner keys of the LIGGGHTS scene (Hertz models)
     warnings: list = field(default_factory=list)
 
 
@@ -172,7 +193,17 @@ def contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
     if not (0.0 < e_req <= 1.0):
         raise _Missing(f"coefficientRestitution = {e_req!r} for types ({i_type}, {j_type}): model hooke needs "
                        "0 < e <= 1 (it takes log(e))")
-    for t, y_t, nu_t in ((i_type, y[0], nu[0]), (j_type, y[1], nu[1])):
+    notes.extend(_material_notes(deck, (i_type, j_type), y, nu))
+    y_eff = float(effective_youngs_modulus_Pa(y[0], nu[0], y[1], nu[1]))
+    kn = float(hooke_kn_N_per_m(y_eff, radius_eff, mass_eff, v_char))
+    eta = float(hooke_gamman_N_s_per_m(mass_eff, kn, e_req))
+    return kn, eta, e_req, notes
+
+
+def _material_notes(deck, types, y, nu):
+    """What LIGGGHTS refuses about youngsModulus and poissonsRatio (the deck would stop)."""
+    notes = []
+    for t, y_t, nu_t in zip(types, y, nu):
         if deck.units == "si" and y_t > 1e9 and not deck.hard_particles:
             notes.append(f"youngsModulus = {y_t:g} Pa for type {t}: LIGGGHTS refuses > 1e9 in SI units without "
                          "'hard_particles yes'")
@@ -181,10 +212,85 @@ def contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
                          "'soft_particles yes'")
         if not 0.0 <= nu_t <= 0.5:
             notes.append(f"poissonsRatio = {nu_t:g} for type {t}: LIGGGHTS requires 0 <= nu <= 0.5")
-    y_eff = float(effective_youngs_modulus_Pa(y[0], nu[0], y[1], nu[1]))
-    kn = float(hooke_kn_N_per_m(y_eff, radius_eff, mass_eff, v_char))
-    eta = float(hooke_gamman_N_s_per_m(mass_eff, kn, e_req))
-    return kn, eta, e_req, notes
+    return notes
+
+
+def hertz_contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
+    """``(k_H, c, a, e_requested, scene_law, notes)`` of a Hertz contact as LIGGGHTS computes them.
+
+    ``scene_law`` holds the planner keys of a ``model: hertz`` / ``hertz_stiffness``
+    group (the LIGGGHTS scene of :mod:`mastercurve.verify`).
+    """
+    notes = []
+    if model.model == "hertz/stiffness":
+        why = f"model hertz/stiffness ({model.source}, line {model.line})"
+        kn = _prop(deck, "kn", "peratomtypepair", i_type, j_type, why=why)
+        gamman = _prop(deck, "gamman", "peratomtypepair", i_type, j_type, why=why)
+        k_h, c = hertz_stiffness_parameters(kn, gamman, mass_eff, radius_eff)
+        if "coefficientRestitution" in deck.properties:
+            notes.append("coefficientRestitution is stated, but model hertz/stiffness does not use it")
+        return float(k_h), float(c), VISCOELASTIC_EXPONENT, math.nan, {"kn": kn, "gamman": gamman}, notes
+    why = f"model hertz ({model.source}, line {model.line})"
+    y = _prop(deck, "youngsModulus", "peratomtype", i_type, j_type, why=why)
+    nu = _prop(deck, "poissonsRatio", "peratomtype", i_type, j_type, why=why)
+    e_req = _prop(deck, "coefficientRestitution", "peratomtypepair", i_type, j_type, why=why)
+    if not (0.05 < e_req <= 1.0):
+        raise _Missing(f"coefficientRestitution = {e_req!r} for types ({i_type}, {j_type}): LIGGGHTS needs "
+                       "0.05 < e <= 1")
+    notes.extend(_material_notes(deck, (i_type, j_type), y, nu))
+    p = hertz_parameters_from_material(y[0], nu[0], y[1], nu[1], e_req, mass_eff, radius_eff)
+    law = {"youngs_modulus": y[0], "poisson_ratio": nu[0], "youngs_modulus_wall": y[1], "poisson_ratio_wall": nu[1],
+           "e": e_req}
+    return float(p.k_N_per_m1_5), float(p.c), TSUJI_EXPONENT, e_req, law, notes
+
+
+def _physics_hertz(pending, error_target):
+    """Reference e, steps per Hertz contact time, overlap and warnings of Hertz contacts (in place).
+
+    ``pending``: ``(report, m*, k_H, c, a, v0, g, dt, radius for the overlap, density)`` per contact; all
+    contacts of one contact-end criterion go into one RK4 call (with and without gravity).
+    """
+    for flag in (False, True):
+        items = [p for p in pending if p[0].limit_force == flag]
+        if not items:
+            continue
+        cols = [np.array([p[k] for p in items], dtype=float) for k in range(1, 7)]
+        m, k, c, a, v, g = (np.concatenate([x, x]) for x in cols)
+        g[len(items):] = 0.0
+        ref = hertz_rebound(m, k, c, a, v, g, limit_force=flag)
+        for n, item in enumerate(items):
+            _hertz_report(*item, ref.e[n], ref.e[n + len(items)], ref.overlap_max_m[n], bool(ref.leaves[n]),
+                          error_target)
+
+
+def _hertz_report(report, mass_eff, k_h, c, a, v, g, dt, radius_for_overlap, density, e_ref, e_ref_no_gravity,
+                  overlap_max_m, leaves, error_target):
+    report.mass_eff_kg, report.k_hertz_N_per_m1_5, report.c_hertz, report.damping_exponent = mass_eff, k_h, c, a
+    report.impact_speed_m_per_s, report.gravity_normal_m_per_s2 = v, g
+    d_eq = (6.0 * mass_eff / (math.pi * density)) ** (1.0 / 3.0)  # diameter of a sphere of mass m* and this density
+    report.pi_hertz = float(pi_hertz(c, density, d_eq, k_h, a, v))
+    report.e_exact, report.e_exact_no_gravity = float(e_ref), float(e_ref_no_gravity)
+    report.overlap_max_over_radius = float(overlap_max_m / radius_for_overlap)
+    w = report.warnings
+    if not leaves:
+        w.append("the particle never leaves the contact (e = 0: stuck)" + (" with gravity" if g else ""))
+    if dt is not None:
+        t_c = float(hertz_contact_time_s(mass_eff, k_h, v))
+        report.steps_per_contact = t_c / dt
+        report.expected_error = float(expected_restitution_error_hertz(report.model, report.steps_per_contact))
+        if report.expected_error > error_target:
+            coefficient = expected_restitution_error_hertz(report.model, 1.0)
+            w.append(f"dt = {dt:.3g} s gives {report.steps_per_contact:.3g} steps per Hertz contact time: expected "
+                     f"error in e about {report.expected_error:.2g} ({coefficient:g}/N) > target {error_target:g}; "
+                     f"dt <= {t_c / steps_for_restitution_error_hertz(report.model, error_target):.3g} s would "
+                     "reach it")
+    if report.overlap_max_over_radius > OVERLAP_WARNING:
+        w.append(f"peak overlap {report.overlap_max_over_radius:.3g} radii > {OVERLAP_WARNING:g}: the contact is soft "
+                 "for this impact speed")
+    if not math.isnan(report.e_requested) and abs(report.e_exact - report.e_requested) > error_target:
+        why = [r for r, on in (("gravity", g), ("limitForce on", report.limit_force)) if on]
+        w.append(f"the deck asks for e = {report.e_requested:g} but the contact gives {report.e_exact:.6g} "
+                 f"(reference{', with ' + ' and '.join(why) if why else ''}) at {v:g} m/s")
 
 
 def _gravity_normal(deck, wall):
@@ -237,7 +343,7 @@ def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARG
     particles = particles_of(deck)
     dt = deck.timestep_s
     v = float(impact_speed_m_per_s)
-    reports = []
+    reports, pending = [], []  # pending: Hertz contacts, computed together below
     for wall in deck.walls:
         g = _gravity_normal(deck, wall)
         for p in particles:
@@ -246,14 +352,21 @@ def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARG
                                 model=wall.model, absolute_damping=_abs(wall), limit_force=wall.limit_force,
                                 radius_m=(p.radius_m,), density_kg_per_m3=(p.density_kg_per_m3,))
             try:
-                kn, eta, rep.e_requested, notes = contact_law(deck, wall, p.atom_type, wall.wall_type, p.mass_kg,
-                                                              p.radius_m)
+                if wall.model in HERTZ_MODELS:
+                    k_h, c, expo, rep.e_requested, rep.scene_law, notes = hertz_contact_law(
+                        deck, wall, p.atom_type, wall.wall_type, p.mass_kg, p.radius_m)
+                else:
+                    kn, eta, rep.e_requested, notes = contact_law(deck, wall, p.atom_type, wall.wall_type, p.mass_kg,
+                                                                  p.radius_m)
             except _Missing as err:
                 rep.warnings.append(f"not evaluated: {err}")
                 reports.append(rep)
                 continue
             rep.warnings.extend(notes)
-            _physics(rep, p.mass_kg, kn, eta, v, g, dt, p.radius_m, error_target)
+            if wall.model in HERTZ_MODELS:
+                pending.append((rep, p.mass_kg, k_h, c, expo, v, g, dt, p.radius_m, p.density_kg_per_m3))
+            else:
+                _physics(rep, p.mass_kg, kn, eta, v, g, dt, p.radius_m, error_target)
             reports.append(rep)
     if deck.pair is not None:
         for a in range(len(particles)):
@@ -268,18 +381,28 @@ def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARG
                                     density_kg_per_m3=(p.density_kg_per_m3, q.density_kg_per_m3))
                 m_eff = float(effective_mass_kg(p.mass_kg, q.mass_kg))
                 r_eff = float(effective_radius_m(p.radius_m, q.radius_m))
+                hertz = deck.pair.model in HERTZ_MODELS
                 try:
-                    kn, eta, rep.e_requested, notes = contact_law(deck, deck.pair, p.atom_type, q.atom_type, m_eff,
-                                                                  r_eff)
+                    if hertz:
+                        k_h, c, expo, rep.e_requested, _, notes = hertz_contact_law(deck, deck.pair, p.atom_type,
+                                                                                    q.atom_type, m_eff, r_eff)
+                    else:
+                        kn, eta, rep.e_requested, notes = contact_law(deck, deck.pair, p.atom_type, q.atom_type,
+                                                                      m_eff, r_eff)
                 except _Missing as err:
                     rep.warnings.append(f"not evaluated: {err}")
                     reports.append(rep)
                     continue
                 rep.warnings.extend(notes)
-                _physics(rep, m_eff, kn, eta, v, 0.0, dt, min(p.radius_m, q.radius_m), error_target)
+                if hertz:
+                    pending.append((rep, m_eff, k_h, c, expo, v, 0.0, dt, min(p.radius_m, q.radius_m),
+                                    p.density_kg_per_m3))
+                else:
+                    _physics(rep, m_eff, kn, eta, v, 0.0, dt, min(p.radius_m, q.radius_m), error_target)
                 rep.liggghts_status = "not measured"
                 rep.liggghts_reason = "the LIGGGHTS scene is a sphere on a wall; pairs: exact e only"
                 reports.append(rep)
+    _physics_hertz(pending, error_target)
     return reports
 
 
@@ -293,7 +416,9 @@ def measure_walls(deck, reports, binary=None, workdir=None):
     for k, rep in enumerate(reports):
         if rep.kind != "wall":
             continue
-        if not math.isfinite(rep.kn_N_per_m) or deck.timestep_s is None:
+        hertz = rep.model in HERTZ_MODELS
+        known = math.isfinite(rep.k_hertz_N_per_m1_5 if hertz else rep.kn_N_per_m)
+        if not known or deck.timestep_s is None:
             rep.liggghts_status, rep.liggghts_reason = "not measured", "contact or timestep not known"
             continue
         if rep.gravity_normal_m_per_s2 <= 0.0:
@@ -308,7 +433,8 @@ def measure_walls(deck, reports, binary=None, workdir=None):
         cases.append(SceneCase(kappa_N_per_m=rep.kn_N_per_m, rho_kg_per_m3=rep.density_kg_per_m3[0],
                                diameter_m=2.0 * rep.radius_m[0], eta_N_s_per_m=rep.eta_N_s_per_m,
                                h0_m=rep.impact_speed_m_per_s ** 2 / (2.0 * g), dt_s=deck.timestep_s,
-                               limit_force=rep.limit_force))
+                               limit_force=rep.limit_force, model=SCENE_MODEL[rep.model],
+                               law=rep.scene_law if hertz else None))
         where.append(k)
     by_gravity = {}
     for k, case in zip(where, cases):

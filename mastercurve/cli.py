@@ -230,10 +230,20 @@ def print_check(report, out):
         print(f"note: {note}", file=out)
     if report.contacts:
         rows = []
+        hertz = any(c.model.startswith("hertz") for c in report.contacts)
+        if hertz:
+            print("note: hertz rows: the kn column is k_H (N/m^1.5), eta is c (N s/m^(1+a)) of F = k_H x^(3/2) + "
+                  "c x^a x', Pi is Pi_H; e exact is the RK4 reference; steps per undamped Hertz contact time",
+                  file=out)
         for k, c in enumerate(report.contacts, start=1):
             damping = "" if c.absolute_damping is None else (" abs" if c.absolute_damping else " mass-scaled")
-            rows.append([str(k), c.contact, f"{c.model}{damping}", _g(c.kn_N_per_m, 5), _g(c.eta_N_s_per_m, 5),
-                         _g(c.pi, 4), _g(c.e_requested, 4), _g(c.e_exact, 6), _g(c.e_liggghts, 6),
+            if c.model.startswith("hertz"):
+                damping = " limitForce" if c.limit_force else ""
+                stiff, damp, pi = c.k_hertz_N_per_m1_5, c.c_hertz, c.pi_hertz
+            else:
+                stiff, damp, pi = c.kn_N_per_m, c.eta_N_s_per_m, c.pi
+            rows.append([str(k), c.contact, f"{c.model}{damping}", _g(stiff, 5), _g(damp, 5),
+                         _g(pi, 4), _g(c.e_requested, 4), _g(c.e_exact, 6), _g(c.e_liggghts, 6),
                          _g(c.steps_per_contact, 4), _g(c.overlap_max_over_radius, 3), str(len(c.warnings))])
         print(_table(["#", "contact", "model", "kn [N/m]", "eta [N s/m]", "Pi", "e asked", "e exact",
                       "e LIGGGHTS", "steps/contact", "overlap/r", "warnings"], rows), file=out)

@@ -26,7 +26,12 @@ ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS pro
 class SceneCase:
     """One sphere-on-wall contact to measure (SI units).
 
-    Give the time step either as ``dt_s`` or as ``steps_per_contact``.
+    Give the time step either as ``dt_s`` or as ``steps_per_contact``.  The
+    contact law is ``model`` (a planner group's ``model``): ``hooke_stiffness``
+    uses ``kappa_N_per_m`` and ``eta_N_s_per_m``; ``hertz`` and
+    ``hertz_stiffness`` take their planner keys from ``law`` (``youngs_modulus``,
+    ``poisson_ratio``, ``youngs_modulus_wall``, ``poisson_ratio_wall``, ``e``;
+    or ``kn``, ``gamman``) and leave ``kappa``/``eta`` NaN.
     """
 
     kappa_N_per_m: float
@@ -37,6 +42,8 @@ class SceneCase:
     dt_s: float | None = None
     steps_per_contact: float | None = None
     limit_force: bool = False
+    model: str = "hooke_stiffness"
+    law: dict | None = None
 
 
 @dataclass
@@ -54,9 +61,11 @@ class Measurement:
 def _group(case, index):
     timestep = {"dt_s": float(case.dt_s)} if case.dt_s is not None else {
         "steps_per_contact": float(case.steps_per_contact)}
-    return {"name": f"contact{index}", "kappa": float(case.kappa_N_per_m), "rho": float(case.rho_kg_per_m3),
-            "diameter": float(case.diameter_m), "eta": float(case.eta_N_s_per_m), "h0": float(case.h0_m),
-            "timestep": timestep, "limit_force": bool(case.limit_force)}
+    group = {"name": f"contact{index}", "rho": float(case.rho_kg_per_m3), "diameter": float(case.diameter_m),
+             "h0": float(case.h0_m), "timestep": timestep, "limit_force": bool(case.limit_force)}
+    if case.model == "hooke_stiffness":
+        return group | {"kappa": float(case.kappa_N_per_m), "eta": float(case.eta_N_s_per_m)}
+    return group | {"model": case.model} | {k: float(v) for k, v in (case.law or {}).items()}
 
 
 def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binary=None, workdir=None):

@@ -1,4 +1,4 @@
-"""Read (never run) a LIGGGHTS input script into what its linear normal contacts need.
+"""Read (never run) a LIGGGHTS input script into what its normal contacts (hooke, hertz) need.
 
 :func:`read_deck` goes through a deck once, top to bottom, as LIGGGHTS' input
 parser would (``input.cpp``): physical lines ending in ``&`` are joined, ``#``
@@ -40,6 +40,8 @@ GAUSSIAN_SIGMAS = 3.0  # a gaussian radius distribution is reported over mu +- 3
 CONTACT_PROPERTIES = ("kn", "kt", "gamman", "gamman_abs", "gammat", "gammat_abs", "youngsModulus",
                       "poissonsRatio", "coefficientRestitution", "coefficientFriction", "characteristicVelocity")
 LINEAR_MODELS = ("hooke", "hooke/stiffness")
+HERTZ_MODELS = ("hertz", "hertz/stiffness")
+SUPPORTED_MODELS = LINEAR_MODELS + HERTZ_MODELS
 # Commands that do not change the normal contact, its time step or the particles.
 NEUTRAL_COMMANDS = {
     "atom_style", "atom_modify", "boundary", "newton", "processors", "region", "neighbor", "neigh_modify",
@@ -609,9 +611,15 @@ class _Reader:
         if not found.model:
             self.issue(number, "warning", f"{source}: no 'model' given; not interpreted")
             return None
-        if found.model not in LINEAR_MODELS:
-            self.issue(number, "unsupported", f"{source}: model {found.model} is not interpreted (for now only the "
-                                              f"linear models {', '.join(LINEAR_MODELS)}; Hertz models follow)")
+        if found.model not in SUPPORTED_MODELS:
+            self.issue(number, "unsupported", f"{source}: model {found.model} is not interpreted (only "
+                                              f"{', '.join(SUPPORTED_MODELS)})")
+            return None
+        if found.model in HERTZ_MODELS and "absolute_damping" in found.settings:
+            self.issue(number, "info", f"{source}: absolute_damping is not used by model {found.model} in the "
+                                       "normal-contact analysis")
+        if found.model == "hertz" and found.settings.get("viscous"):
+            self.issue(number, "unsupported", f"{source}: model hertz with viscous on is not interpreted")
             return None
         if found.model == "hooke" and found.settings.get("viscous"):
             self.issue(number, "unsupported", f"{source}: model hooke with viscous on (Stokes-number damping) is "
@@ -775,7 +783,7 @@ class _Reader:
         if not m.species:
             self.issue(0, "warning", "no particles found (particletemplate/sphere or create_atoms + set)")
         if m.pair is None and not m.walls:
-            self.issue(0, "warning", "no linear granular contact found (pair_style gran / fix wall/gran)")
+            self.issue(0, "warning", "no granular contact found (pair_style gran / fix wall/gran)")
         return m
 
 

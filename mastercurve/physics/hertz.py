@@ -236,3 +236,89 @@ def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass)
     kn = polyhertz * kn_Pa
     gamman = polyhertz * mass * gamman_per_m_s
     return -gamman * vn + kn * overlap
+
+
+# LIGGGHTS' scheme is first order for Hertz too: max |e - e_ref| = C / N at N steps per Hertz contact time,
+# measured over 96 + 9 representative cases, N = 256 ... 8192 (docs/hertz.md, results/hertz_precision.csv)
+SCHEME_ERROR_COEFFICIENT = {"hertz": 0.24, "hertz/stiffness": 0.15}
+# model hertz: LIGGGHTS refuses coefficientRestitution <= 0.05 (createCoeffRest)
+MIN_COEFFICIENT_RESTITUTION = 0.05
+_INVERSE_POINTS = 33  # candidates per k-section round of :func:`coefficient_restitution_for`
+_INVERSE_ROUNDS = 3  # coarse bracket shrinks by 32^3 = 3e4
+_INVERSE_COARSE_STEPS = 1000  # RK4 steps per contact of the coarse rounds (error ~0.018 / N = 2e-5)
+_INVERSE_REFINE_WIDTH = 2e-4  # half width in e_set of the final bracket at the reference steps (10x the coarse error)
+
+
+
+def expected_restitution_error_hertz(model, steps_per_contact):
+    """Expected ``|e_liggghts - e_exact|`` at ``N`` steps per Hertz contact time: ``C / N``."""
+    return SCHEME_ERROR_COEFFICIENT[model] / np.asarray(steps_per_contact, dtype=float)
+
+
+def steps_for_restitution_error_hertz(model, error_target):
+    """Steps per Hertz contact time for an expected error of ``error_target``: ``C / error_target``."""
+    return SCHEME_ERROR_COEFFICIENT[model] / float(error_target)
+
+
+def hertz_rebound(mass_kg, k_N_per_m1_5, c, a, impact_speed_m_per_s, gravity_m_per_s2=0.0, limit_force=False,
+                  steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+    """Reference rebound of eq (1) in SI units (accurate RK4, gravity towards the wall during contact).
+
+    Returns the :class:`~mastercurve.physics.accurate.AccurateRebound` (``e``,
+    ``overlap_max_m``, ``leaves``, ...) of every case; error in e < 3e-6 at the
+    default steps per contact.
+    """
+    m, k, c, a, v0 = (np.atleast_1d(np.asarray(x, dtype=float)) for x in (mass_kg, k_N_per_m1_5, c, a,
+                                                                           impact_speed_m_per_s))
+    m, k, c, a, v0 = np.broadcast_arrays(m, k, c, a, v0)
+    tc = hertz_contact_time_s(m, k, v0)
+    law = HertzDamped.of(k, c, a, m.size)
+    return accurate_rebound(m, law, v0, tc / steps_per_contact, contact_time_s=tc, gravity_m_per_s2=gravity_m_per_s2,
+                            limit_force=limit_force)
+
+
+def gravity_group(mass_kg, k_N_per_m1_5, impact_speed_m_per_s, gravity_m_per_s2):
+    """``g X / v0^2``: the weight of gravity during a Hertz contact (0: none)."""
+    v0 = np.asarray(impact_speed_m_per_s, dtype=float)
+    return gravity_m_per_s2 * overlap_scale_m(mass_kg, k_N_per_m1_5, v0) / (v0 * v0)
+
+
+def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=False,
+                                steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+    """The ``coefficientRestitution`` a ``model hertz`` deck must state so that the rebound is ``e_target``.
+
+    Inverts the reference e of :func:`restitution_hertz` (``alpha = sqrt(5) |beta(e_set)|``,
+    with gravity group ``g X / v0^2`` and the contact end of ``limitForce``) in
+    ``e_set`` over LIGGGHTS' range ``(0.05, 1]``, by k-section (bisection with
+    ``_INVERSE_POINTS - 1`` sub-intervals per round, the reference being increasing
+    in ``e_set``) and a final linear interpolation; the inversion error is far below
+    the reference's own 3e-6.
+
+    Returns
+    -------
+    (e_set, reachable) : (float, bool)
+        ``reachable`` False (``e_set`` NaN) if no ``e_set`` in range gives ``e_target``.
+    """
+    def e_of(e_set, steps):
+        alpha = math.sqrt(5.0) * np.abs(beta_from_restitution(e_set))
+        return restitution_hertz(alpha, TSUJI_EXPONENT, gravity_group=np.full(e_set.shape, float(gravity_group)),
+                                 limit_force=limit_force, steps_per_contact=steps)
+
+    lo, hi = MIN_COEFFICIENT_RESTITUTION * (1.0 + 1e-12), 1.0
+    ends = e_of(np.array([lo, hi]), steps_per_contact)
+    if not ends[0] <= e_target <= ends[1]:
+        return math.nan, False
+    for _ in range(_INVERSE_ROUNDS):  # coarse k-section
+        grid = np.linspace(lo, hi, _INVERSE_POINTS)
+        values = e_of(grid, _INVERSE_COARSE_STEPS)
+        k = int(np.clip(np.searchsorted(values, e_target), 1, _INVERSE_POINTS - 1))
+        lo, hi = grid[k - 1], grid[k]
+    guess, width = 0.5 * (lo + hi), _INVERSE_REFINE_WIDTH
+    while True:  # bracket at the reference steps, widened until it holds the target
+        grid = np.clip(np.array([guess - width, guess, guess + width]), MIN_COEFFICIENT_RESTITUTION * (1.0 + 1e-12),
+                       1.0)
+        values = e_of(grid, steps_per_contact)
+        if values[0] <= e_target <= values[-1] or width > 1.0:
+            break
+        width *= 10.0
+    return float(np.interp(e_target, values, grid)), True
