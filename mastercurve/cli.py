@@ -14,6 +14,7 @@ import math
 import sys
 
 from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate
+from .calibrate_hertz import HERTZ_DEFAULT_STEPS_PER_CONTACT, HertzCalibrationError, HertzMaterial, calibrate_hertz
 from .check import DEFAULT_ERROR_TARGET, check_deck
 from .io.deckread import DeckReadError
 from .io.runner import LiggghtsError
@@ -45,6 +46,13 @@ def build_parser():
     cal = sub.add_parser("calibrate", help="eta for a material and a target e (SI units)",
                          description="Damping eta (N s/m) of the linear spring-dashpot for a target e: exact with "
                                      "and without gravity, paper eq 11 and eq 14, verified by one LIGGGHTS run.")
+    cal.add_argument("--model", choices=("hooke", "hertz"), default="hooke",
+                     help="hooke (default): eta of the linear spring-dashpot; hertz: the coefficientRestitution of "
+                          "LIGGGHTS' model hertz for a sphere on a wall of another material")
+    cal.add_argument("--youngs-modulus", type=_finite, help="hertz: particle Young's modulus, Pa")
+    cal.add_argument("--poisson-ratio", type=_finite, help="hertz: particle Poisson's ratio")
+    cal.add_argument("--youngs-modulus-wall", type=_finite, help="hertz: wall Young's modulus, Pa")
+    cal.add_argument("--poisson-ratio-wall", type=_finite, help="hertz: wall Poisson's ratio")
     cal.add_argument("--rho", type=_finite, help="particle density, kg/m^3")
     cal.add_argument("--diameter", type=_finite, help="particle diameter D, m")
     cal.add_argument("--kappa", type=_finite, help="spring stiffness (LIGGGHTS kn), N/m")
@@ -58,8 +66,9 @@ def build_parser():
     _common(cal)
     cal.add_argument("--gravity", type=_finite, default=None,
                      help=f"gravity into the wall, m/s^2 (default {STANDARD_GRAVITY_M_PER_S2})")
-    cal.add_argument("--steps-per-contact", type=_finite, default=DEFAULT_STEPS_PER_CONTACT,
-                     help=f"recommended dt = t_c / this (default {DEFAULT_STEPS_PER_CONTACT}, as config/config.yaml)")
+    cal.add_argument("--steps-per-contact", type=_finite, default=None,
+                     help=f"recommended dt = t_c / this (default {DEFAULT_STEPS_PER_CONTACT} for hooke, as "
+                          f"config/config.yaml; {HERTZ_DEFAULT_STEPS_PER_CONTACT} for hertz, as config/hertz.yaml)")
 
     chk = sub.add_parser("check", help="read (never run) a LIGGGHTS deck and report the e of every contact",
                          description="Reads a LIGGGHTS input script without running it and reports, per contact, "
@@ -200,10 +209,81 @@ def print_calibration(results, out):
         print(file=out)
 
 
+_HERTZ_ONLY = ("youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall")
+
+
+def print_hertz_calibration(res, out):
+    mat = res.material
+    print(f"{mat['label']}: model hertz; particle Y = {mat['youngs_modulus_Pa']:g} Pa, nu = {mat['poisson_ratio']:g}; "
+          f"wall Y = {mat['youngs_modulus_wall_Pa']:g} Pa, nu = {mat['poisson_ratio_wall']:g} (Y* = "
+          f"{res.youngs_effective_Pa:.6g} Pa); rho = {mat['rho_kg_per_m3']:g} kg/m^3, D = {mat['diameter_m']:g} m; "
+          f"target e = {mat['e_target']:g}; impact speed {mat['impact_speed_m_per_s']:.6g} m/s (h0 = {res.h0_m:.6g} m, "
+          f"g = {res.gravity_m_per_s2:g} m/s^2); limitForce {'on' if mat['limit_force'] else 'off'}", file=out)
+    rows = [["calibrated (recommended)", _g(res.e_set, 8), _g(res.e_of_set, 8),
+             _g(res.e_of_set - mat["e_target"], 3), _g(res.e_of_set_no_gravity, 8)],
+            ["naive (= target)", _g(mat["e_target"], 8), _g(res.e_of_naive, 8),
+             _g(res.e_of_naive - mat["e_target"], 3), "-"]]
+    print(_table(["particle-wall coefficientRestitution", "value", "e it gives (reference, gravity)", "e - target",
+                  "e without gravity"], rows), file=out)
+    if res.liggghts_status in ("ok", "stuck"):
+        print(f"LIGGGHTS (single sphere, model hertz, coefficientRestitution {res.e_set:.8g}, dt = "
+              f"{res.dt_recommended_s:.6g} s, {res.liggghts_n_steps} steps): e = {res.e_liggghts:.8g}, e - target = "
+              f"{res.e_liggghts - mat['e_target']:.3g} (expected about {res.expected_error:.2g} = 0.24/N)", file=out)
+    else:
+        print(f"LIGGGHTS: {res.liggghts_status} {res.liggghts_reason}".rstrip(), file=out)
+    print(f"Hertz contact time t_c = {res.contact_time_s:.6g} s (undamped, at the impact speed); recommended dt = t_c / "
+          f"{res.steps_per_contact:g} = {res.dt_recommended_s:.6g} s; k_H = {res.k_hertz_N_per_m1_5:.6g} N/m^1.5; "
+          f"Pi_H = {res.pi_hertz:.4g}; gravity group g X / v0^2 = {res.gravity_group:.3g}; peak overlap "
+          f"{res.overlap_max_over_radius:.3g} radii", file=out)
+    print(f"particle-particle (no gravity): coefficientRestitution {res.e_set_pair:.8g} gives e = {mat['e_target']:g}",
+          file=out)
+    for flag in res.flags:
+        print(f"FLAG: {flag}", file=out)
+    print("LIGGGHTS snippet:", file=out)
+    print(res.snippet, file=out)
+    print(file=out)
+
+
+def run_calibrate_hertz(args, out, g):
+    if args.csv:
+        raise InputError("--csv is for --model hooke only; give one material on the command line for --model hertz")
+    if args.kappa is not None:
+        raise InputError("--kappa is for --model hooke; --model hertz takes --youngs-modulus, --poisson-ratio, "
+                         "--youngs-modulus-wall, --poisson-ratio-wall")
+    needed = ("youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall", "rho", "diameter", "e")
+    missing = [f"--{n.replace('_', '-')}" for n in needed if getattr(args, n) is None]
+    if missing:
+        raise InputError(f"calibrate --model hertz needs {', '.join(missing)}")
+    steps = HERTZ_DEFAULT_STEPS_PER_CONTACT if args.steps_per_contact is None else args.steps_per_contact
+    if not steps >= 8:
+        raise InputError(f"--steps-per-contact = {steps!r}: must be >= 8")
+    material = HertzMaterial(args.youngs_modulus, args.poisson_ratio, args.youngs_modulus_wall, args.poisson_ratio_wall,
+                             args.rho, args.diameter, args.e, _speed(args.h0, args.impact_velocity, g, ""),
+                             args.limit_force)
+    try:
+        res = calibrate_hertz(material, g, steps, run_liggghts=not args.no_liggghts, binary=args.liggghts,
+                              workdir=args.workdir)
+    except (HertzCalibrationError, ValueError) as err:
+        raise InputError(str(err)) from None
+    if args.json:
+        json.dump(_nan_to_null([res.as_dict()]), out, indent=2, allow_nan=False, default=_json_default)
+        out.write("\n")
+    else:
+        print_hertz_calibration(res, out)
+    return EXIT_OK
+
+
 def run_calibrate(args, out):
     g = STANDARD_GRAVITY_M_PER_S2 if args.gravity is None else args.gravity
     if not g > 0:
         raise InputError(f"--gravity = {g!r}: must be > 0 m/s^2")
+    if args.model == "hertz":
+        return run_calibrate_hertz(args, out, g)
+    given = [f"--{n.replace('_', '-')}" for n in _HERTZ_ONLY if getattr(args, n) is not None]
+    if given:
+        raise InputError(f"{given[0]} is for --model hertz")
+    if args.steps_per_contact is None:
+        args.steps_per_contact = DEFAULT_STEPS_PER_CONTACT
     if not args.steps_per_contact >= 8:
         raise InputError(f"--steps-per-contact = {args.steps_per_contact!r}: must be >= 8")
     materials = materials_from_args(args, g)
