@@ -291,8 +291,9 @@ def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=Fals
     with gravity group ``g X / v0^2`` and the contact end of ``limitForce``) in
     ``e_set`` over LIGGGHTS' range ``(0.05, 1]``, by k-section (bisection with
     ``_INVERSE_POINTS - 1`` sub-intervals per round, the reference being increasing
-    in ``e_set``) and a final linear interpolation; the inversion error is far below
-    the reference's own 3e-6.
+    in ``e_set``) at coarse steps, then three reference points around the result and
+    linear interpolation: the round trip holds to ~1e-7 (measured; the reference is
+    rough at that level as its parameters move), below the reference's own 3e-6.
 
     Returns
     -------

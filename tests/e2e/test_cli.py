@@ -148,3 +148,50 @@ def test_strict_exit_codes_and_bad_input(tmp_path):
     assert bad.returncode == 2 and "e = 1.2" in bad.stderr and "0 < e < 1" in bad.stderr
     incomplete = mastercurve("calibrate", "--rho", 2500)
     assert incomplete.returncode == 2 and "--diameter, --kappa, --e" in incomplete.stderr
+
+
+# ---- Hertz ----------------------------------------------------------------------------------------------
+# LIGGGHTS' scheme has max |e - e_ref| = 0.24 / N for model hertz (docs/hertz.md); the RK4 reference errs by
+# < 3e-6.  So LIGGGHTS (the deck itself or our scene) and the reference agree within 0.3 / N + 3e-6.
+def hertz_tolerance(steps_per_contact):
+    return 0.3 / steps_per_contact + 3e-6
+
+
+def test_check_hertz_deck_requested_and_real_e(tmp_path):
+    report = run_json("check", DECKS / "hertz_walls.in", "--impact-velocity", 1.0)
+    wall = [c for c in report["contacts"] if c["kind"] == "wall"]
+    assert len(wall) == 1 and wall[0]["liggghts_status"] == "ok"
+    wall = wall[0]
+    assert wall["model"] == "hertz" and wall["e_requested"] == 0.7  # coefficientRestitution 1-2 of the deck
+    n = wall["steps_per_contact"]
+    assert 1000 < n < 2000  # dt 2.5e-7 s against t_c = 3.6e-4 s
+    # the real e: the reference with gravity, LIGGGHTS on our scene, LIGGGHTS on the deck itself
+    assert abs(wall["e_liggghts"] - wall["e_exact"]) <= hertz_tolerance(n)
+    e_deck = run_deck_itself("hertz_walls.in", tmp_path, 0.0015, 1.0)
+    assert abs(wall["e_liggghts"] - e_deck) <= hertz_tolerance(n)
+    assert wall["e_exact"] < wall["e_requested"]  # gravity during the contact lowers e
+    pair = [c for c in report["contacts"] if c["kind"] == "pair"][0]
+    assert pair["e_requested"] == 0.5 and abs(pair["e_exact"] - 0.5) <= 3e-6  # exact without gravity (reference)
+    proc = mastercurve("check", DECKS / "hertz_walls.in", "--impact-velocity", 1.0, "--no-liggghts")
+    assert proc.returncode == 0 and "hertz" in proc.stdout and "not interpreted" not in proc.stdout
+
+
+def test_calibrate_hertz_limit_force_and_snippet_round_trip(tmp_path):
+    args = ("--model", "hertz", "--youngs-modulus", 5e6, "--poisson-ratio", 0.25, "--youngs-modulus-wall", 7e10,
+            "--poisson-ratio-wall", 0.3, "--rho", 2500, "--diameter", 3e-3, "--e", 0.5, "--impact-velocity", 1.0,
+            "--limit-force")
+    res = run_json("calibrate", *args)[0]
+    n = res["steps_per_contact"]
+    assert abs(res["e_of_set"] - 0.5) <= 1e-6  # inversion of the reference
+    assert res["e_set"] < 0.5 < res["e_of_naive"]  # limitForce raises e: ask for less
+    assert res["liggghts_status"] == "ok" and abs(res["e_liggghts"] - 0.5) <= hertz_tolerance(n)
+    deck = tmp_path / "snippet.in"
+    deck.write_text("units si\n" + res["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
+    report = run_json("check", deck, "--impact-velocity", 1.0)
+    wall = [c for c in report["contacts"] if c["kind"] == "wall"][0]
+    assert wall["e_requested"] == res["e_set"]  # 17 digits through the deck text
+    assert abs(wall["e_exact"] - 0.5) <= 1e-6
+    assert abs(wall["e_liggghts"] - res["e_liggghts"]) <= SAME_RUN_TOLERANCE  # the same run
+    assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)
+    pair = [c for c in report["contacts"] if c["kind"] == "pair"][0]
+    assert abs(pair["e_exact"] - 0.5) <= 1e-6  # particle-particle value of the snippet

@@ -1,0 +1,141 @@
+"""Hertz decks in `check` and `calibrate --model hertz` (no LIGGGHTS).
+
+Tolerances: values parsed from deck text are compared exactly (the same text
+gives the same double, as in LIGGGHTS); the law k_H, c is computed by the same
+pure functions, so it is compared to round-off (1e-12 relative); reference e
+values carry the RK4 error < 3e-6 (mastercurve/physics/hertz.py); inversions of
+the reference round-trip to 1e-6 (measured 1.4e-7: the reference is rough at
+that level as its parameters move).
+"""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mastercurve.calibrate_hertz import HertzCalibrationError, HertzMaterial, calibrate_hertz
+from mastercurve.check import analyse_contacts
+from mastercurve.cli import main
+from mastercurve.io.deckread import read_deck
+from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, coefficient_restitution_for,
+                                       gravity_group, hertz_contact_time_s, hertz_parameters_from_material,
+                                       hertz_rebound, hertz_stiffness_parameters, restitution_hertz)
+from mastercurve.physics.linear import sphere_mass_kg
+
+DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+REFERENCE_ERROR = 3e-6
+ROUND_TRIP = 1e-6
+
+
+def issues_at(deck, line):
+    return [i for i in deck.issues if i.line == line]
+
+
+def test_read_hertz_walls_deck():
+    deck = read_deck(DECKS / "hertz_walls.in")
+    assert deck.pair.model == "hertz" and deck.pair.line == 24 and not deck.pair.limit_force
+    (wall,) = deck.walls
+    assert (wall.model, wall.line, wall.wall_type, wall.wall_style) == ("hertz", 31, 2, "zplane")
+    y, nu, e = (deck.properties[n] for n in ("youngsModulus", "poissonsRatio", "coefficientRestitution"))
+    assert (y.style, y.values, y.line) == ("peratomtype", [5.0e6, 7.0e10], 20)
+    assert (nu.values, nu.line) == ([0.25, 0.3], 21)
+    assert (e.pair(1, 1), e.pair(1, 2), e.pair(2, 2), e.line) == (0.5, 0.7, 0.9, 22)
+    assert deck.timestep_s == 2.5e-7 and deck.gravity_m_per_s2 == 9.81
+    assert not [i for i in deck.issues if i.kind in ("warning", "unsupported")]
+
+
+def test_read_hertz_limitforce_deck():
+    deck = read_deck(DECKS / "hertz_limitforce.in")
+    assert deck.pair.model == "hertz" and deck.pair.limit_force and deck.pair.line == 29
+    zwall, xwall = deck.walls
+    assert (zwall.model, zwall.line, zwall.wall_type, zwall.limit_force) == ("hertz", 35, 3, True)
+    assert (xwall.model, xwall.line, xwall.wall_style, xwall.limit_force) == ("hertz/stiffness", 36, "xplane", False)
+    e = deck.properties["coefficientRestitution"]
+    assert e.line == 19 and e.n == 3 and (e.pair(1, 2), e.pair(2, 3), e.pair(3, 3)) == (0.4, 0.7, 0.8)  # & joined
+    assert deck.properties["kn"].pair(1, 3) == 5.0e7 and deck.properties["gamman"].line == 25
+    assert [(s.atom_type, s.radius_min_m, s.density_kg_per_m3, s.line) for s in deck.species] == [
+        (1, 0.0015, 2500.0, 39), (2, 0.0025, 8000.0, 40)]
+    assert not [i for i in deck.issues if i.kind == "unsupported"]
+
+
+def test_check_hertz_wall_law_reference_and_warnings():
+    deck = read_deck(DECKS / "hertz_walls.in")
+    wall, pair = analyse_contacts(deck, 1.0)
+    m, r = float(sphere_mass_kg(2500.0, 0.003)), 0.0015
+    p = hertz_parameters_from_material(5.0e6, 0.25, 7.0e10, 0.3, 0.7, m, r)
+    assert wall.k_hertz_N_per_m1_5 == pytest.approx(float(p.k_N_per_m1_5), rel=1e-12)
+    assert wall.c_hertz == pytest.approx(float(p.c), rel=1e-12)
+    assert (wall.e_requested, wall.damping_exponent, wall.gravity_normal_m_per_s2) == (0.7, TSUJI_EXPONENT, 9.81)
+    ref = hertz_rebound(m, p.k_N_per_m1_5, p.c, TSUJI_EXPONENT, 1.0, 9.81)
+    assert wall.e_exact == pytest.approx(float(ref.e[0]), abs=1e-12)
+    assert abs(wall.e_exact_no_gravity - 0.7) <= REFERENCE_ERROR  # the requested e is exact without gravity
+    assert wall.e_exact < 0.7 - 1e-4  # gravity during contact: beyond the error target, so warned
+    assert wall.steps_per_contact == pytest.approx(float(hertz_contact_time_s(m, p.k_N_per_m1_5, 1.0)) / 2.5e-7,
+                                                   rel=1e-12)
+    assert wall.expected_error == pytest.approx(0.24 / wall.steps_per_contact, rel=1e-12)
+    assert any("0.24/N" in w for w in wall.warnings) and any("asks for e = 0.7" in w for w in wall.warnings)
+    assert wall.scene_law == {"youngs_modulus": 5.0e6, "poisson_ratio": 0.25, "youngs_modulus_wall": 7.0e10,
+                              "poisson_ratio_wall": 0.3, "e": 0.7}
+    assert pair.kind == "pair" and pair.e_requested == 0.5 and abs(pair.e_exact - 0.5) <= REFERENCE_ERROR
+
+
+def test_check_hertz_limit_force_and_stiffness_walls():
+    deck = read_deck(DECKS / "hertz_limitforce.in")
+    reports = analyse_contacts(deck, 1.0)
+    walls = [c for c in reports if c.kind == "wall"]
+    z1 = walls[0]
+    assert z1.model == "hertz" and z1.limit_force and z1.e_requested == 0.5
+    assert z1.e_exact > 0.5 + 0.04  # limitForce on: the zero-force end raises e (docs/hertz.md: 0.5 -> 0.5503)
+    assert abs(z1.e_exact_no_gravity - 0.5503) <= 1e-4
+    x1 = [c for c in walls if c.model == "hertz/stiffness"][0]
+    m, r = float(sphere_mass_kg(2500.0, 0.003)), 0.0015
+    k, c = hertz_stiffness_parameters(5.0e7, 2.0e7, m, r)
+    assert x1.k_hertz_N_per_m1_5 == pytest.approx(float(k), rel=1e-12) and x1.c_hertz == pytest.approx(float(c))
+    assert math.isnan(x1.e_requested) and x1.gravity_normal_m_per_s2 == 0.0
+    assert x1.expected_error == pytest.approx(0.15 / x1.steps_per_contact, rel=1e-12)
+    pairs = [c for c in reports if c.kind == "pair"]
+    assert len(pairs) == 3 and all(p.e_exact > p.e_requested for p in pairs)  # limitForce, no gravity
+
+
+@pytest.mark.parametrize("e_target, g_group, limit_force", [(0.5, 0.0, False), (0.3, 0.01, False),
+                                                            (0.8, 0.002, True)])
+def test_coefficient_restitution_for_round_trip(e_target, g_group, limit_force):
+    e_set, ok = coefficient_restitution_for(e_target, g_group, limit_force=limit_force)
+    assert ok
+    alpha = math.sqrt(5.0) * abs(float(beta_from_restitution(e_set)))
+    back = float(restitution_hertz(alpha, TSUJI_EXPONENT, gravity_group=g_group, limit_force=limit_force))
+    assert abs(back - e_target) <= ROUND_TRIP
+    if g_group == 0.0 and not limit_force:
+        assert abs(e_set - e_target) <= REFERENCE_ERROR
+
+
+def test_coefficient_restitution_for_unreachable():
+    e_set, ok = coefficient_restitution_for(0.02, 0.0)  # below what coefficientRestitution > 0.05 can give
+    assert not ok and math.isnan(e_set)
+
+
+def test_calibrate_hertz_without_liggghts():
+    mat = HertzMaterial(5.0e6, 0.25, 7.0e10, 0.3, 2500.0, 3e-3, 0.5, 1.0)
+    res = calibrate_hertz(mat, run_liggghts=False)
+    assert res.reachable and abs(res.e_of_set - 0.5) <= ROUND_TRIP and res.e_set > 0.5  # gravity lowers e: ask for more
+    m = float(sphere_mass_kg(2500.0, 3e-3))
+    assert res.gravity_group == pytest.approx(float(gravity_group(m, res.k_hertz_N_per_m1_5, 1.0, 9.81)), rel=1e-12)
+    assert res.e_set_pair == 0.5  # exact without gravity and limitForce
+    assert res.dt_recommended_s == pytest.approx(res.contact_time_s / 4096, rel=1e-15)
+    assert f"coefficientRestitution peratomtypepair 2 0.5 {res.e_set!r} {res.e_set!r} {res.e_set!r}" in res.snippet
+    assert "hard_particles  yes" in res.snippet and "pair_style gran model hertz tangential no_history" in res.snippet
+    assert "youngsModulus peratomtype 5000000.0 70000000000.0" in res.snippet
+    with pytest.raises(HertzCalibrationError, match="poisson_ratio_wall"):
+        calibrate_hertz(HertzMaterial(5.0e6, 0.25, 7.0e10, 0.7, 2500.0, 3e-3, 0.5, 1.0), run_liggghts=False)
+
+
+def test_cli_calibrate_hertz_input_errors(capsys):
+    assert main(["calibrate", "--model", "hertz", "--rho", "2500", "--diameter", "1e-3", "--e", "0.5"]) == 2
+    assert "--youngs-modulus" in capsys.readouterr().err
+    assert main(["calibrate", "--model", "hertz", "--kappa", "1e4", "--rho", "2500", "--diameter", "1e-3",
+                 "--e", "0.5"]) == 2
+    assert "--kappa is for --model hooke" in capsys.readouterr().err
+    assert main(["calibrate", "--youngs-modulus", "1e7", "--rho", "2500", "--diameter", "1e-3", "--kappa", "1e4",
+                 "--e", "0.5", "--no-liggghts"]) == 2
+    assert "is for --model hertz" in capsys.readouterr().err
