@@ -195,3 +195,17 @@ def test_calibrate_hertz_limit_force_and_snippet_round_trip(tmp_path):
     assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)
     pair = [c for c in report["contacts"] if c["kind"] == "pair"][0]
     assert abs(pair["e_exact"] - 0.5) <= 1e-6  # particle-particle value of the snippet
+
+
+def test_check_hertz_stiffness_wall_against_reference(tmp_path):
+    # the limitForce deck with its hertz/stiffness wall turned into the floor (gravity towards it)
+    text = (DECKS / "hertz_limitforce.in").read_text().splitlines()
+    text = [line.replace("xplane -0.05", "zplane 0.0") for line in text if not line.startswith("fix zwall")]
+    deck = tmp_path / "stiffness_floor.in"
+    deck.write_text("\n".join(text) + "\n")
+    report = run_json("check", deck, "--impact-velocity", 0.5)
+    walls = [c for c in report["contacts"] if c["kind"] == "wall"]
+    assert [w["model"] for w in walls] == ["hertz/stiffness"] * 2
+    for wall in walls:  # e depends on the speed here; LIGGGHTS (C = 0.15) within the same stated tolerance
+        assert wall["liggghts_status"] == "ok"
+        assert abs(wall["e_liggghts"] - wall["e_exact"]) <= hertz_tolerance(wall["steps_per_contact"])
