@@ -45,14 +45,21 @@ class Material:
     label: str = ""
 
     def validate(self):
-        for name in ("rho_kg_per_m3", "diameter_m", "kappa_N_per_m", "impact_speed_m_per_s"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise CalibrationError(f"{self.label or 'material'}: {name} = {value!r}: must be a finite number > 0")
-        if not (np.isfinite(self.e_target) and 0.0 < self.e_target < 1.0):
-            raise CalibrationError(f"{self.label or 'material'}: e = {self.e_target!r}: the target restitution must "
-                                   "satisfy 0 < e < 1 (e = 1 needs no damping, e = 0 is not a rebound)")
+        check_material(self, ("rho_kg_per_m3", "diameter_m", "kappa_N_per_m", "impact_speed_m_per_s"),
+                       self.label or "material", CalibrationError)
         return self
+
+
+def check_material(material, positive_fields, label, error):
+    """Raise ``error`` naming the first of ``positive_fields`` that is not a finite number > 0,
+    or a target ``e_target`` outside ``0 < e < 1``."""
+    for name in positive_fields:
+        value = getattr(material, name)
+        if not (np.isfinite(value) and value > 0):
+            raise error(f"{label}: {name} = {value!r}: must be a finite number > 0")
+    if not (np.isfinite(material.e_target) and 0.0 < material.e_target < 1.0):
+        raise error(f"{label}: e = {material.e_target!r}: the target restitution must satisfy 0 < e < 1 "
+                    "(e = 1 needs no damping, e = 0 is not a rebound)")
 
 
 @dataclass

@@ -28,6 +28,7 @@ from .physics.hertz import (MIN_COEFFICIENT_RESTITUTION, TSUJI_EXPONENT, coeffic
                             expected_restitution_error_hertz, gravity_group, hertz_contact_time_s,
                             hertz_parameters_from_material, hertz_rebound, pi_hertz)
 from .physics.linear import STANDARD_GRAVITY_M_PER_S2, sphere_mass_kg
+from .calibrate import check_material
 from .verify import SceneCase, measure_restitution
 
 HERTZ_DEFAULT_STEPS_PER_CONTACT = 4096  # as config/hertz.yaml: expected error 0.24 / 4096 = 5.9e-5
@@ -54,18 +55,12 @@ class HertzMaterial:
     label: str = "material"
 
     def validate(self):
-        for name in ("youngs_modulus_Pa", "youngs_modulus_wall_Pa", "rho_kg_per_m3", "diameter_m",
-                     "impact_speed_m_per_s"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise HertzCalibrationError(f"{self.label}: {name} = {value!r}: must be a finite number > 0")
         for name in ("poisson_ratio", "poisson_ratio_wall"):
             value = getattr(self, name)
             if not (np.isfinite(value) and 0.0 <= value <= 0.5):
                 raise HertzCalibrationError(f"{self.label}: {name} = {value!r}: LIGGGHTS requires 0 <= nu <= 0.5")
-        if not (np.isfinite(self.e_target) and 0.0 < self.e_target < 1.0):
-            raise HertzCalibrationError(f"{self.label}: e = {self.e_target!r}: the target restitution must satisfy "
-                                        "0 < e < 1")
+        check_material(self, ("youngs_modulus_Pa", "youngs_modulus_wall_Pa", "rho_kg_per_m3", "diameter_m",
+                              "impact_speed_m_per_s"), self.label, HertzCalibrationError)
         return self
 
 
