@@ -11,7 +11,6 @@ that level as its parameters move).
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from mastercurve.calibrate_hertz import HertzCalibrationError, HertzMaterial, calibrate_hertz

@@ -1,6 +1,5 @@
 """Deck rendering: only validated values reach a deck."""
 
-import numpy as np
 import pytest
 
 from mastercurve.io.deck import (DeckError, FileName, Table, format_value, pair_table, read_template, render,

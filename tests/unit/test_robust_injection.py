@@ -13,7 +13,6 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from snakemake.utils import update_config
 
 from mastercurve.config import key_path, load_schema, validated_config
 from mastercurve.io.deck import (BATCH_TEMPLATE, INCLUDED_DECKS, PLACEHOLDER, SEGMENT_TEMPLATE, DeckError,
