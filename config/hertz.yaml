@@ -37,14 +37,14 @@ groups:
     limit_force: true
   # hertz/stiffness (viscoelastic): e depends on v0 through alpha ~ v0^(1/5); five speeds, two materials
   - name: hertz_stiffness_small
-    model: hertz_stiffness
+    model: hertz/stiffness
     kn: 5.0e+7
     gamman: {start: 0.0, stop: 1.2e+9, num: 13}
     rho: 2500
     diameter: 1.0e-3
     h0: [0.001, 0.01, 0.1, 1.0, 10.0]
   - name: hertz_stiffness_large
-    model: hertz_stiffness
+    model: hertz/stiffness
     kn: 5.0e+8
     gamman: {start: 0.0, stop: 2.5e+7, num: 11}
     rho: 7800

@@ -5,7 +5,7 @@ Four places, one concern each:
 * ``mastercurve.physics``: closed forms, the NumPy integrator, the fits (pure).
 * ``mastercurve.io``: deck rendering, running LIGGGHTS, dump parsing.
 * ``workflow/``: orchestration (Snakemake).
-* ``mastercurve.plots``: presentation.
+* ``mastercurve.plots.master_curve``: presentation.
 """
 
 __version__ = "0.1.0"

@@ -13,7 +13,7 @@ rebound (RK4 reference with gravity, and the force-zero contact end with
 * the value for particle-particle contacts (no gravity in the relative motion);
 * the Hertz contact time, the recommended dt and the expected error ``C / N``;
 * one LIGGGHTS run of the single-sphere Hertz scene with ``e_set``
-  (:mod:`mastercurve.verify`);
+  (:mod:`mastercurve.cli.measure`);
 * a paste-ready snippet (atom type 1 particles, type 2 the wall).
 """
 

@@ -3,7 +3,7 @@ import sys
 
 import pandas as pd
 
-from mastercurve.analysis import assemble_cases
+from mastercurve.pipeline.cases import assemble_cases
 from mastercurve.io.files import write_csv
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

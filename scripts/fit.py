@@ -2,9 +2,9 @@
 import json
 import sys
 
-from mastercurve.analysis import read_cases
+from mastercurve.pipeline.cases import read_cases
 from mastercurve.io.files import write_text
-from mastercurve.summary import fit_summary
+from mastercurve.studies.master_curve import fit_summary
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

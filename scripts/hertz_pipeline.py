@@ -1,7 +1,7 @@
 """Snakemake entry point: run the pipeline on config/hertz.yaml in its own directory (results/hertz)."""
 import contextlib
 
-from mastercurve.nested import run_nested_pipeline
+from mastercurve.pipeline.nested import run_nested_pipeline
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):

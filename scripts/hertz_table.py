@@ -2,7 +2,7 @@
 import json
 import sys
 
-from mastercurve.analysis import read_cases
+from mastercurve.pipeline.cases import read_cases
 from mastercurve.hertz_summary import hertz_summary, hertz_table
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

@@ -2,7 +2,7 @@
 import sys
 
 from mastercurve.io.files import write_csv
-from mastercurve.plan import plan_cases
+from mastercurve.pipeline.plan import plan_cases
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821 (snakemake is injected)
     sys.stderr = log

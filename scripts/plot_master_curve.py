@@ -2,9 +2,9 @@
 import json
 import sys
 
-from mastercurve.analysis import read_cases
-from mastercurve.plots import master_curve_figure
-from mastercurve.summary import COEFFICIENT_NAMES
+from mastercurve.pipeline.cases import read_cases
+from mastercurve.plots.master_curve import master_curve_figure
+from mastercurve.studies.master_curve import COEFFICIENT_NAMES
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

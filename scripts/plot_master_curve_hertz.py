@@ -2,7 +2,7 @@
 import json
 import sys
 
-from mastercurve.analysis import read_cases
+from mastercurve.pipeline.cases import read_cases
 from mastercurve.hertz_summary import read_hertz_table
 from mastercurve.plots_hertz import master_curve_hertz_figure
 

@@ -1,8 +1,8 @@
 """Snakemake entry point: results/cases.csv -> results/sweeps.png (paper Fig. 1)."""
 import sys
 
-from mastercurve.analysis import read_cases
-from mastercurve.plots import sweep_figure
+from mastercurve.pipeline.cases import read_cases
+from mastercurve.plots.master_curve import sweep_figure
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

@@ -3,7 +3,7 @@ import sys
 
 import pandas as pd
 
-from mastercurve.plots import work_precision_figure
+from mastercurve.plots.master_curve import work_precision_figure
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

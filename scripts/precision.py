@@ -5,10 +5,10 @@ from pathlib import Path
 
 import yaml
 
-from mastercurve.config import coerce_numbers
+from mastercurve.pipeline.config import coerce_numbers
 from mastercurve.io.files import write_csv, write_text
-from mastercurve.plan import DEFAULT_STEPS_PER_CONTACT
-from mastercurve.precision import (METHODS, choose_default, convergence_order, overlap_shares, paper_dt_over_grid,
+from mastercurve.pipeline.plan import DEFAULT_STEPS_PER_CONTACT
+from mastercurve.studies.precision import (METHODS, choose_default, convergence_order, overlap_shares, paper_dt_over_grid,
                                    work_precision)
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

@@ -5,7 +5,7 @@ import time
 import pandas as pd
 
 from mastercurve.io.files import write_csv
-from mastercurve.references import compute_references
+from mastercurve.pipeline.references import compute_references
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

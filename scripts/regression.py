@@ -9,10 +9,10 @@ import json
 import os
 import sys
 
-from mastercurve.analysis import read_cases
-from mastercurve.regression import (compare, format_comparison, format_paper_comparison, format_update,
+from mastercurve.pipeline.cases import read_cases
+from mastercurve.studies.regression import (compare, format_comparison, format_paper_comparison, format_update,
                                     make_record, paper_comparison, read_yaml, write_json)
-from mastercurve.summary import fit_points
+from mastercurve.studies.master_curve import fit_points
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):

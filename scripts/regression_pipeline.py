@@ -8,7 +8,7 @@ import contextlib
 import json
 
 from mastercurve.io.files import write_text
-from mastercurve.nested import run_nested_pipeline
+from mastercurve.pipeline.nested import run_nested_pipeline
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):

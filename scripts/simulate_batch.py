@@ -6,7 +6,7 @@ from pathlib import Path
 import pandas as pd
 
 from mastercurve.io.batch import simulate_batch_logged, write_states
-from mastercurve.plan import batch_name
+from mastercurve.pipeline.plan import batch_name
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:

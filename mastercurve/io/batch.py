@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .deck import TEMPLATE_DIR, render_batch
+from .deck import TEMPLATE_DIR, render_batch, segment_scene
 from .dump import DumpError, read_last_frame
 from .files import write_csv
 from .runner import run_liggghts
@@ -45,7 +45,7 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     for segment, dump in dumps:
         rows = by_segment[segment].sort_values("sphere")
         try:
-            frame = read_last_frame(dump, required=("id", "type", "z", "vz"), n_atoms=len(rows))
+            frame = read_last_frame(dump, required=segment_scene(rows).dump_columns, n_atoms=len(rows))
         except DumpError as err:
             raise DumpError(f"{label}: {err}; log: {log_path}") from None
         # atom k was created k-th with type k: map by type (= sphere), checked

@@ -17,11 +17,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..models import LAWS, SCENES
+from .deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
+
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
-SEGMENT_TEMPLATE = "drop_linear.in"
-# the segment deck of each contact model (the plan's `model` column)
-SEGMENT_TEMPLATES = {"hooke_stiffness": SEGMENT_TEMPLATE, "hertz": "drop_hertz.in",
-                     "hertz_stiffness": "drop_hertz_stiffness.in"}
 BATCH_TEMPLATE = "batch.in"
 INCLUDED_DECKS = ("place_spheres.in",)  # copied beside the rendered decks as they are
 PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
@@ -32,26 +31,6 @@ SKIN_PER_DIAMETER = 0.5  # wall neighbour-list skin
 
 class DeckError(ValueError):
     """A value that may not go into a deck, or a template/value mismatch."""
-
-
-class Table:
-    """A table (or list) of numbers for a deck, e.g. a ``peratomtypepair`` property (row-major)."""
-
-    def __init__(self, values):
-        self.values = np.asarray(values, dtype=float).ravel()
-
-    def __iter__(self):
-        return iter(self.values.tolist())
-
-    def __len__(self):
-        return self.values.size
-
-    def __getitem__(self, index):
-        return self.values[index]
-
-
-class FileName(str):
-    """A plain file name (letters, digits, underscore, one extension) for a deck."""
 
 
 def format_value(name, value):
@@ -100,26 +79,7 @@ def read_template(name, template_dir=TEMPLATE_DIR):
     return (Path(template_dir) / name).read_text()
 
 
-def pair_table(n_types, wall_values, default=0.0):
-    """Symmetric ``n_types x n_types`` table holding ``wall_values[k]`` at (sphere k, wall).
-
-    The wall is the last type; sphere-sphere entries (never used: the spheres
-    never meet) hold ``default``.
-    """
-    table = np.full((n_types, n_types), float(default))
-    k = np.arange(len(wall_values))
-    table[k, n_types - 1] = wall_values
-    table[n_types - 1, k] = wall_values
-    table[n_types - 1, n_types - 1] = default
-    return Table(table)
-
-
 _NUMERIC_COLUMNS = ("rho", "diameter", "h0", "gravity", "dt", "z0", "vz0", "n_steps")
-# the contact-law columns each model's template is filled from
-_MODEL_COLUMNS = {"hooke_stiffness": ("kappa", "eta"),
-                  "hertz": ("youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall",
-                            "e_requested"),
-                  "hertz_stiffness": ("kn_hertz", "gamman_hertz")}
 
 
 def _flag(name, value):
@@ -129,11 +89,12 @@ def _flag(name, value):
     raise DeckError(f"{name} = {value!r}: must be true or false")
 
 
-def segment_values(segment_cases, dump_file):
-    """Template values of one segment from its plan rows (they share dt, run length and scene).
+def segment_values(segment_cases, dump_file, contact_deck):
+    """Template values of one segment from its plan rows (they share dt, run length, scene and law).
 
-    Sphere ``k`` (atom type ``k``) gets the ``k``-th diameter, density, start
-    height, stiffness and damping, in the order of the plan's ``sphere`` column.
+    Sphere ``k`` (atom type ``k``) gets the ``k``-th diameter, density and start
+    height, in the order of the plan's ``sphere`` column; ``contact_deck`` is
+    the file name of the segment's contact deck (:func:`contact_values`).
     """
     rows = segment_cases.sort_values("sphere")
     first = rows.iloc[0]
@@ -143,8 +104,9 @@ def segment_values(segment_cases, dump_file):
     for column in ("dt", "n_steps", "vz0", "gravity", "h0", "limit_force"):
         if rows[column].nunique(dropna=False) != 1:
             raise DeckError(f"segment {first['segment']}: spheres of a segment must share {column}")
-    model = segment_model(rows)
-    for column in _NUMERIC_COLUMNS + _MODEL_COLUMNS[model]:  # every row, not only the first: a plan may come from a CSV
+    law = segment_law(rows)
+    for column in _NUMERIC_COLUMNS + tuple(law.columns) + tuple(law.force_columns):
+        # every row, not only the first: a plan may come from a CSV
         values = rows[column]
         if (not pd.api.types.is_numeric_dtype(values) or pd.api.types.is_bool_dtype(values)
                 or not np.isfinite(values.to_numpy(dtype=float)).all()):
@@ -177,53 +139,57 @@ def segment_values(segment_cases, dump_file):
         "box_zlo": -(2.0 * d_max + 2.0 * travel),
         "box_zhi": float(z0.max()) + 2.0 * d_max + 2.0 * travel,
         "skin": SKIN_PER_DIAMETER * float(diameter.min()),
-        "limit_force": _flag("limit_force", first["limit_force"]),
         "zero_table": Table(np.zeros(n_types * n_types)),
         "dump_file": FileName(dump_file),
+        "contact_deck": FileName(contact_deck),
     }
-    return dict(common, **_model_values(rows, model, n_types))
+    return common
 
 
-def segment_model(rows):
-    """The contact model of a segment's plan rows (``hooke_stiffness`` if the plan has no ``model``)."""
-    models = rows["model"].fillna("hooke_stiffness").unique() if "model" in rows else ["hooke_stiffness"]
+def contact_values(segment_cases):
+    """Values of a segment's contact deck (the law's fragment): its tables and ``limit_force``."""
+    rows = segment_cases.sort_values("sphere")
+    law = segment_law(rows)
+    for column in law.segment_columns:
+        if rows[column].nunique(dropna=False) != 1:
+            raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share {column} "
+                            f"(model {law.name})")
+    return dict(law.deck_values(rows, len(rows) + 1), limit_force=_flag("limit_force", rows.iloc[0]["limit_force"]))
+
+
+def segment_law(rows):
+    """The contact law of a segment's plan rows (from the registry)."""
+    models = rows["model"].unique() if "model" in rows else []
     if len(models) != 1:
-        raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share the model, got {list(models)}")
-    if models[0] not in SEGMENT_TEMPLATES:
-        raise DeckError(f"segment {rows.iloc[0]['segment']}: model {models[0]!r}: valid are {list(SEGMENT_TEMPLATES)}")
-    return str(models[0])
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share the model, got "
+                        f"{list(models)}")
+    if models[0] not in LAWS:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: model {models[0]!r}: valid are {list(LAWS)}")
+    return LAWS[models[0]]
 
 
-def _model_values(rows, model, n_types):
-    """The contact-law values of a segment's template (per-type and per-type-pair tables)."""
-    def column(name):
-        return rows[name].to_numpy(dtype=float)
-
-    if model == "hooke_stiffness":
-        return {"kn_table": pair_table(n_types, column("kappa")),
-                "gamman_abs_table": pair_table(n_types, column("eta"))}
-    if model == "hertz":
-        wall_y, wall_nu = np.unique(column("youngs_modulus_wall")), np.unique(column("poisson_ratio_wall"))
-        if wall_y.size != 1 or wall_nu.size != 1:
-            raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share the wall material")
-        # sphere-sphere pairs never touch; 1.0 keeps LIGGGHTS' check 0.05 < e <= 1 happy
-        return {"youngs_moduli": Table(list(column("youngs_modulus")) + [float(wall_y[0])]),
-                "poisson_ratios": Table(list(column("poisson_ratio")) + [float(wall_nu[0])]),
-                "restitution_table": pair_table(n_types, column("e_requested"), default=1.0)}
-    return {"kn_table": pair_table(n_types, column("kn_hertz")),
-            "gamman_table": pair_table(n_types, column("gamman_hertz"))}
+def segment_scene(rows):
+    """The scene of a segment's plan rows (from the registry)."""
+    scenes = rows["scene"].unique()
+    if len(scenes) != 1 or scenes[0] not in SCENES:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: one scene of {list(SCENES)} per segment, got "
+                        f"{list(scenes)}")
+    return SCENES[scenes[0]]
 
 
 def segment_file_names(n_segments):
     """Deck and dump names of the segments, padded as LIGGGHTS' ``loop ... pad`` pads them."""
     width = len(str(n_segments))
-    return [(f"segment_{k:0{width}d}.in", f"segment_{k:0{width}d}.dump") for k in range(1, n_segments + 1)]
+    return [(f"segment_{k:0{width}d}.in", f"segment_{k:0{width}d}.dump", f"segment_{k:0{width}d}_contact.in")
+            for k in range(1, n_segments + 1)]
 
 
 def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     """Write the decks of one batch into ``workdir``; return ``(driver deck, [(segment id, dump path)])``.
 
-    The driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
+    Each segment is its scene's skeleton ``segment_<k>.in`` and its law's
+    contact deck ``segment_<k>_contact.in``, which the skeleton includes.  The
+    driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -231,10 +197,12 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     names = segment_file_names(len(segments))
     dumps = []
     by_segment = dict(tuple(batch_cases.groupby("segment")))
-    for segment, (deck_name, dump_name) in zip(segments, names):
+    for segment, (deck_name, dump_name, contact_name) in zip(segments, names):
         rows = by_segment[segment]
-        template = read_template(SEGMENT_TEMPLATES[segment_model(rows)], template_dir)
-        deck = render(template, segment_values(rows, dump_name))
+        law, scene = segment_law(rows), segment_scene(rows)
+        contact = render(read_template(law.template, template_dir), contact_values(rows))
+        deck = render(read_template(scene.template, template_dir), segment_values(rows, dump_name, contact_name))
+        (workdir / contact_name).write_text(contact)
         (workdir / deck_name).write_text(deck)
         dumps.append((int(segment), workdir / dump_name))
     for name in INCLUDED_DECKS:

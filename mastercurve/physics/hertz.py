@@ -55,6 +55,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .accurate import accurate_rebound
+from .effective import effective_youngs_modulus_Pa
 from .laws import HertzDamped
 
 # sqrtFiveOverSix of normal_model_hertz.h, as LIGGGHTS spells it (rounds to the same double)
@@ -87,12 +88,6 @@ def _libm(fn, values):
     """``fn`` (a :mod:`math` function, i.e. the C library's) applied element by element."""
     arr = np.asarray(values, dtype=float)
     return np.array([fn(float(v)) for v in arr.ravel()]).reshape(arr.shape)
-
-
-def effective_youngs_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall):
-    """``Y* = 1 / ((1 - nu^2)/Y + (1 - nu_w^2)/Y_w)``, operation for operation as ``createYeff``."""
-    y1, n1, y2, n2 = (np.asarray(v, dtype=float) for v in (youngs_Pa, poisson, youngs_wall_Pa, poisson_wall))
-    return 1.0 / ((1.0 - n1 * n1) / y1 + (1.0 - n2 * n2) / y2)
 
 
 def beta_from_restitution(e):
@@ -323,3 +318,16 @@ def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=Fals
             break
         width *= 10.0
     return float(np.interp(e_target, values, grid)), True
+
+
+def linearised_at_peak(mass_kg, k_N_per_m1_5, c, a, impact_speed_m_per_s):
+    """Stiffness ``dF/dx = 3/2 k_H sqrt(x)`` and dashpot ``c x^a`` of eq (1) at the undamped peak overlap.
+
+    The peak overlap ``(5/4)^(2/5) X`` (:func:`overlap_scale_m`) is where the
+    Hertz spring is stiffest, so the linear stability limit of LIGGGHTS' step
+    (:mod:`mastercurve.physics.stability`) with these two values bounds the
+    time step of the whole contact.
+    """
+    x = 1.25 ** 0.4 * overlap_scale_m(mass_kg, k_N_per_m1_5, impact_speed_m_per_s)
+    k, c, a = (np.asarray(v, dtype=float) for v in (k_N_per_m1_5, c, a))
+    return 1.5 * k * np.sqrt(x), c * x ** a

@@ -25,32 +25,11 @@ In SI units LIGGGHTS' ``force->nktv2p`` is 1, so no conversion enters.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-
-def effective_youngs_modulus_Pa(youngs_i_Pa, poisson_i, youngs_j_Pa, poisson_j):
-    """``Y* = 1 / ((1 - nu_i^2) / Y_i + (1 - nu_j^2) / Y_j)`` (``global_properties.cpp``, ``createYeff``)."""
-    yi, vi, yj, vj = (np.asarray(a, dtype=float) for a in (youngs_i_Pa, poisson_i, youngs_j_Pa, poisson_j))
-    return 1.0 / ((1.0 - vi ** 2) / yi + (1.0 - vj ** 2) / yj)
-
-
-def _reduced(a, b):
-    """``a b / (a + b)``, or ``a`` when ``b`` is None (a wall: infinite mass and radius)."""
-    a = np.asarray(a, dtype=float)
-    if b is None:
-        return a
-    b = np.asarray(b, dtype=float)
-    return a * b / (a + b)
-
-
-def effective_mass_kg(mass_i_kg, mass_j_kg=None):
-    """``m* = m_i m_j / (m_i + m_j)`` for two spheres (``pair_gran_base.h``); ``m_i`` against a wall."""
-    return _reduced(mass_i_kg, mass_j_kg)
-
-
-def effective_radius_m(radius_i_m, radius_j_m=None):
-    """``R* = R_i R_j / (R_i + R_j)`` for two spheres; ``R_i`` against a wall (``normal_model_hooke.h``)."""
-    return _reduced(radius_i_m, radius_j_m)
+from .effective import effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa  # noqa: F401 (re-exported)
 
 
 def hooke_kn_N_per_m(youngs_eff_Pa, radius_eff_m, mass_eff_kg, characteristic_velocity_m_per_s):
@@ -59,11 +38,11 @@ def hooke_kn_N_per_m(youngs_eff_Pa, radius_eff_m, mass_eff_kg, characteristic_ve
     ``kn = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^0.2``: the
     linear spring whose peak overlap at impact speed ``V`` equals Hertz's.
     """
-    y = np.asarray(youngs_eff_Pa, dtype=float)
-    sqrt_r = np.sqrt(np.asarray(radius_eff_m, dtype=float))
-    m = np.asarray(mass_eff_kg, dtype=float)
-    v = np.asarray(characteristic_velocity_m_per_s, dtype=float)
-    return 16.0 / 15.0 * sqrt_r * y * (15.0 * m * v * v / (16.0 * sqrt_r * y)) ** 0.2
+    y, r, m, v = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
+        youngs_eff_Pa, radius_eff_m, mass_eff_kg, characteristic_velocity_m_per_s)))
+    sqrt_r = np.sqrt(r)
+    # pow of the C library, as LIGGGHTS (numpy's may be a SIMD kernel that differs in the last bit)
+    return 16.0 / 15.0 * sqrt_r * y * _libm_pow(15.0 * m * v * v / (16.0 * sqrt_r * y), 0.2)
 
 
 def hooke_gamman_N_s_per_m(mass_eff_kg, kn_N_per_m, restitution):
@@ -77,7 +56,8 @@ def hooke_gamman_N_s_per_m(mass_eff_kg, kn_N_per_m, restitution):
     if np.any(~((e > 0.0) & (e <= 1.0))):
         bad = float(np.atleast_1d(e)[~((np.atleast_1d(e) > 0.0) & (np.atleast_1d(e) <= 1.0))][0])
         raise ValueError(f"coefficientRestitution = {bad!r}: model hooke needs 0 < e <= 1 (it takes log(e))")
-    log_sq = np.log(e) ** 2
+    log_e = _libm(math.log, e)  # createCoeffRestLog: log of the C library
+    log_sq = log_e * log_e
     return np.sqrt(4.0 * np.asarray(mass_eff_kg, dtype=float) * np.asarray(kn_N_per_m, dtype=float) * log_sq
                    / (log_sq + np.pi * np.pi))
 
@@ -91,3 +71,13 @@ def hooke_stiffness_gamman_N_s_per_m(gamman_table_value, mass_eff_kg, absolute_d
     """
     value = np.asarray(gamman_table_value, dtype=float)
     return value if absolute_damping else value * np.asarray(mass_eff_kg, dtype=float)
+
+
+def _libm(fn, values):
+    """``fn`` (a :mod:`math` function, i.e. the C library's) element by element."""
+    arr = np.asarray(values, dtype=float)
+    return np.array([fn(float(v)) for v in arr.ravel()]).reshape(arr.shape)
+
+
+def _libm_pow(base, exponent):
+    return _libm(lambda x: math.pow(x, exponent), base)

@@ -206,3 +206,36 @@ def _check_restitution(e, allow_zero):
         valid = "0 <= e <= 1" if allow_zero else "0 < e <= 1"
         raise ValueError(f"restitution e = {first!r}: must satisfy {valid}")
     return arr
+
+
+_KSECTION_POINTS = 33  # candidates per round of :func:`invert_decreasing`
+_KSECTION_ROUNDS = 5  # each round shrinks the bracket by 32
+
+
+def invert_decreasing(e_of, target, *, coarse_steps, fine_steps=None, scale=1.0, decades=3.0):
+    """A damping parameter ``p >= 0`` with ``e_of(p) = target``, for ``e`` decreasing in ``p``.
+
+    ``e_of(p_array, steps)`` evaluates the reference at several ``p`` at once
+    (accuracy ``steps``).  The first bracket is ``0`` and ``scale 10^(-decades)``
+    to ``scale 10^decades`` (log spaced); k-section rounds at ``coarse_steps``
+    then shrink it, and three points at ``fine_steps`` (the reference's own
+    accuracy when ``None``) give the value by linear interpolation.
+
+    Returns ``(p, reachable)``; ``p`` is NaN when no bracketed ``p`` gives the target.
+    """
+    grid = np.concatenate([[0.0], scale * np.logspace(-decades, decades, _KSECTION_POINTS - 1)])
+    values = e_of(grid, coarse_steps)
+    if not values[-1] <= target <= values[0]:
+        return float("nan"), False
+    for _ in range(_KSECTION_ROUNDS):
+        k = int(np.clip(np.argmax(values <= target), 1, grid.size - 1))
+        grid = np.linspace(grid[k - 1], grid[k], _KSECTION_POINTS)
+        values = e_of(grid, coarse_steps)
+    k = int(np.clip(np.argmax(values <= target), 1, grid.size - 1))
+    lo, hi = grid[k - 1], grid[k]
+    width = hi - lo
+    fine = np.array([max(lo - 4.0 * width, 0.0), 0.5 * (lo + hi), hi + 4.0 * width])
+    e_fine = e_of(fine, fine_steps)
+    if not e_fine[-1] <= target <= e_fine[0]:
+        return float(0.5 * (lo + hi)), True
+    return float(np.interp(target, e_fine[::-1], fine[::-1])), True

@@ -26,7 +26,7 @@ groups:
     e: [0.3, 0.8]
     limit_force: true
   - name: hertz_stiffness
-    model: hertz_stiffness
+    model: hertz/stiffness
     kn: 5.0e+7
     gamman: [0.0, 6.0e+8]
     rho: 2500

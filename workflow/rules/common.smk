@@ -1,8 +1,9 @@
 # Validate the config, then plan: the batches are known before any job runs.
+import glob
 import os
 
-from mastercurve.config import load_schema, validated_config
-from mastercurve.plan import ConfigError, batch_names, plan_cases
+from mastercurve.pipeline.config import ConfigError, load_schema, validated_config
+from mastercurve.pipeline.plan import batch_names, plan_cases
 
 SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
 try:
@@ -11,10 +12,8 @@ try:
 except ConfigError as err:
     raise WorkflowError(f"invalid config: {err}") from None
 BATCHES = batch_names(PLAN)
-TEMPLATES = [
-    os.path.join(workflow.basedir, "liggghts_templates", name)
-    for name in ("drop_linear.in", "drop_hertz.in", "drop_hertz_stiffness.in", "batch.in")
-]
+# every template (scene skeletons, contact decks, batch driver, included decks): editing any re-runs the batches
+TEMPLATES = sorted(glob.glob(os.path.join(workflow.basedir, "liggghts_templates", "*.in")))
 
 
 def batch_states(wildcards):

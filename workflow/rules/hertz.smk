@@ -17,10 +17,7 @@ rule hertz:
 rule hertz_pipeline:
     input:
         config=HERTZ_CONFIG,
-        templates=[
-            os.path.join(workflow.basedir, "liggghts_templates", name)
-            for name in ("drop_hertz.in", "drop_hertz_stiffness.in", "drop_linear.in")
-        ],
+        templates=TEMPLATES,
     output:
         cases=f"{HERTZ_DIR}/results/cases.csv",
     log:

@@ -6,7 +6,7 @@
 # Paths are relative to the working directory (the repository root), as results/ is.
 # LIGGGHTS: the config's `liggghts` key, or $MASTERCURVE_LIGGGHTS (wins).
 from mastercurve.io.runner import liggghts_version
-from mastercurve.regression import SOURCE_PATTERNS, read_yaml, sources_digest
+from mastercurve.studies.regression import SOURCE_PATTERNS, read_yaml, sources_digest
 
 REGRESSION_CONFIG = "config/regression.yaml"
 REGRESSION_GOLDEN = "tests/golden/coefficients.json"

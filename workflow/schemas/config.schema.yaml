@@ -33,6 +33,24 @@ $defs:
       - allOf:
           - $ref: "#/$defs/range"
           - properties: {start: {$ref: "#/$defs/nonnegative"}, stop: {$ref: "#/$defs/nonnegative"}}
+  poisson: {type: number, minimum: 0, maximum: 0.5}
+  poisson_values:
+    description: a number in [0, 0.5] (LIGGGHTS requires 0 <= poissonsRatio <= 0.5), a list or a range
+    oneOf:
+      - $ref: "#/$defs/poisson"
+      - {type: array, minItems: 1, items: {$ref: "#/$defs/poisson"}}
+      - allOf:
+          - $ref: "#/$defs/range"
+          - properties: {start: {$ref: "#/$defs/poisson"}, stop: {$ref: "#/$defs/poisson"}}
+  restitution: {type: number, exclusiveMinimum: 0.05, maximum: 1}
+  restitution_values:
+    description: requested coefficientRestitution, 0.05 < e <= 1 (LIGGGHTS' limits), a list or a range
+    oneOf:
+      - $ref: "#/$defs/restitution"
+      - {type: array, minItems: 1, items: {$ref: "#/$defs/restitution"}}
+      - allOf:
+          - $ref: "#/$defs/range"
+          - properties: {start: {$ref: "#/$defs/restitution"}, stop: {$ref: "#/$defs/restitution"}}
   timestep:
     description: >
       dt = t_c / steps_per_contact (t_c = pi sqrt(m / kappa); Hertz: the undamped Hertz contact
@@ -73,21 +91,26 @@ properties:
       properties:
         name: {type: string, pattern: "^[A-Za-z0-9_]+$(?!\\n)", description: "letters, digits and _"}
         model:
-          enum: [hooke_stiffness, hertz, hertz_stiffness]
+          enum: [hooke/stiffness, hooke, hertz, hertz/stiffness]
           description: >
-            LIGGGHTS contact model (default hooke_stiffness): hooke/stiffness with absolute damping
-            (kappa, eta or Pi), hertz (youngs_modulus, poisson_ratio, the wall's, e) or
-            hertz/stiffness (kn, gamman); docs/hertz.md
+            LIGGGHTS contact model, spelled as LIGGGHTS spells it (default hooke/stiffness):
+            hooke/stiffness with absolute damping (kappa, eta or Pi), hooke (youngs_modulus,
+            poisson_ratio, the wall's, e, characteristic_velocity), hertz (youngs_modulus,
+            poisson_ratio, the wall's, e) or hertz/stiffness (kn, gamman); docs/hertz.md
         kappa: {$ref: "#/$defs/positive_values"}
         rho: {$ref: "#/$defs/positive_values"}
         diameter: {$ref: "#/$defs/positive_values"}
         eta: {$ref: "#/$defs/nonnegative_values"}
         Pi: {$ref: "#/$defs/nonnegative_values"}
         youngs_modulus: {$ref: "#/$defs/positive_values", description: "sphere's Young's modulus in Pa (model hertz)"}
-        poisson_ratio: {$ref: "#/$defs/nonnegative_values", description: "sphere's Poisson's ratio, < 0.5"}
+        poisson_ratio: {$ref: "#/$defs/poisson_values", description: "sphere's Poisson's ratio, 0 <= nu <= 0.5"}
         youngs_modulus_wall: {$ref: "#/$defs/positive", description: "wall's Young's modulus in Pa"}
-        poisson_ratio_wall: {$ref: "#/$defs/nonnegative", description: "wall's Poisson's ratio, < 0.5"}
-        e: {$ref: "#/$defs/positive_values", description: "requested coefficientRestitution, 0.05 < e <= 1"}
+        poisson_ratio_wall: {$ref: "#/$defs/poisson", description: "wall's Poisson's ratio, 0 <= nu <= 0.5"}
+        e: {$ref: "#/$defs/restitution_values"}
+        characteristic_velocity:
+          type: number
+          minimum: 0.01
+          description: "model hooke's characteristicVelocity in m/s (>= 1e-2, LIGGGHTS' SI check)"
         kn: {$ref: "#/$defs/positive_values", description: "hertz/stiffness kn in Pa: kn(delta) = kn sqrt(R delta)"}
         gamman:
           $ref: "#/$defs/nonnegative_values"
@@ -99,11 +122,15 @@ properties:
         limit_force: {type: boolean}
         full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
       oneOf:
+        # one branch per contact law (mastercurve.models.LAWS)
         - required: [kappa, eta]
-          properties: {model: {const: hooke_stiffness}}
+          properties: {model: {const: hooke/stiffness}}
         - required: [kappa, Pi]
-          properties: {model: {const: hooke_stiffness}}
+          properties: {model: {const: hooke/stiffness}}
+        - required: [model, youngs_modulus, poisson_ratio, youngs_modulus_wall, poisson_ratio_wall, e,
+                     characteristic_velocity]
+          properties: {model: {const: hooke}}
         - required: [model, youngs_modulus, poisson_ratio, youngs_modulus_wall, poisson_ratio_wall, e]
           properties: {model: {const: hertz}}
         - required: [model, kn, gamman]
-          properties: {model: {const: hertz_stiffness}}
+          properties: {model: {const: hertz/stiffness}}

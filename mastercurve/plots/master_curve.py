@@ -8,10 +8,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .io.files import atomic_path  # noqa: E402
-from .physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
+from ..io.files import atomic_path  # noqa: E402
+from ..physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
                              restitution_of_damping_ratio)
-from .physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
+from ..physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
 
 PI_AXIS_MAX = 1.6  # past critical damping (1.447); beyond it every case is stuck at e = 0
 SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diameter": ("D", "m")}

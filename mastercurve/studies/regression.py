@@ -26,9 +26,9 @@ from typing import NamedTuple
 import numpy as np
 import yaml
 
-from .physics.fit import fit_cubic
-from .physics.paper import EQ11_COEFFICIENTS, restitution_eq11
-from .summary import COEFFICIENT_NAMES, FIT_PI_RANGE, fit_points
+from ..physics.fit import fit_cubic
+from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11
+from ..studies.master_curve import COEFFICIENT_NAMES, FIT_PI_RANGE, fit_points
 
 # max |e_liggghts - e_exact| * N over the paper grid (Pi <= 1, 13,295 rebounding cases,
 # NumPy replica = LIGGGHTS bit for bit): 0.579 at N = 1024, 0.580 at N = 2048; rounded up.
@@ -271,7 +271,7 @@ def paper_comparison(points, e_error_constant=E_ERROR_CONSTANT):
     Parameters
     ----------
     points : pandas.DataFrame
-        Fit points (:func:`mastercurve.summary.fit_points`) with ``Pi``,
+        Fit points (:func:`mastercurve.studies.master_curve.fit_points`) with ``Pi``,
         ``e_liggghts``, ``steps_per_contact``, ``n_steps``.
 
     Returns

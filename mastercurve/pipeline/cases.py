@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .physics.integrator import restitution_from_frame
+from ..models import SCENES, law_columns
 
 # Columns of results/cases.csv (a contract: README, tests and other rules rely on them).
 CASE_COLUMNS = [
@@ -13,10 +13,12 @@ CASE_COLUMNS = [
     "dt", "steps_per_contact", "n_steps", "t_contact", "t_end_exact",
     "e_liggghts", "e_numpy", "e_exact", "e_exact_no_gravity",
     "status", "reason", "overlap_max_over_radius", "z_liggghts", "vz_liggghts", "batch",
-    # Hertz models (docs/hertz.md; NaN for hooke_stiffness rows), appended so the columns above keep their places
+    # the Hertz laws' columns (docs/hertz.md), appended so the columns above keep their places
     "model", "impact_speed", "youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall",
     "e_requested", "kn_hertz", "gamman_hertz", "k_hertz", "damping_hertz", "damping_exponent", "Pi_hertz",
 ]
+# every other column a law owns (the registry's order) comes after them, so a new law only appends
+CASE_COLUMNS += [c for c in law_columns() if c not in CASE_COLUMNS]
 OVERLAP_LIMIT = 1.0  # peak overlap / radius beyond which the plane wall flips its normal
 
 
@@ -63,8 +65,13 @@ def assemble_cases(plan, states, references):
             raise ValueError(f"{name} lack {missing.size} planned case(s), first case_id {int(missing[0])}")
     cases = plan.merge(states, on="case_id", validate="one_to_one").merge(references, on="case_id",
                                                                          validate="one_to_one")
-    e, in_contact = restitution_from_frame(cases["z"].to_numpy(), cases["vz"].to_numpy(), cases["radius"].to_numpy(),
-                                           cases["h0"].to_numpy(), cases["gravity"].to_numpy())
+    e = np.full(len(cases), np.nan)
+    in_contact = np.zeros(len(cases), dtype=bool)
+    for name, rows in cases.groupby("scene", sort=False):
+        sel = (cases["scene"] == name).to_numpy()
+        e[sel], in_contact[sel] = SCENES[name].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(),
+                                                       rows["radius"].to_numpy(), rows["h0"].to_numpy(),
+                                                       rows["gravity"].to_numpy())
     cases["e_liggghts"] = e
     cases["z_liggghts"] = cases["z"]
     cases["vz_liggghts"] = cases["vz"]

@@ -2,7 +2,7 @@
 
 A thin bridge from a list of contacts (a user's material, or the contacts
 read from a user's deck) to the pipeline's own planner
-(:func:`mastercurve.plan.plan_cases`) and batch runner
+(:func:`mastercurve.pipeline.plan.plan_cases`) and batch runner
 (:func:`mastercurve.io.batch.simulate_batch`): one config group per contact,
 all of them in one LIGGGHTS process.  No deck or runner code lives here.
 """
@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .io.batch import simulate_batch
-from .physics.integrator import restitution_from_frame
-from .physics.linear import STANDARD_GRAVITY_M_PER_S2
-from .plan import ConfigError, plan_cases
+from ..io.batch import simulate_batch
+from ..physics.integrator import restitution_from_frame
+from ..physics.linear import STANDARD_GRAVITY_M_PER_S2
+from ..pipeline.plan import ConfigError, plan_cases
 
 ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS process
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .physics.fit import fit_cubic, residuals
-from .physics.linear import PI_CRITICAL, restitution_of_damping_ratio
-from .physics.paper import EQ11_COEFFICIENTS, restitution_eq11, restitution_eq14, restitution_eq14_of_pi
+from ..physics.fit import fit_cubic, residuals
+from ..physics.linear import PI_CRITICAL, restitution_of_damping_ratio
+from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11, restitution_eq14, restitution_eq14_of_pi
 
 # eq 11 is a cubic with its only real root at Pi = 1 exactly (e = 0 there):
 # the paper's curve covers 0 <= Pi <= 1, and so does our fit.

@@ -8,12 +8,16 @@ import re
 import jsonschema
 import yaml
 
-from .plan import ConfigError
+from ..models import DEFAULT_LAW, OLD_SPELLINGS
 
 # YAML 1.2 (and JSON) read 1e-4 and 1.0e3 as numbers; PyYAML (YAML 1.1) reads
 # them as strings.  Numbers written either way mean the same to a user.
 _YAML12_FLOAT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$")
-_TEXT_KEYS = {"name", "liggghts", "sweep_groups"}
+_TEXT_KEYS = {"name", "liggghts", "sweep_groups", "model"}
+
+
+class ConfigError(ValueError):
+    """A config value the pipeline refuses; the message names the key and what is valid."""
 
 
 def coerce_numbers(value, key=None):
@@ -82,13 +86,13 @@ def _exactly_one_of(schema, instance=None):
     """Keys of which a ``oneOf`` of ``required`` branches wants exactly one, or None.
 
     Branches may also pin a ``model`` (``properties: {model: {const: ...}}``);
-    only those of the instance's model (default ``hooke_stiffness``) count, and
+    only those of the instance's model (default ``DEFAULT_LAW``) count, and
     the keys they all require (``kappa``) are left out: ``['eta', 'Pi']``.
     """
     branches = schema.get("oneOf", []) if isinstance(schema, dict) else []
     if not branches or not all("required" in b and set(b) <= {"required", "properties"} for b in branches):
         return None
-    model = instance.get("model", "hooke_stiffness") if isinstance(instance, dict) else "hooke_stiffness"
+    model = instance.get("model", DEFAULT_LAW) if isinstance(instance, dict) else DEFAULT_LAW
     same = [b for b in branches if b.get("properties", {}).get("model", {}).get("const", model) == model]
     if len(same) < 2:
         return None
@@ -159,6 +163,11 @@ def _non_finite(value, path=()):
     return []
 
 
+def _groups(config):
+    groups = config.get("groups") if isinstance(config, dict) else None
+    return groups if isinstance(groups, list) else []
+
+
 def config_errors(config, schema):
     """Every problem the schema (and the checks it cannot express) finds in ``config``, one line each.
 
@@ -166,6 +175,11 @@ def config_errors(config, schema):
     value and what would be valid, e.g.
     ``config key groups[0].kappa: -1 is not > 0 (valid: a number, a list ...)``.
     """
+    old = [f"config key groups[{i}].model: {g['model']!r} is the old spelling; write {OLD_SPELLINGS[g['model']]!r} "
+           "(LIGGGHTS' own model name)" for i, g in enumerate(_groups(config))
+           if isinstance(g, dict) and isinstance(g.get("model"), str) and g["model"] in OLD_SPELLINGS]
+    if old:
+        return old
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: [str(p) for p in e.absolute_path])
     lines = [line for e in errors for line in format_validation_error(e, schema)]

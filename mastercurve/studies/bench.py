@@ -1,6 +1,6 @@
 """Benchmark: our pipeline on the paper grid against the paper's method and against the floor.
 
-``python -m mastercurve.bench`` (``make bench``) measures, in one run on one machine:
+``python -m mastercurve.studies.bench`` (``make bench``) measures, in one run on one machine:
 
 1. the pipeline on ``config/paper.yaml`` (``snakemake --cores 2``): wall, CPU
    and peak memory, and where the CPU time went;
@@ -34,12 +34,12 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .config import coerce_numbers
-from .io.batch import loop_seconds, simulate_batch
-from .io.runner import liggghts_version, resolve_binary
-from .physics.integrator import liggghts_verlet
-from .physics.linear import exact_rebound
-from .plan import plan_cases
+from ..pipeline.config import coerce_numbers
+from ..io.batch import loop_seconds, simulate_batch
+from ..io.runner import liggghts_version, resolve_binary
+from ..physics.integrator import liggghts_verlet
+from ..physics.linear import exact_rebound
+from ..pipeline.plan import plan_cases
 
 REPO = Path(__file__).resolve().parents[1]
 PAPER_CONFIG = REPO / "config" / "paper.yaml"

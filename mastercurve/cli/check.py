@@ -32,16 +32,16 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .io.deckread import read_deck
-from .physics.hertz import (TSUJI_EXPONENT, VISCOELASTIC_EXPONENT, expected_restitution_error_hertz, hertz_contact_time_s,
+from ..io.deckread import read_deck
+from ..physics.hertz import (TSUJI_EXPONENT, VISCOELASTIC_EXPONENT, expected_restitution_error_hertz, hertz_contact_time_s,
                              hertz_parameters_from_material, hertz_rebound, hertz_stiffness_parameters, pi_hertz,
                              steps_for_restitution_error_hertz)
-from .physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
+from ..physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
                             hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
-from .physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_rebound, restitution_no_gravity,
+from ..physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_rebound, restitution_no_gravity,
                              sphere_mass_kg)
-from .physics.stability import expected_restitution_error, largest_stable_dt_s, steps_for_restitution_error
-from .verify import SceneCase, measure_restitution
+from ..physics.stability import expected_restitution_error, largest_stable_dt_s, steps_for_restitution_error
+from .measure import SceneCase, measure_restitution
 
 HERTZ_MODELS = ("hertz", "hertz/stiffness")
 SCENE_MODEL = {"hooke": "hooke_stiffness", "hooke/stiffness": "hooke_stiffness", "hertz": "hertz",
@@ -219,7 +219,7 @@ def hertz_contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
     """``(k_H, c, a, e_requested, scene_law, notes)`` of a Hertz contact as LIGGGHTS computes them.
 
     ``scene_law`` holds the planner keys of a ``model: hertz`` / ``hertz_stiffness``
-    group (the LIGGGHTS scene of :mod:`mastercurve.verify`).
+    group (the LIGGGHTS scene of :mod:`mastercurve.cli.measure`).
     """
     notes = []
     if model.model == "hertz/stiffness":

@@ -21,12 +21,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .io.batch import simulate_batch
-from .physics.accurate import accurate_rebound
-from .physics.integrator import liggghts_verlet, restitution_from_frame
-from .physics.laws import LinearSpringDashpot
-from .physics.linear import exact_rebound
-from .plan import plan_cases
+from ..io.batch import simulate_batch
+from ..physics.accurate import accurate_rebound
+from ..physics.integrator import liggghts_verlet, restitution_from_frame
+from ..physics.laws import LinearSpringDashpot
+from ..physics.linear import exact_rebound
+from ..pipeline.plan import plan_cases
 
 LADDER = tuple(8 * 2 ** k for k in range(11))  # 8 .. 8192 steps per contact
 PAPER_DT_S = 1e-8  # the paper's time step

@@ -1,6 +1,6 @@
 """Console script ``mastercurve``: ``calibrate`` a material, ``check`` a LIGGGHTS deck.
 
-Wiring only: arguments in, :mod:`mastercurve.calibrate` / :mod:`mastercurve.check`
+Wiring only: arguments in, :mod:`mastercurve.cli.calibrate` / :mod:`mastercurve.cli.check`
 called, a table (or ``--json``) out.  Exit codes: 0 fine; 1 ``--strict`` and
 warnings were found; 2 bad input (the message names the value); 3 LIGGGHTS failed.
 """
@@ -16,10 +16,10 @@ import sys
 from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate
 from .calibrate_hertz import HERTZ_DEFAULT_STEPS_PER_CONTACT, HertzCalibrationError, HertzMaterial, calibrate_hertz
 from .check import DEFAULT_ERROR_TARGET, check_deck
-from .io.deckread import DeckReadError
-from .io.runner import LiggghtsError
-from .physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
-from .plan import DEFAULT_STEPS_PER_CONTACT
+from ..io.deckread import DeckReadError
+from ..io.runner import LiggghtsError
+from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
+from ..pipeline.plan import DEFAULT_STEPS_PER_CONTACT
 
 EXIT_OK, EXIT_WARNINGS, EXIT_INPUT, EXIT_LIGGGHTS = 0, 1, 2, 3
 CSV_COLUMNS = ("rho", "diameter", "kappa", "e")  # required; optional: h0 or impact_velocity, limit_force, label

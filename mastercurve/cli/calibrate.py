@@ -7,7 +7,7 @@ For each material (rho, D, kappa) and target restitution e:
 * eta from the paper's eq 11 (flagged where e is outside its range) and eq 14;
 * the exact e each of those eta values really gives, at the impact speed;
 * one LIGGGHTS run of the single-sphere scene with the recommended eta at
-  the recommended dt (:mod:`mastercurve.verify`);
+  the recommended dt (:mod:`mastercurve.cli.measure`);
 * a LIGGGHTS snippet (``model hooke/stiffness`` with absolute damping).
 """
 
@@ -17,12 +17,12 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .physics.inverse import eta_exact, eta_no_gravity, pi_eq11, pi_eq14
-from .physics.linear import (PI_CRITICAL, STANDARD_GRAVITY_M_PER_S2, contact_time_s, eta_from_pi, exact_rebound,
+from ..physics.inverse import eta_exact, eta_no_gravity, pi_eq11, pi_eq14
+from ..physics.linear import (PI_CRITICAL, STANDARD_GRAVITY_M_PER_S2, contact_time_s, eta_from_pi, exact_rebound,
                              pi_group, restitution_no_gravity, sphere_mass_kg)
-from .physics.stability import expected_restitution_error, largest_stable_dt_s
-from .plan import DEFAULT_STEPS_PER_CONTACT
-from .verify import SceneCase, measure_restitution
+from ..physics.stability import expected_restitution_error, largest_stable_dt_s
+from ..pipeline.plan import DEFAULT_STEPS_PER_CONTACT
+from .measure import SceneCase, measure_restitution
 
 DEFAULT_H0_M = 1.0  # the paper's drop height (impact speed 4.43 m/s) when none is given
 SNIPPET_PARTICLE_TYPE = 1  # the snippet uses one atom type for the particles and the wall

@@ -1,0 +1,74 @@
+"""What ``model hertz`` and ``model hertz/stiffness`` share: the RK4 reference, stability, Pi_H and columns.
+
+Both give ``F = k_H x^(3/2) + c x^a x'`` (:mod:`mastercurve.physics.hertz`, eq 1);
+each law module derives ``k_hertz``, ``damping_hertz`` and ``damping_exponent``
+from its own keys and uses these functions for the rest.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..physics.accurate import accurate_rebound
+from ..physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
+from ..physics.laws import HertzDamped
+from ..physics.linear import Rebound
+from ..physics.stability import is_stable, largest_stable_dt_s
+from .base import MIN_COEFFICIENT_RESTITUTION, by_criterion, column
+
+HERTZ_COLUMNS = ("k_hertz", "damping_hertz", "damping_exponent", "Pi_hertz")
+
+
+def finish(cases):
+    """``Pi_hertz`` (eq 3) and ``t_contact`` (the undamped Hertz contact time at the impact speed)."""
+    cases["Pi_hertz"] = pi_hertz(cases["damping_hertz"], column(cases, "rho"), column(cases, "diameter"),
+                                 cases["k_hertz"], cases["damping_exponent"], cases["impact_speed"])
+    cases["t_contact"] = hertz_contact_time_s(column(cases, "mass"), cases["k_hertz"], cases["impact_speed"])
+    return cases
+
+
+def reference(cases, gravity_m_per_s2, steps_per_contact=None):
+    """Accurate RK4 rebound at ``steps_per_contact`` per Hertz contact time (default: converged to < 3e-6).
+
+    ``t_separation_s`` adds, with ``limitForce on``, a bound on the flight out of
+    the overlap after the force vanishes: at most the peak overlap at ``e v0``.
+    """
+    steps = REFERENCE_STEPS_PER_CONTACT if steps_per_contact is None else steps_per_contact
+
+    def one(rows, limit_force):
+        law = HertzDamped.of(rows["k_hertz"], rows["damping_hertz"], rows["damping_exponent"], len(rows))
+        tc, v0 = column(rows, "t_contact"), column(rows, "impact_speed")
+        rb = accurate_rebound(column(rows, "mass"), law, v0, tc / steps, contact_time_s=tc,
+                              gravity_m_per_s2=gravity_m_per_s2, limit_force=limit_force)
+        t_sep = rb.t_end_s
+        if limit_force:
+            t_sep = t_sep + rb.overlap_max_m / (np.maximum(rb.e, MIN_COEFFICIENT_RESTITUTION) * v0)
+        return Rebound(e=rb.e, t_end_s=rb.t_end_s, overlap_max_m=rb.overlap_max_m, leaves=rb.leaves,
+                       t_separation_s=t_sep)
+
+    return by_criterion(cases, one)
+
+
+def e_no_gravity(cases):
+    return reference(cases, 0.0).e
+
+
+def _linearised(cases):
+    return linearised_at_peak(column(cases, "mass"), cases["k_hertz"], cases["damping_hertz"],
+                              cases["damping_exponent"], cases["impact_speed"])
+
+
+def stable(cases, dt_s):
+    """Stability of LIGGGHTS' step at the stiffest point of the contact (the peak overlap, linearised)."""
+    k, c = _linearised(cases)
+    return is_stable(column(cases, "mass"), k, c, dt_s)
+
+
+def largest_stable_dt(cases):
+    k, c = _linearised(cases)
+    return largest_stable_dt_s(column(cases, "mass"), k, c)
+
+
+COMMON = dict(pi_column="Pi_hertz", reference=reference, e_no_gravity=e_no_gravity, closed_form=False,
+              stable=stable, largest_stable_dt=largest_stable_dt, stiffness_column="k_hertz",
+              damping_column="damping_hertz", stiffness_label="k_H [N/m^1.5]", damping_label="c [N s/m^(1+a)]")

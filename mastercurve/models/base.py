@@ -1,0 +1,233 @@
+"""The two contracts of the project: a *contact law* and a *scene*.
+
+Everything generic (planner, references, deck rendering, the case table, the
+studies, the plots, ``mastercurve check`` and ``calibrate``) asks a law or a
+scene from the registries of :mod:`mastercurve.models` and never branches on
+a law's name.  A law is data plus pointers to the pure functions of
+:mod:`mastercurve.physics` that already exist, the way scipy's RK23 is a
+tableau run by one kernel, not a framework.
+
+A contact law (:class:`ContactLaw`) must
+
+1. carry LIGGGHTS' own model name as ``name`` (``hooke/stiffness``): that one
+   spelling is the config's ``model``, the CLI's ``--model``, the value of the
+   ``model`` column and the key of ``LAWS``;
+2. name its deck fragment ``template`` (``liggghts_templates/contact_*.in``):
+   the ``fix property/global`` tables of the law and the two variables
+   ``contact_model`` and ``contact_settings`` that the scene skeleton puts on
+   its ``fix wall/gran`` line; ``deck_values(rows, n_types)`` fills it;
+3. list its config keys with their bounds (``keys``: ``{key: Bound}``),
+   the keys of which exactly one must be given (``one_of``, e.g. eta or Pi)
+   and the plan columns it owns (``columns``, appended to the plan and to
+   ``results/cases.csv`` in this order);
+4. ``derive(cases)``: from rows holding ``mass``, ``radius``, ``rho``,
+   ``diameter``, ``impact_speed`` and its keys, add its columns, the two
+   force parameters ``force_columns`` of its replica force, ``t_contact``
+   (its contact time scale) and its Pi group ``pi_column``;
+5. ``liggghts_force(overlap, vn, p1, p2, radius, mass)``: the normal force
+   operation for operation as LIGGGHTS computes it (before ``limitForce``);
+6. ``reference(cases, gravity_m_per_s2, limit_force, steps_per_contact)``:
+   the reference rebound of each row (a
+   :class:`~mastercurve.physics.linear.Rebound`), the closed form where one
+   exists (``closed_form``) or the accurate RK4 of
+   :mod:`mastercurve.physics.accurate` at ``steps_per_contact``
+   (``None``: the law's reference accuracy);
+7. ``largest_stable_dt(cases)``: the largest time step at which LIGGGHTS'
+   scheme stays stable for each row;
+8. ``scheme_error_coefficient`` ``C``: LIGGGHTS' ``|e - e_ref|`` is about
+   ``C / N`` at ``N`` steps per ``t_contact`` (measured; its source in a comment);
+9. ``collapse_constant`` ``lambda``: ``e(Pi) = e_lin(lambda Pi)`` onto the
+   linear master curve without gravity (``None`` if the law does not collapse);
+10. ``from_deck(lookup)``: its config keys from a user's deck
+    (:class:`DeckLookup`), raising :class:`LawInputError` naming what is missing;
+11. ``calibrate(rows, e_target, gravity_m_per_s2)``: the value of its
+    ``calibrated_key`` that gives the target rebound, and ``snippet(row)``:
+    LIGGGHTS lines to paste.
+
+A scene (:class:`Scene`) must supply the start state and run length of its
+cases (``start``), its deck skeleton and dump columns, its observable
+(``observe``: e from a LIGGGHTS or replica frame) and its reduction to the
+reference problem (``reduce``: ``m*``, ``R*`` and the gravity into the contact).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Mapping
+
+import numpy as np
+
+
+class LawInputError(ValueError):
+    """A value a law cannot take (config, deck, CLI); the message names it and what is valid."""
+
+
+@dataclass(frozen=True)
+class Bound:
+    """The valid values of one config key: ``test(array) -> bool array`` and the words for them."""
+
+    test: Callable[[np.ndarray], np.ndarray]
+    text: str
+
+    def first_bad(self, values):
+        """The first value that fails, or None."""
+        arr = np.asarray(values, dtype=float)
+        bad = arr[~self.test(arr)]
+        return None if bad.size == 0 else float(bad[0])
+
+
+POSITIVE = Bound(lambda a: a > 0, "> 0")
+NON_NEGATIVE = Bound(lambda a: a >= 0, ">= 0")
+
+
+@dataclass(frozen=True)
+class DeckLookup:
+    """What a law may ask of a user's deck for one contact of atom types ``(i, j)``.
+
+    ``pair(name)``: the value at ``(i, j)`` of a ``peratomtypepair`` table;
+    ``per_type(name)``: the values of types ``i`` and ``j`` of a ``peratomtype``
+    table; ``scalar(name)``: a ``scalar`` property; ``has(name)``: whether the
+    deck defines it; ``setting(name)``: an on/off setting of the contact's
+    ``pair_style gran`` or ``fix wall/gran`` line.  Missing values raise
+    :class:`LawInputError` naming the property.  ``what`` names the contact
+    line (``model hertz (fix zwalls1 wall/gran, line 30)``) for messages.
+    """
+
+    pair: Callable[[str], float]
+    per_type: Callable[[str], tuple]
+    scalar: Callable[[str], float]
+    has: Callable[[str], bool]
+    setting: Callable[[str], bool]
+    what: str
+    units: str | None = "si"
+    hard_particles: bool = False
+    soft_particles: bool = False
+
+
+@dataclass(frozen=True)
+class ContactLaw:
+    """One LIGGGHTS normal contact model (see the module docstring for the contract)."""
+
+    name: str
+    summary: str
+    template: str
+    keys: Mapping[str, Bound]
+    columns: tuple
+    force_columns: tuple
+    pi_column: str
+    derive: Callable
+    liggghts_force: Callable
+    reference: Callable
+    e_no_gravity: Callable
+    closed_form: bool
+    stable: Callable
+    largest_stable_dt: Callable
+    scheme_error_coefficient: float
+    collapse_constant: float | None
+    deck_values: Callable
+    from_deck: Callable
+    calibrated_key: str
+    calibrate: Callable
+    snippet: Callable
+    product_order: tuple  # the config keys in the order of the cartesian product of a group ("scene", "damping" too)
+    one_of: tuple = ()  # exactly one of these keys is given ("damping" in product_order)
+    key_columns: Mapping[str, str] = field(default_factory=dict)  # config key -> plan column, where they differ
+    complete_from_deck: Callable = field(default=lambda keys, mass_eff_kg: (keys, []))
+    deck_notes: Callable = field(default=lambda lookup, keys: [])
+    segment_columns: tuple = ()  # columns the spheres of one segment must share (the wall's material)
+    stiffness_column: str = "kappa"  # what the check table shows as stiffness and damping
+    damping_column: str = "eta"
+    stiffness_label: str = "kn [N/m]"
+    damping_label: str = "eta [N s/m]"
+    settings_used: tuple = ("limitForce",)  # on/off settings of the deck line the law interprets
+    settings_refused: tuple = ()  # settings that change the force beyond what the law models
+
+    def column_of(self, key):
+        """The plan column of config key ``key``."""
+        return self.key_columns.get(key, key)
+
+    def expected_error(self, steps_per_contact):
+        """LIGGGHTS' expected ``|e - e_ref|`` at ``N`` steps per contact: ``C / N``."""
+        return self.scheme_error_coefficient / np.asarray(steps_per_contact, dtype=float)
+
+    def steps_for_error(self, error_target):
+        """Steps per contact for an expected error of ``error_target``: ``C / target``."""
+        return self.scheme_error_coefficient / float(error_target)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """One arrangement of spheres that a LIGGGHTS segment simulates (see the module docstring)."""
+
+    name: str
+    summary: str
+    template: str
+    dump_columns: tuple
+    start: Callable  # (cases, rebound, gravity) -> (z0, vz0, t_run)
+    observe: Callable  # (z, vz, radius, h0, gravity) -> (e, in_contact)
+    reduce: Callable  # (mass_i, radius_i, mass_j, radius_j, gravity_normal) -> (m*, R*, g)
+    own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
+    replay: bool = True  # the replica takes every step (bit for bit) or jumps the free flight
+
+
+def by_criterion(cases, rebound_of):
+    """A law's reference for every row, computed per contact-end criterion and put back in row order.
+
+    ``rebound_of(rows, limit_force)`` returns a
+    :class:`~mastercurve.physics.linear.Rebound` for the rows of one criterion
+    (``limit_force`` False: the overlap ends the contact; True: the force does).
+    """
+    from ..physics.linear import Rebound
+
+    lf = cases["limit_force"].to_numpy(dtype=bool)
+    fields = {}
+    for flag in (False, True):
+        sel = lf == flag
+        if sel.any():
+            r = rebound_of(cases[sel], flag)
+            for name, values in r._asdict().items():
+                fields.setdefault(name, np.empty(len(cases), dtype=np.asarray(values).dtype))[sel] = values
+    return Rebound(**fields)
+
+
+def column(cases, name):
+    """A plan column as a float array."""
+    return cases[name].to_numpy(dtype=float)
+
+
+# One home for LIGGGHTS' own bounds on material values (global_properties.cpp, sanity checks)
+POISSON = Bound(lambda a: (a >= 0.0) & (a <= 0.5), "in [0, 0.5] (LIGGGHTS requires 0 <= poissonsRatio <= 0.5)")
+MIN_COEFFICIENT_RESTITUTION = 0.05  # createCoeffRest: 0.05 < coefficientRestitution <= 1 required
+COEFFICIENT_RESTITUTION = Bound(lambda a: (a > MIN_COEFFICIENT_RESTITUTION) & (a <= 1.0),
+                                f"in ({MIN_COEFFICIENT_RESTITUTION}, 1] (LIGGGHTS requires 0.05 < "
+                                "coefficientRestitution <= 1)")
+YOUNGS_MODULUS_SI_RANGE_PA = (5e6, 1e9)  # outside: LIGGGHTS needs soft_particles / hard_particles yes (SI)
+MIN_CHARACTERISTIC_VELOCITY_SI = 1e-2  # createCharacteristicVelocity: >= 1e-2 required for SI units
+
+
+def checked(bound, value, what):
+    """``value`` if ``bound`` holds, else :class:`LawInputError` naming ``what`` and the valid range."""
+    if not (np.isfinite(value) and bound.test(np.asarray(float(value)))):
+        raise LawInputError(f"{what} = {value!r}: must be {bound.text}")
+    return float(value)
+
+
+def material_keys(lookup):
+    """``youngs_modulus``, ``poisson_ratio`` of type i and the same of type j ("wall"), checked, and notes."""
+    y = lookup.per_type("youngsModulus")
+    nu = lookup.per_type("poissonsRatio")
+    notes = []
+    for which, y_t, nu_t in zip(("i", "j"), y, nu):
+        checked(POSITIVE, y_t, f"youngsModulus of type {which}")
+        checked(POISSON, nu_t, f"poissonsRatio of type {which}")
+        if lookup.units == "si" and y_t > YOUNGS_MODULUS_SI_RANGE_PA[1] and not lookup.hard_particles:
+            notes.append(f"youngsModulus = {y_t:g} Pa: LIGGGHTS refuses > 1e9 in SI units without 'hard_particles yes'")
+        if lookup.units == "si" and y_t < YOUNGS_MODULUS_SI_RANGE_PA[0] and not lookup.soft_particles:
+            notes.append(f"youngsModulus = {y_t:g} Pa: LIGGGHTS refuses < 5e6 in SI units without 'soft_particles yes'")
+    keys = {"youngs_modulus": float(y[0]), "poisson_ratio": float(nu[0]), "youngs_modulus_wall": float(y[1]),
+            "poisson_ratio_wall": float(nu[1])}
+    return keys, notes
+
+
+MATERIAL_KEYS = {"youngs_modulus": POSITIVE, "poisson_ratio": POISSON, "youngs_modulus_wall": POSITIVE,
+                 "poisson_ratio_wall": POISSON}

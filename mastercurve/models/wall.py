@@ -1,0 +1,63 @@
+"""The sphere dropped onto a flat wall (Lim 2008): the scenes ``contact`` and ``full_drop``.
+
+Both run in ``liggghts_templates/drop.in``: spheres in a row along x, far
+enough apart never to meet, above a primitive ``zplane`` wall of the last atom
+type; only the final frame is dumped (``id type z vz``, 17 digits).
+
+* ``contact`` starts each sphere touching the wall at the impact speed
+  ``sqrt(2 g h0)`` (free fall is exact) and runs until shortly after the
+  reference contact end (``RUN_MARGIN``); any frame after separation gives the
+  rebound height.
+* ``full_drop`` also falls the whole ``h0`` from rest and rises to the apex,
+  so the shortcut is shown equal, not assumed; each case runs in a segment
+  of its own (a shared segment could let an early bouncer fall back).
+
+The observable is the paper's ``e = sqrt(h / h0)`` with
+``h = z - r + vz^2 / (2 g)`` (:func:`~mastercurve.physics.integrator.restitution_from_frame`).
+The reference problem is the sphere itself on the wall: ``m* = m``,
+``R* = r``, gravity into the wall (``fix_wall_gran_base.h``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..physics.integrator import restitution_from_frame
+from .base import Scene, column
+
+RUN_MARGIN = 0.02  # run past the reference contact end by this fraction of it (the planner adds a few steps)
+TEMPLATE = "drop.in"
+DUMP_COLUMNS = ("id", "type", "z", "vz")
+
+
+def _contact_run_s(cases, rebound):
+    """Run length of the contact itself: to the reference separation (or t_contact if stuck), plus the margin."""
+    return np.where(rebound.leaves, rebound.t_separation_s, column(cases, "t_contact")) * (1.0 + RUN_MARGIN)
+
+
+def start_contact(cases, rebound, gravity_m_per_s2):
+    """``(z0, vz0, t_run)``: touching the wall at the impact speed."""
+    return column(cases, "radius"), -column(cases, "impact_speed"), _contact_run_s(cases, rebound)
+
+
+def start_full_drop(cases, rebound, gravity_m_per_s2):
+    """``(z0, vz0, t_run)``: at rest ``h0`` above the wall; the run ends at the rebound's apex."""
+    h0 = column(cases, "h0")
+    t_fall = np.sqrt(2.0 * h0 / gravity_m_per_s2)
+    t_rise = rebound.e * column(cases, "impact_speed") / gravity_m_per_s2  # to the apex of the rebound
+    t_run = t_fall + _contact_run_s(cases, rebound) + np.where(rebound.leaves, t_rise, 0.0)
+    return column(cases, "radius") + h0, np.zeros(len(cases)), t_run
+
+
+def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):
+    """The reference problem of a sphere on a wall: itself, with the gravity into the wall."""
+    return mass_kg, radius_m, gravity_normal_m_per_s2
+
+
+CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impact speed", template=TEMPLATE,
+                dump_columns=DUMP_COLUMNS, start=start_contact, observe=restitution_from_frame,
+                reduce=reduce_to_wall, replay=True)
+FULL_DROP = Scene(name="full_drop", summary="sphere falling from rest through h0, to the apex of the rebound",
+                  template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=restitution_from_frame,
+                  reduce=reduce_to_wall, own_segment=True, replay=False)
+SCENES = (CONTACT, FULL_DROP)

@@ -1,0 +1,271 @@
+"""From a validated config to the plan: one row per case, grouped into segments and batches.
+
+A *case* is one sphere dropped once.  A *segment* is a set of cases that one
+LIGGGHTS run section simulates together: the same time step, run length,
+scene and contact law, each sphere its own atom type carrying its own contact
+parameters and its own diameter and density, spaced so that no two ever meet.
+A *batch* is one LIGGGHTS process (one Snakemake job) running several
+segments separated by ``clear``.
+
+Nothing here knows a contact law or a scene: a group's ``model`` is looked up
+in :data:`mastercurve.models.LAWS`, its scene in ``SCENES``, and they supply
+the keys, the derived columns, the contact time, the stability limit, the
+reference rebound and the start state (:mod:`mastercurve.models.base`).
+
+Plan columns (SI units): ``PLAN_COLUMNS`` then every law's own columns
+(:func:`mastercurve.models.law_columns`; NaN in the rows of other laws).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pandas as pd
+
+from ..models import DEFAULT_LAW, LAWS, LawInputError, law_columns, law_named, scene_named
+from ..models.base import NON_NEGATIVE, POSITIVE
+from ..physics.linear import impact_speed_m_per_s, sphere_mass_kg
+from ..pipeline.config import ConfigError
+
+MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
+# Smallest steps per contact keeping max |e_liggghts - e_exact| <= 1e-4 over the paper grid
+# (precision study, README "Choosing the time step"): the error is about 0.58 / N.
+DEFAULT_STEPS_PER_CONTACT = 6144
+MAX_SPHERES_PER_SEGMENT = 64  # peratomtypepair tables grow as (spheres + 1)^2
+DT_BIN_RATIO = 1.25  # cases whose dt differ by less than this share a segment (at the smaller dt)
+RUN_EXTRA_STEPS = 4  # steps past the scene's run length
+# RK4 steps per contact of the reference that sets the run length of laws without a closed form
+# (contact end to ~1e-6 t_c); closed forms ignore it
+PLANNING_STEPS_PER_CONTACT = 400
+# Cost model used to balance batches (seconds): per sphere-step and per segment.
+COST_PER_SPHERE_STEP_S = 1e-7
+COST_PER_SEGMENT_S = 2e-3
+SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": POSITIVE}
+PLAN_COLUMNS = ["case_id", "group", "scene", "model", "rho", "diameter", "h0", "gravity", "limit_force", "mass",
+                "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0", "vz0", "t_run", "n_steps",
+                "segment", "sphere", "batch"]
+
+
+def expand_values(spec, key):
+    """Values of one parameter: a number, a list, or ``{start, stop, num, spacing}``.
+
+    ``spacing`` is ``linear`` (default) or ``log``.  Ranges must be non-empty
+    and increasing; the message names ``key``.
+    """
+    if isinstance(spec, dict):
+        start, stop, num = spec["start"], spec["stop"], spec["num"]
+        spacing = spec.get("spacing", "linear")
+        if num < 1:
+            raise ConfigError(f"{key}.num = {num}: a range needs at least 1 value")
+        if num > 1 and not stop > start:
+            raise ConfigError(f"{key}: start = {start}, stop = {stop}: a range must increase (stop > start)")
+        if spacing == "log":
+            if start <= 0:
+                raise ConfigError(f"{key}.start = {start}: a log range needs start > 0")
+            return np.geomspace(start, stop, num)
+        return np.linspace(start, stop, num)
+    if isinstance(spec, list):
+        if not spec:
+            raise ConfigError(f"{key} = []: give at least one value")
+        return np.asarray(spec, dtype=float)
+    return np.asarray([spec], dtype=float)
+
+
+def _group_rows(group, index, defaults):
+    """Cartesian product of one config group, as a list of dicts (keys as the law's plan columns)."""
+    name = group.get("name", f"group{index}")
+    where = f"groups[{index}] ({name})"
+    try:
+        law = law_named(group.get("model", DEFAULT_LAW), f"{where}.model")
+    except LawInputError as err:
+        raise ConfigError(str(err)) from None
+    given = [k for k in law.one_of if k in group]
+    if law.one_of and len(given) != 1:
+        raise ConfigError(f"{where}: give exactly one of {' or '.join(map(repr, law.one_of))}, got {given}")
+    keys = dict(SPHERE_KEYS, **{k: b for k, b in law.keys.items() if k not in law.one_of or k in given})
+    missing = [k for k in keys if k not in group and not (k == "h0" and "h0" in defaults)]
+    if missing:
+        raise ConfigError(f"{where}: model {law.name} needs {missing}")
+    values = {k: expand_values(group.get(k, defaults.get(k)), f"{where}.{k}") for k in keys}
+    for key, arr in values.items():
+        bad = keys[key].first_bad(arr)
+        if bad is not None:
+            raise ConfigError(f"{where}.{key} = {bad!r}: must be {keys[key].text}")
+    values["scene"] = ["contact", "full_drop"] if group.get("full_drop", False) else ["contact"]
+    if given:
+        values["damping"] = values.pop(given[0])
+    timestep = group.get("timestep", defaults["timestep"])
+    base = dict(group=name, model=law.name, limit_force=bool(group.get("limit_force", defaults["limit_force"])),
+                steps_per_contact_requested=timestep.get("steps_per_contact", np.nan),
+                dt_requested=timestep.get("dt_s", np.nan), where=where)
+    order = law.product_order
+    rows = []
+    for combo in itertools.product(*(values[k] for k in order)):
+        row = dict(base)
+        for key, value in zip(order, combo):
+            row[law.column_of(given[0] if key == "damping" else key)] = value
+        rows.append(row)
+    return rows
+
+
+def _refuse_coarse_or_unstable(cases, law):
+    """Refuse time steps that resolve the contact too coarsely or that the law's stability limit forbids."""
+    coarse = (cases["steps_per_contact"] < MIN_STEPS_PER_CONTACT).to_numpy()
+    unstable = ~law.stable(cases, cases["dt"].to_numpy())
+    bad = np.flatnonzero(coarse | unstable)
+    if bad.size:
+        first = cases.iloc[[bad[0]]]
+        row = first.iloc[0]
+        safe_dt = float(law.largest_stable_dt(first)[0])
+        largest = min(row["t_contact"] / MIN_STEPS_PER_CONTACT, safe_dt)
+        values = " ".join(f"{k}={row[law.column_of(k)]:g}" for k in ("rho", "diameter", *law.keys)
+                          if law.column_of(k) in row and pd.notna(row[law.column_of(k)]))
+        raise ConfigError(
+            f"{bad.size} case(s) have a time step too large; first: {row['where']} (model {law.name}) {values}: "
+            f"dt = {row['dt']:.3g} s gives {row['steps_per_contact']:.3g} steps per contact (minimum "
+            f"{MIN_STEPS_PER_CONTACT}) and the stability limit is dt < {safe_dt:.3g} s; largest safe dt = "
+            f"{largest:.3g} s")
+
+
+def _derive(rows, law, gravity):
+    """The planned columns of one law's rows: its own, dt, the reference rebound, start state and run length."""
+    cases = rows.copy()
+    cases["gravity"] = gravity
+    cases["mass"] = sphere_mass_kg(cases["rho"].to_numpy(dtype=float), cases["diameter"].to_numpy(dtype=float))
+    cases["radius"] = 0.5 * cases["diameter"]
+    cases["impact_speed"] = impact_speed_m_per_s(cases["h0"].to_numpy(dtype=float), gravity)
+    cases = law.derive(cases)
+    fixed_dt = cases["dt_requested"].notna()
+    cases["dt"] = np.where(fixed_dt, cases["dt_requested"], cases["t_contact"] / cases["steps_per_contact_requested"])
+    cases["steps_per_contact"] = cases["t_contact"] / cases["dt"]
+    _refuse_coarse_or_unstable(cases, law)
+    rebound = law.reference(cases, gravity, PLANNING_STEPS_PER_CONTACT)
+    for name, part in cases.groupby("scene", sort=False):
+        sel = (cases["scene"] == name).to_numpy()
+        z0, vz0, t_run = scene_named(name).start(part, _take(rebound, sel), gravity)
+        cases.loc[sel, "z0"], cases.loc[sel, "vz0"], cases.loc[sel, "t_run"] = z0, vz0, t_run
+    return cases
+
+
+def _take(rebound, sel):
+    return type(rebound)(*(np.asarray(field)[sel] for field in rebound))
+
+
+def plan_cases(config):
+    """The plan of a validated config, as a DataFrame with one row per case.
+
+    Raises
+    ------
+    ConfigError
+        For values the schema cannot judge (reversed ranges, time steps that
+        are too coarse or unstable), naming the key and the valid range.
+    """
+    gravity = float(config.get("gravity", 9.81))
+    defaults = dict(h0=config.get("h0", 1.0),
+                    timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
+                    limit_force=config.get("limit_force", False))
+    rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
+    if not rows:
+        raise ConfigError("groups: the config defines no cases")
+    all_rows = pd.DataFrame(rows)
+    parts = [_derive(part, LAWS[name], gravity) for name, part in all_rows.groupby("model", sort=False)]
+    cases = pd.concat(parts).sort_index(kind="stable").reset_index(drop=True)
+    columns = PLAN_COLUMNS + [c for c in law_columns() if c not in PLAN_COLUMNS]
+    for column in columns:
+        if column not in cases:
+            cases[column] = np.nan
+    cases["case_id"] = np.arange(len(cases), dtype=np.int64)
+    cases["segment"], cases["sphere"], cases["dt"], cases["n_steps"] = _segments(
+        cases, float(config.get("dt_bin_ratio", DT_BIN_RATIO)))
+    cases["steps_per_contact"] = cases["t_contact"] / cases["dt"]
+    cases["batch"] = _batches(cases, int(config.get("batch_size", 2000)), int(config.get("min_batches", 2)))
+    return cases[columns]
+
+
+def _segment_key(cases):
+    """What the spheres of a segment must share besides dt: scene, h0, criterion, the law and its shared columns.
+
+    A scene with ``own_segment`` (``full_drop``) gives each case a key of its own.
+    """
+    own = cases["scene"].map(lambda s: scene_named(s).own_segment).to_numpy(dtype=bool)
+    solo = pd.Series(np.where(own, cases["case_id"], -1), index=cases.index)
+    shared = pd.Series("", index=cases.index)
+    for name, law in LAWS.items():
+        sel = cases["model"] == name
+        for c in law.segment_columns:
+            shared[sel] = shared[sel] + "|" + cases.loc[sel, c].map(repr)
+    return [cases["scene"], cases["h0"], cases["limit_force"], solo, cases["model"] + shared]
+
+
+def _segments(cases, dt_bin_ratio):
+    """Group cases into segments; return ``(segment, sphere, dt, n_steps)`` per case.
+
+    A segment shares its scene, h0, contact law and its switches (:func:`_segment_key`),
+    time step and run length; its spheres may differ in material and damping (each has its own
+    atom type and its own diameter and density).  Within a scene, cases are
+    binned by time step: a bin takes every case whose own ``dt`` lies within
+    ``dt_bin_ratio`` of the bin's largest, and runs them all at the bin's
+    smallest ``dt`` (so no case gets fewer steps per contact than asked for;
+    ``dt_bin_ratio = 1`` keeps each case's own dt).  Bins are then sorted by
+    run length and cut into segments of ``MAX_SPHERES_PER_SEGMENT``, so that
+    short contacts do not run as long as the longest.
+
+    A scene with ``own_segment`` (a full drop) gets a segment per case: its run
+    ends at its own apex, and a sphere of a shared segment could fall back onto
+    the wall before the highest bouncer reaches its apex.
+    """
+    n = len(cases)
+    own_dt = cases["dt"].to_numpy()
+    t_run = cases["t_run"].to_numpy()
+    key = _segment_key(cases)
+    segment = np.empty(n, dtype=np.int64)
+    sphere = np.empty(n, dtype=np.int64)
+    dt = np.empty(n)
+    n_steps = np.empty(n, dtype=np.int64)
+    next_segment = 0
+    for _, idx in cases.groupby(key, sort=False).indices.items():
+        idx = idx[np.argsort(-own_dt[idx], kind="stable")]
+        start = 0
+        while start < idx.size:
+            stop = start + int(np.searchsorted(-own_dt[idx[start:]], -own_dt[idx[start]] / dt_bin_ratio,
+                                                side="right"))
+            members = idx[start:stop]
+            dt_bin = own_dt[members].min()
+            steps = np.ceil(t_run[members] / dt_bin).astype(np.int64) + RUN_EXTRA_STEPS
+            members, steps = members[np.argsort(-steps, kind="stable")], np.sort(steps)[::-1]
+            for first in range(0, members.size, MAX_SPHERES_PER_SEGMENT):
+                chunk = members[first:first + MAX_SPHERES_PER_SEGMENT]
+                segment[chunk] = next_segment
+                sphere[chunk] = np.arange(1, chunk.size + 1)
+                dt[chunk] = dt_bin
+                n_steps[chunk] = steps[first]  # the longest of the chunk
+                next_segment += 1
+            start = stop
+    return segment, sphere, dt, n_steps
+
+
+def _batches(cases, batch_size, min_batches):
+    """Longest-processing-time packing of segments into batches (deterministic)."""
+    seg = cases.groupby("segment").agg(n=("case_id", "size"), n_steps=("n_steps", "max"))
+    cost = seg["n"] * seg["n_steps"] * COST_PER_SPHERE_STEP_S + COST_PER_SEGMENT_S
+    n_batches = max(int(min_batches), math.ceil(len(cases) / batch_size))
+    n_batches = min(n_batches, len(seg))
+    load = np.zeros(n_batches)
+    batch_of = {}
+    for s in cost.sort_values(ascending=False, kind="stable").index:
+        b = int(np.argmin(load))
+        batch_of[s] = b
+        load[b] += cost[s]
+    return cases["segment"].map(batch_of).to_numpy()
+
+
+def batch_names(plan):
+    """Snakemake wildcard values for the batches of a plan: ``b000``, ``b001``, ..."""
+    return [batch_name(b) for b in sorted(plan["batch"].unique())]
+
+
+def batch_name(batch_index):
+    """Name of batch ``batch_index`` as used in paths."""
+    return f"b{int(batch_index):03d}"

@@ -1,0 +1,58 @@
+"""References for every planned case: the NumPy replica of LIGGGHTS and the law's reference rebound.
+
+Per contact law (:data:`mastercurve.models.LAWS`) and scene: the replica runs
+LIGGGHTS' scheme with the law's own force, operation for operation
+(:func:`~mastercurve.physics.integrator.liggghts_verlet`), and the "exact"
+columns hold the law's reference: the closed form where there is one, else the
+accurate RK4 (converged to < 1e-6 in e, ``tests/unit/test_laws.py``);
+``e_exact_no_gravity`` is the law's e without gravity.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..models import LAWS, SCENES
+from ..physics.integrator import liggghts_verlet
+
+REFERENCE_COLUMNS = ["case_id", "e_numpy", "z_numpy", "vz_numpy", "e_exact", "e_exact_no_gravity",
+                     "exact_leaves", "t_end_exact", "overlap_max_over_radius"]
+
+
+def compute_references(plan):
+    """Reference values of every case of ``plan``, all cases of a law and scene at once.
+
+    Returns a DataFrame with ``REFERENCE_COLUMNS``, sorted by ``case_id``: the
+    NumPy replica's final state and e (same scheme, dt and steps as the
+    LIGGGHTS run; for scenes that jump the free flight the frame just after
+    separation), the reference e with gravity during contact (contact-end
+    criterion of the case's ``limit_force``), its contact end and peak overlap
+    over the radius, and the reference e without gravity.
+    """
+    gravity = plan["gravity"].unique()
+    if gravity.size != 1:
+        raise ValueError(f"one gravity per plan, got {gravity.tolist()}")
+    g = float(gravity[0])
+    parts = []
+    for (model, limit_force, scene_name), part in plan.groupby(["model", "limit_force", "scene"], sort=True):
+        law, scene = LAWS[model], SCENES[scene_name]
+        p1, p2 = (part[c] for c in law.force_columns)
+        final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
+                                part["n_steps"], gravity_m_per_s2=g, limit_force=bool(limit_force),
+                                replay=scene.replay, normal_force=law.liggghts_force)
+        e_numpy, _ = scene.observe(final.z_m, final.vz_m_per_s, part["radius"].to_numpy(), part["h0"].to_numpy(), g)
+        ref = law.reference(part, g)
+        parts.append(pd.DataFrame({
+            "case_id": part["case_id"].to_numpy(),
+            "e_numpy": e_numpy,
+            "z_numpy": final.z_m,
+            "vz_numpy": final.vz_m_per_s,
+            "e_exact": ref.e,
+            "e_exact_no_gravity": np.asarray(law.e_no_gravity(part), dtype=float),
+            "exact_leaves": ref.leaves,
+            "t_end_exact": ref.t_end_s,
+            "overlap_max_over_radius": ref.overlap_max_m / part["radius"].to_numpy(),
+        }))
+    refs = pd.concat(parts, ignore_index=True).sort_values("case_id", ignore_index=True)
+    return refs[REFERENCE_COLUMNS]
