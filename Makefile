@@ -39,7 +39,7 @@ test: install
 	$(SNAKEMAKE) --cores 2 regression
 
 bench: install
-	$(VENV)/bin/python -m mastercurve.bench --out results/bench.json
+	$(VENV)/bin/python -m mastercurve.studies.bench --out results/bench.json
 
 precision: install
 	$(SNAKEMAKE) --cores 2 precision

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from mastercurve.analysis import assemble_cases
+from mastercurve.pipeline.cases import assemble_cases
 from mastercurve.io.batch import simulate_batch
-from mastercurve.plan import DEFAULT_STEPS_PER_CONTACT, ConfigError, plan_cases
-from mastercurve.references import compute_references
+from mastercurve.pipeline.plan import DEFAULT_STEPS_PER_CONTACT, ConfigError, plan_cases
+from mastercurve.pipeline.references import compute_references
 
 pytestmark = pytest.mark.liggghts
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mastercurve.analysis import CASE_COLUMNS, read_cases
+from mastercurve.pipeline.cases import CASE_COLUMNS, read_cases
 
 REPO = Path(__file__).resolve().parents[2]
 TINY = Path(__file__).with_name("tiny.yaml")

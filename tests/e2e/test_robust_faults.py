@@ -19,7 +19,7 @@ import yaml
 from mastercurve.io.batch import simulate_batch, write_states
 from mastercurve.io.dump import DumpError
 from mastercurve.io.runner import BINARY_ENV, LiggghtsError
-from mastercurve.plan import batch_name, plan_cases
+from mastercurve.pipeline.plan import batch_name, plan_cases
 
 pytestmark = pytest.mark.liggghts
 

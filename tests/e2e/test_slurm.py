@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from mastercurve.plan import batch_names
+from mastercurve.pipeline.plan import batch_names
 from slurm.cluster import SlurmCluster, SlurmUnavailable
 
 REPO = Path(__file__).resolve().parents[2]

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 import yaml
 
-from mastercurve.calibrate import CalibrationError, Material, calibrate
-from mastercurve.cli import InputError, materials_from_csv
+from mastercurve.cli.calibrate import CalibrationError, Material, calibrate
+from mastercurve.cli.main import InputError, materials_from_csv
 from mastercurve.physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
                                        hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
 from mastercurve.physics.inverse import (critical_eta_N_s_per_m, eq11_is_monotone, eta_exact, eta_no_gravity, pi_eq11,
@@ -19,7 +19,7 @@ from mastercurve.physics.inverse import (critical_eta_N_s_per_m, eq11_is_monoton
 from mastercurve.physics.linear import (exact_rebound, impact_speed_m_per_s, pi_group, restitution_no_gravity,
                                         sphere_mass_kg)
 from mastercurve.physics.paper import restitution_eq11, restitution_eq14_of_pi
-from mastercurve.plan import DEFAULT_STEPS_PER_CONTACT
+from mastercurve.pipeline.plan import DEFAULT_STEPS_PER_CONTACT
 
 REPO = Path(__file__).resolve().parents[2]
 TARGETS = np.array([0.999, 0.99, 0.9, 0.7, 0.5, 0.3, 0.1, 0.03, 0.01, 1e-3])

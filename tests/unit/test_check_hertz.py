@@ -14,8 +14,8 @@ from pathlib import Path
 import pytest
 
 from mastercurve.calibrate_hertz import HertzCalibrationError, HertzMaterial, calibrate_hertz
-from mastercurve.check import analyse_contacts
-from mastercurve.cli import main
+from mastercurve.cli.check import analyse_contacts
+from mastercurve.cli.main import main
 from mastercurve.io.deckread import read_deck
 from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, coefficient_restitution_for,
                                        gravity_group, hertz_contact_time_s, hertz_parameters_from_material,

@@ -4,7 +4,7 @@ import pytest
 
 from mastercurve.io.deck import (DeckError, FileName, Table, format_value, pair_table, read_template, render,
                                  segment_values)
-from mastercurve.plan import plan_cases
+from mastercurve.pipeline.plan import plan_cases
 
 CONFIG = {"groups": [{"name": "g", "kappa": 1000.0, "rho": 2500.0, "diameter": 0.001, "Pi": [0.0, 0.5]}],
           "timestep": {"steps_per_contact": 64}}

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from mastercurve.config import coerce_numbers
+from mastercurve.pipeline.config import coerce_numbers
 from mastercurve.physics.linear import contact_time_s
-from mastercurve.plan import MAX_SPHERES_PER_SEGMENT, ConfigError, expand_values, plan_cases
+from mastercurve.pipeline.plan import MAX_SPHERES_PER_SEGMENT, ConfigError, expand_values, plan_cases
 
 
 def config(**group):

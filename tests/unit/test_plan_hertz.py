@@ -5,7 +5,7 @@ import pytest
 
 from mastercurve.io.deck import read_template, render, segment_values
 from mastercurve.physics.hertz import hertz_contact_time_s
-from mastercurve.plan import ConfigError, plan_cases
+from mastercurve.pipeline.plan import ConfigError, plan_cases
 
 HERTZ = dict(name="hz", model="hertz", youngs_modulus=5.0e7, poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
              poisson_ratio_wall=0.3, rho=2500, diameter=1.0e-3, e=[0.2, 0.9], h0=[0.05, 1.0])

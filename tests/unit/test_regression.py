@@ -1,4 +1,4 @@
-"""The coefficient regression's pure logic (mastercurve.regression): tolerances, comparison, tables."""
+"""The coefficient regression's pure logic (mastercurve.studies.regression): tolerances, comparison, tables."""
 
 import copy
 
@@ -8,10 +8,10 @@ import pytest
 
 from mastercurve.physics.fit import fit_cubic
 from mastercurve.physics.paper import EQ11_COEFFICIENTS, restitution_eq11
-from mastercurve.regression import (E_ERROR_CONSTANT, MACHINE_EPS, PAPER_ROUNDING, compare, fit_tolerances,
+from mastercurve.studies.regression import (E_ERROR_CONSTANT, MACHINE_EPS, PAPER_ROUNDING, compare, fit_tolerances,
                                     format_comparison, format_paper_comparison, format_update, make_record,
                                     paper_comparison, settings_digest, table)
-from mastercurve.summary import COEFFICIENT_NAMES
+from mastercurve.studies.master_curve import COEFFICIENT_NAMES
 
 N = 2048  # steps per contact of the synthetic records
 N_STEPS = 2300

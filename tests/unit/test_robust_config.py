@@ -14,8 +14,8 @@ import pytest
 import yaml
 from snakemake.utils import update_config
 
-from mastercurve.config import coerce_numbers, config_errors, key_path, load_schema, validated_config
-from mastercurve.plan import ConfigError, plan_cases
+from mastercurve.pipeline.config import coerce_numbers, config_errors, key_path, load_schema, validated_config
+from mastercurve.pipeline.plan import ConfigError, plan_cases
 
 REPO = Path(__file__).resolve().parents[2]
 SCHEMA = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")

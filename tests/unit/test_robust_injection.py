@@ -14,10 +14,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from mastercurve.config import key_path, load_schema, validated_config
+from mastercurve.pipeline.config import key_path, load_schema, validated_config
 from mastercurve.io.deck import (BATCH_TEMPLATE, INCLUDED_DECKS, PLACEHOLDER, SEGMENT_TEMPLATE, DeckError,
                                  read_template, render_batch)
-from mastercurve.plan import ConfigError, plan_cases
+from mastercurve.pipeline.plan import ConfigError, plan_cases
 
 REPO = Path(__file__).resolve().parents[2]
 SCHEMA = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
