@@ -2,27 +2,19 @@
 
 The deck is read by :func:`mastercurve.io.deckread.read_deck` (never run).
 For every particle species against every wall and every pair of species, the
-contact law the deck sets up is turned into a spring ``kn`` and an absolute
-dashpot ``eta`` exactly as LIGGGHTS does (:mod:`mastercurve.physics.hooke`),
-and then into:
+contact's law is looked up in :data:`mastercurve.models.LAWS` by the deck's
+model name, and the law turns the deck's tables into its parameters exactly as
+LIGGGHTS does (``law.from_deck``).  Then, the same way for every law:
 
-* the exact e: with gravity during contact at the impact speed for
-  particle-wall contacts (:func:`~mastercurve.physics.linear.exact_rebound`),
-  without gravity for particle-particle contacts (the same oscillator with
-  ``m* = m_i m_j / (m_i + m_j)``; a pair in free flight feels no net gravity
-  in its relative motion);
-* LIGGGHTS' own e on the single-sphere scene at the deck's dt and impact
-  speed (particle-wall only: the scene is a sphere on a wall);
-* steps per contact, peak overlap over radius, and warnings.
-
-``model hertz`` and ``model hertz/stiffness`` contacts go through the pure
-functions of :mod:`mastercurve.physics.hertz` instead: the law
-``F = k_H x^(3/2) + c x^a x'`` as LIGGGHTS builds it from the deck, the
-reference e by accurate RK4 (with gravity towards the wall, and the force-zero
-contact end with ``limitForce on``), steps per undamped Hertz contact time at
-the impact speed, the expected error ``C / N`` (``C`` = 0.24 hertz, 0.15
-hertz/stiffness; ``docs/hertz.md``), and LIGGGHTS' e on the same single-sphere
-scene through the planner's Hertz groups.
+* the reference e (``law.reference``: closed form or accurate RK4) with
+  gravity during contact at the impact speed for particle-wall contacts, and
+  without gravity for particle-particle contacts, reduced to one sphere with
+  ``m* = m_i m_j / (m_i + m_j)`` and ``R* = R_i R_j / (R_i + R_j)`` (a pair in
+  free flight feels no net gravity in its relative motion);
+* LIGGGHTS' own e on the pipeline's single-sphere scene at the deck's dt and
+  impact speed (particle-wall contacts), all contacts in one LIGGGHTS process;
+* steps per contact, the expected error ``C / N`` of the law, its stability
+  limit, peak overlap over radius, and warnings.
 """
 
 from __future__ import annotations
@@ -31,24 +23,19 @@ import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
+import pandas as pd
 
 from ..io.deckread import read_deck
-from ..physics.hertz import (TSUJI_EXPONENT, VISCOELASTIC_EXPONENT, expected_restitution_error_hertz, hertz_contact_time_s,
-                             hertz_parameters_from_material, hertz_rebound, hertz_stiffness_parameters, pi_hertz,
-                             steps_for_restitution_error_hertz)
-from ..physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
-                            hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
-from ..physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, exact_rebound, restitution_no_gravity,
-                             sphere_mass_kg)
-from ..physics.stability import expected_restitution_error, largest_stable_dt_s, steps_for_restitution_error
+from ..models import LAWS, LawInputError
+from ..models.base import DeckLookup
+from ..physics.effective import effective_mass_kg, effective_radius_m
+from ..physics.linear import sphere_mass_kg
 from .measure import SceneCase, measure_restitution
 
-HERTZ_MODELS = ("hertz", "hertz/stiffness")
-SCENE_MODEL = {"hooke": "hooke_stiffness", "hooke/stiffness": "hooke_stiffness", "hertz": "hertz",
-               "hertz/stiffness": "hertz_stiffness"}  # deck model -> the planner's group model
-DEFAULT_ERROR_TARGET = 1e-4  # |e - e_exact| a deck's dt should reach (LIGGGHTS' error is about 0.6 / N)
-OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the linear contact is suspect
+DEFAULT_ERROR_TARGET = 1e-4  # |e - e_ref| a deck's dt should reach
+OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
+EQ11_PI_RANGE = (0.0, 1.0)  # eq 11 was fitted on 0 <= Pi <= 1 (collapsed Pi for other laws)
 _AXIS = {"xplane": 0, "yplane": 1, "zplane": 2}
 
 
@@ -69,7 +56,12 @@ class Particle:
 
 @dataclass
 class ContactReport:
-    """One contact of the deck (SI units); NaN where not computable (``warnings`` say why)."""
+    """One contact of the deck (SI units); NaN where not computable (``warnings`` say why).
+
+    ``keys`` are the law's parameters as read from the deck (its config keys);
+    ``stiffness``, ``damping`` and ``pi`` are the law's own stiffness, dashpot
+    and Pi group (units in ``stiffness_label``, ``damping_label``).
+    """
 
     kind: str  # "wall" or "pair"
     contact: str
@@ -77,15 +69,18 @@ class ContactReport:
     source: str
     source_line: int
     model: str
-    absolute_damping: bool | None
+    settings: dict
     limit_force: bool
     radius_m: tuple
     density_kg_per_m3: tuple
+    keys: dict = field(default_factory=dict)
     mass_eff_kg: float = math.nan
-    kn_N_per_m: float = math.nan
-    eta_N_s_per_m: float = math.nan
+    radius_eff_m: float = math.nan
+    stiffness: float = math.nan
+    damping: float = math.nan
+    stiffness_label: str = ""
+    damping_label: str = ""
     pi: float = math.nan
-    damping_ratio: float = math.nan
     impact_speed_m_per_s: float = math.nan
     gravity_normal_m_per_s2: float = 0.0
     e_requested: float = math.nan
@@ -94,15 +89,11 @@ class ContactReport:
     e_liggghts: float = math.nan
     liggghts_status: str = "not run"
     liggghts_reason: str = ""
+    contact_time_s: float = math.nan
     steps_per_contact: float = math.nan
     expected_error: float = math.nan
+    dt_stability_limit_s: float = math.nan
     overlap_max_over_radius: float = math.nan
-    # Hertz models: F = k_H x^(3/2) + c x^a x' (kn_N_per_m, eta_N_s_per_m, pi stay NaN)
-    k_hertz_N_per_m1_5: float = math.nan
-    c_hertz: float = math.nan
-    damping_exponent: float = math.nan
-    pi_hertz: float = math.nan
-    scene_law: dict = field(default_factory=dict)  # the planner keys of the LIGGGHTS scene (Hertz models)
     warnings: list = field(default_factory=list)
 
 
@@ -142,155 +133,35 @@ def particles_of(deck):
     return out
 
 
-class _Missing(Exception):
-    pass
+def deck_lookup(deck, model, i_type, j_type):
+    """A :class:`~mastercurve.models.base.DeckLookup` of the deck's tables for atom types ``(i, j)``."""
+    what = f"model {model.model} ({model.source}, line {model.line})"
 
+    def prop(name, style):
+        p = deck.properties.get(name)
+        if p is None:
+            raise LawInputError(f"{what} needs 'fix property/global {name}', which the deck does not define "
+                                "(LIGGGHTS would stop)")
+        if p.style != style:
+            raise LawInputError(f"property/global {name} (line {p.line}) is {p.style}; {what} needs {style}")
+        if style != "scalar" and max(i_type, j_type) > p.n:
+            raise LawInputError(f"property/global {name} (line {p.line}) has {p.n} atom types; type "
+                                f"{max(i_type, j_type)} is not in it")
+        return p
 
-def _prop(deck, name, style, *types, why):
-    prop = deck.properties.get(name)
-    if prop is None:
-        raise _Missing(f"{why} needs 'fix property/global {name}', which the deck does not define "
-                       "(LIGGGHTS would stop)")
-    if prop.style != style:
-        raise _Missing(f"property/global {name} (line {prop.line}) is {prop.style}; {why} needs {style}")
-    if style == "scalar":
-        return prop.values[0]
-    if max(types) > prop.n:
-        raise _Missing(f"property/global {name} (line {prop.line}) has {prop.n} atom types; type {max(types)} is "
-                       "not in it")
-    return prop.pair(*types) if style == "peratomtypepair" else [prop.per_type(t) for t in types]
+    def finite(name, value):
+        value = float(value)
+        if not math.isfinite(value):
+            raise LawInputError(f"property/global {name} = {value!r} for types ({i_type}, {j_type}) is not finite")
+        return value
 
-
-def contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
-    """``(kn, eta, e_requested, notes)`` of one contact as LIGGGHTS computes them."""
-    notes = []
-    e_req = math.nan
-    if "coefficientRestitution" in deck.properties:
-        try:
-            e_req = _prop(deck, "coefficientRestitution", "peratomtypepair", i_type, j_type, why="e")
-        except _Missing:
-            e_req = math.nan
-    if model.model == "hooke/stiffness":
-        why = f"model hooke/stiffness ({model.source}, line {model.line})"
-        kn = _prop(deck, "kn", "peratomtypepair", i_type, j_type, why=why)
-        table, switch = ("gamman_abs", "on") if model.absolute_damping else ("gamman", "off")
-        gamma = _prop(deck, table, "peratomtypepair", i_type, j_type, why=f"{why} with absolute_damping {switch}")
-        eta = float(hooke_stiffness_gamman_N_s_per_m(gamma, mass_eff, model.absolute_damping))
-        if not model.absolute_damping:
-            notes.append(f"absolute_damping off: gamman = {gamma:g} (1/s) is multiplied by m* = {mass_eff:.4g} kg, "
-                         f"so eta = {eta:.4g} N s/m (mass-scaled; set absolute_damping on and gamman_abs if "
-                         "gamman was meant in N s/m)")
-        if not math.isnan(e_req):
-            notes.append(f"coefficientRestitution = {e_req:g} is stated, but model hooke/stiffness does not use it")
-        return kn, eta, e_req, notes
-    why = f"model hooke ({model.source}, line {model.line})"
-    y = _prop(deck, "youngsModulus", "peratomtype", i_type, j_type, why=why)
-    nu = _prop(deck, "poissonsRatio", "peratomtype", i_type, j_type, why=why)
-    e_req = _prop(deck, "coefficientRestitution", "peratomtypepair", i_type, j_type, why=why)
-    v_char = _prop(deck, "characteristicVelocity", "scalar", why=why)
-    if deck.units == "si" and v_char < 1e-2:
-        raise _Missing(f"characteristicVelocity = {v_char!r}: LIGGGHTS requires >= 1e-2 in SI units")
-    if not (0.0 < e_req <= 1.0):
-        raise _Missing(f"coefficientRestitution = {e_req!r} for types ({i_type}, {j_type}): model hooke needs "
-                       "0 < e <= 1 (it takes log(e))")
-    notes.extend(_material_notes(deck, (i_type, j_type), y, nu))
-    y_eff = float(effective_youngs_modulus_Pa(y[0], nu[0], y[1], nu[1]))
-    kn = float(hooke_kn_N_per_m(y_eff, radius_eff, mass_eff, v_char))
-    eta = float(hooke_gamman_N_s_per_m(mass_eff, kn, e_req))
-    return kn, eta, e_req, notes
-
-
-def _material_notes(deck, types, y, nu):
-    """What LIGGGHTS refuses about youngsModulus and poissonsRatio (the deck would stop)."""
-    notes = []
-    for t, y_t, nu_t in zip(types, y, nu):
-        if deck.units == "si" and y_t > 1e9 and not deck.hard_particles:
-            notes.append(f"youngsModulus = {y_t:g} Pa for type {t}: LIGGGHTS refuses > 1e9 in SI units without "
-                         "'hard_particles yes'")
-        if deck.units == "si" and y_t < 5e6 and not deck.soft_particles:
-            notes.append(f"youngsModulus = {y_t:g} Pa for type {t}: LIGGGHTS refuses < 5e6 in SI units without "
-                         "'soft_particles yes'")
-        if not 0.0 <= nu_t <= 0.5:
-            notes.append(f"poissonsRatio = {nu_t:g} for type {t}: LIGGGHTS requires 0 <= nu <= 0.5")
-    return notes
-
-
-def hertz_contact_law(deck, model, i_type, j_type, mass_eff, radius_eff):
-    """``(k_H, c, a, e_requested, scene_law, notes)`` of a Hertz contact as LIGGGHTS computes them.
-
-    ``scene_law`` holds the planner keys of a ``model: hertz`` / ``hertz_stiffness``
-    group (the LIGGGHTS scene of :mod:`mastercurve.cli.measure`).
-    """
-    notes = []
-    if model.model == "hertz/stiffness":
-        why = f"model hertz/stiffness ({model.source}, line {model.line})"
-        kn = _prop(deck, "kn", "peratomtypepair", i_type, j_type, why=why)
-        gamman = _prop(deck, "gamman", "peratomtypepair", i_type, j_type, why=why)
-        k_h, c = hertz_stiffness_parameters(kn, gamman, mass_eff, radius_eff)
-        if "coefficientRestitution" in deck.properties:
-            notes.append("coefficientRestitution is stated, but model hertz/stiffness does not use it")
-        return float(k_h), float(c), VISCOELASTIC_EXPONENT, math.nan, {"kn": kn, "gamman": gamman}, notes
-    why = f"model hertz ({model.source}, line {model.line})"
-    y = _prop(deck, "youngsModulus", "peratomtype", i_type, j_type, why=why)
-    nu = _prop(deck, "poissonsRatio", "peratomtype", i_type, j_type, why=why)
-    e_req = _prop(deck, "coefficientRestitution", "peratomtypepair", i_type, j_type, why=why)
-    if not (0.05 < e_req <= 1.0):
-        raise _Missing(f"coefficientRestitution = {e_req!r} for types ({i_type}, {j_type}): LIGGGHTS needs "
-                       "0.05 < e <= 1")
-    notes.extend(_material_notes(deck, (i_type, j_type), y, nu))
-    p = hertz_parameters_from_material(y[0], nu[0], y[1], nu[1], e_req, mass_eff, radius_eff)
-    law = {"youngs_modulus": y[0], "poisson_ratio": nu[0], "youngs_modulus_wall": y[1], "poisson_ratio_wall": nu[1],
-           "e": e_req}
-    return float(p.k_N_per_m1_5), float(p.c), TSUJI_EXPONENT, e_req, law, notes
-
-
-def _physics_hertz(pending, error_target):
-    """Reference e, steps per Hertz contact time, overlap and warnings of Hertz contacts (in place).
-
-    ``pending``: ``(report, m*, k_H, c, a, v0, g, dt, radius for the overlap, density)`` per contact; all
-    contacts of one contact-end criterion go into one RK4 call (with and without gravity).
-    """
-    for flag in (False, True):
-        items = [p for p in pending if p[0].limit_force == flag]
-        if not items:
-            continue
-        cols = [np.array([p[k] for p in items], dtype=float) for k in range(1, 7)]
-        m, k, c, a, v, g = (np.concatenate([x, x]) for x in cols)
-        g[len(items):] = 0.0
-        ref = hertz_rebound(m, k, c, a, v, g, limit_force=flag)
-        for n, item in enumerate(items):
-            _hertz_report(*item, ref.e[n], ref.e[n + len(items)], ref.overlap_max_m[n], bool(ref.leaves[n]),
-                          error_target)
-
-
-def _hertz_report(report, mass_eff, k_h, c, a, v, g, dt, radius_for_overlap, density, e_ref, e_ref_no_gravity,
-                  overlap_max_m, leaves, error_target):
-    report.mass_eff_kg, report.k_hertz_N_per_m1_5, report.c_hertz, report.damping_exponent = mass_eff, k_h, c, a
-    report.impact_speed_m_per_s, report.gravity_normal_m_per_s2 = v, g
-    d_eq = (6.0 * mass_eff / (math.pi * density)) ** (1.0 / 3.0)  # diameter of a sphere of mass m* and this density
-    report.pi_hertz = float(pi_hertz(c, density, d_eq, k_h, a, v))
-    report.e_exact, report.e_exact_no_gravity = float(e_ref), float(e_ref_no_gravity)
-    report.overlap_max_over_radius = float(overlap_max_m / radius_for_overlap)
-    w = report.warnings
-    if not leaves:
-        w.append("the particle never leaves the contact (e = 0: stuck)" + (" with gravity" if g else ""))
-    if dt is not None:
-        t_c = float(hertz_contact_time_s(mass_eff, k_h, v))
-        report.steps_per_contact = t_c / dt
-        report.expected_error = float(expected_restitution_error_hertz(report.model, report.steps_per_contact))
-        if report.expected_error > error_target:
-            coefficient = expected_restitution_error_hertz(report.model, 1.0)
-            w.append(f"dt = {dt:.3g} s gives {report.steps_per_contact:.3g} steps per Hertz contact time: expected "
-                     f"error in e about {report.expected_error:.2g} ({coefficient:g}/N) > target {error_target:g}; "
-                     f"dt <= {t_c / steps_for_restitution_error_hertz(report.model, error_target):.3g} s would "
-                     "reach it")
-    if report.overlap_max_over_radius > OVERLAP_WARNING:
-        w.append(f"peak overlap {report.overlap_max_over_radius:.3g} radii > {OVERLAP_WARNING:g}: the contact is soft "
-                 "for this impact speed")
-    if not math.isnan(report.e_requested) and abs(report.e_exact - report.e_requested) > error_target:
-        why = [r for r, on in (("gravity", g), ("limitForce on", report.limit_force)) if on]
-        w.append(f"the deck asks for e = {report.e_requested:g} but the contact gives {report.e_exact:.6g} "
-                 f"(reference{', with ' + ' and '.join(why) if why else ''}) at {v:g} m/s")
+    return DeckLookup(
+        pair=lambda name: finite(name, prop(name, "peratomtypepair").pair(i_type, j_type)),
+        per_type=lambda name: tuple(finite(name, prop(name, "peratomtype").per_type(t)) for t in (i_type, j_type)),
+        scalar=lambda name: finite(name, prop(name, "scalar").values[0]),
+        has=lambda name: name in deck.properties,
+        setting=lambda name: bool(model.settings.get(name, False)),
+        what=what, units=deck.units, hard_particles=deck.hard_particles, soft_particles=deck.soft_particles)
 
 
 def _gravity_normal(deck, wall):
@@ -298,127 +169,133 @@ def _gravity_normal(deck, wall):
     if not g:
         return 0.0
     vec = np.asarray(deck.gravity_vector, dtype=float)
+    norm = float(np.linalg.norm(vec))
+    if not (math.isfinite(g) and math.isfinite(norm) and norm > 0):
+        return 0.0
     axis = _AXIS.get(wall.wall_style, 2)
-    return float(g * abs(vec[axis]) / np.linalg.norm(vec))
+    return float(g * abs(vec[axis]) / norm)
 
 
-def _physics(report, mass_eff, kn, eta, v, g, dt, radius_for_overlap, error_target):
-    report.mass_eff_kg, report.kn_N_per_m, report.eta_N_s_per_m = mass_eff, kn, eta
-    report.damping_ratio = float(damping_ratio(mass_eff, kn, eta))
-    report.pi = PI_CRITICAL * report.damping_ratio  # = eta / sqrt(rho kappa D^3) for a sphere on a wall
-    report.impact_speed_m_per_s, report.gravity_normal_m_per_s2 = v, g
-    exact = exact_rebound([mass_eff], [kn], [eta], [v], g, limit_force=report.limit_force)
-    report.e_exact = float(exact.e[0])
-    if report.limit_force:  # the contact ends where the force vanishes: not Tsuji's closed form
-        report.e_exact_no_gravity = float(exact_rebound([mass_eff], [kn], [eta], [v], 0.0, limit_force=True).e[0])
+def _contacts(deck):
+    """``(kind, contact model, particle p, particle q or None)`` of every contact the deck can make."""
+    particles = particles_of(deck)
+    for wall in deck.walls:
+        for p in particles:
+            yield "wall", wall, p, None
+    if deck.pair is not None:
+        for a in range(len(particles)):
+            for b in range(a, len(particles)):
+                yield "pair", deck.pair, particles[a], particles[b]
+
+
+def _report(kind, model, p, q, deck, v):
+    if kind == "wall":
+        label = f"{p.label} (type {p.atom_type}) / wall (type {model.wall_type})"
+        types, radii, dens = (p.atom_type, model.wall_type), (p.radius_m,), (p.density_kg_per_m3,)
+        m_eff, r_eff, g = p.mass_kg, p.radius_m, _gravity_normal(deck, model)
     else:
-        report.e_exact_no_gravity = float(restitution_no_gravity(mass_eff, kn, eta))
-    report.overlap_max_over_radius = float(exact.overlap_max_m[0] / radius_for_overlap)
-    w = report.warnings
-    if not bool(exact.leaves[0]):
-        w.append("the particle never leaves the contact (e = 0: stuck)" + (" with gravity" if g else ""))
-    if dt is not None:
-        t_c = float(contact_time_s(mass_eff, kn))
-        report.steps_per_contact = t_c / dt
-        report.expected_error = float(expected_restitution_error(report.steps_per_contact))
-        if report.expected_error > error_target:
-            w.append(f"dt = {dt:.3g} s gives {report.steps_per_contact:.3g} steps per contact: expected error in e "
-                     f"about {report.expected_error:.2g} (0.6/N) > target {error_target:g}; dt <= "
-                     f"{t_c / steps_for_restitution_error(error_target):.3g} s would reach it")
-        safe = float(largest_stable_dt_s(mass_eff, kn, eta))
-        if dt > safe:
-            w.append(f"dt = {dt:.3g} s is past the stability limit {safe:.3g} s of this contact: LIGGGHTS blows up")
-    if report.overlap_max_over_radius > OVERLAP_WARNING:
-        w.append(f"peak overlap {report.overlap_max_over_radius:.3g} radii > {OVERLAP_WARNING:g}: the spring is soft "
-                 "for this impact speed")
-    if report.pi > 1.0:
-        w.append(f"Pi = {report.pi:.3g} > 1: outside eq 11's range (0 <= Pi <= 1)")
-    if not math.isnan(report.e_requested) and abs(report.e_exact - report.e_requested) > error_target:
-        w.append(f"the deck asks for e = {report.e_requested:g} but the contact gives {report.e_exact:.6g} "
-                 f"(exact{', with gravity' if g else ''}) at {v:g} m/s")
+        label = f"{p.label} (type {p.atom_type}) / {q.label} (type {q.atom_type})"
+        types, radii = (p.atom_type, q.atom_type), (p.radius_m, q.radius_m)
+        dens = (p.density_kg_per_m3, q.density_kg_per_m3)
+        m_eff = float(effective_mass_kg(p.mass_kg, q.mass_kg))
+        r_eff, g = float(effective_radius_m(p.radius_m, q.radius_m)), 0.0
+    law = LAWS[model.model]
+    settings = {k: bool(model.settings[k]) for k in law.settings_used if k in model.settings}
+    return ContactReport(kind=kind, contact=label, types=types, source=model.source, source_line=model.line,
+                         model=model.model, settings=settings, limit_force=model.limit_force, radius_m=radii,
+                         density_kg_per_m3=dens, mass_eff_kg=m_eff, radius_eff_m=r_eff, impact_speed_m_per_s=v,
+                         gravity_normal_m_per_s2=g, stiffness_label=law.stiffness_label,
+                         damping_label=law.damping_label)
 
 
 def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARGET):
     """All :class:`ContactReport` of a :class:`~mastercurve.io.deckread.DeckModel` (no LIGGGHTS)."""
-    particles = particles_of(deck)
-    dt = deck.timestep_s
     v = float(impact_speed_m_per_s)
-    reports, pending = [], []  # pending: Hertz contacts, computed together below
-    for wall in deck.walls:
-        g = _gravity_normal(deck, wall)
-        for p in particles:
-            rep = ContactReport(kind="wall", contact=f"{p.label} (type {p.atom_type}) / wall (type {wall.wall_type})",
-                                types=(p.atom_type, wall.wall_type), source=wall.source, source_line=wall.line,
-                                model=wall.model, absolute_damping=_abs(wall), limit_force=wall.limit_force,
-                                radius_m=(p.radius_m,), density_kg_per_m3=(p.density_kg_per_m3,))
-            try:
-                if wall.model in HERTZ_MODELS:
-                    k_h, c, expo, rep.e_requested, rep.scene_law, notes = hertz_contact_law(
-                        deck, wall, p.atom_type, wall.wall_type, p.mass_kg, p.radius_m)
-                else:
-                    kn, eta, rep.e_requested, notes = contact_law(deck, wall, p.atom_type, wall.wall_type, p.mass_kg,
-                                                                  p.radius_m)
-            except _Missing as err:
-                rep.warnings.append(f"not evaluated: {err}")
-                reports.append(rep)
-                continue
-            rep.warnings.extend(notes)
-            if wall.model in HERTZ_MODELS:
-                pending.append((rep, p.mass_kg, k_h, c, expo, v, g, dt, p.radius_m, p.density_kg_per_m3))
-            else:
-                _physics(rep, p.mass_kg, kn, eta, v, g, dt, p.radius_m, error_target)
-            reports.append(rep)
-    if deck.pair is not None:
-        for a in range(len(particles)):
-            for b in range(a, len(particles)):
-                p, q = particles[a], particles[b]
-                rep = ContactReport(kind="pair", contact=f"{p.label} (type {p.atom_type}) / {q.label} (type "
-                                                         f"{q.atom_type})",
-                                    types=(p.atom_type, q.atom_type), source=deck.pair.source,
-                                    source_line=deck.pair.line, model=deck.pair.model,
-                                    absolute_damping=_abs(deck.pair), limit_force=deck.pair.limit_force,
-                                    radius_m=(p.radius_m, q.radius_m),
-                                    density_kg_per_m3=(p.density_kg_per_m3, q.density_kg_per_m3))
-                m_eff = float(effective_mass_kg(p.mass_kg, q.mass_kg))
-                r_eff = float(effective_radius_m(p.radius_m, q.radius_m))
-                hertz = deck.pair.model in HERTZ_MODELS
-                try:
-                    if hertz:
-                        k_h, c, expo, rep.e_requested, _, notes = hertz_contact_law(deck, deck.pair, p.atom_type,
-                                                                                    q.atom_type, m_eff, r_eff)
-                    else:
-                        kn, eta, rep.e_requested, notes = contact_law(deck, deck.pair, p.atom_type, q.atom_type,
-                                                                      m_eff, r_eff)
-                except _Missing as err:
-                    rep.warnings.append(f"not evaluated: {err}")
-                    reports.append(rep)
-                    continue
-                rep.warnings.extend(notes)
-                if hertz:
-                    pending.append((rep, m_eff, k_h, c, expo, v, 0.0, dt, min(p.radius_m, q.radius_m),
-                                    p.density_kg_per_m3))
-                else:
-                    _physics(rep, m_eff, kn, eta, v, 0.0, dt, min(p.radius_m, q.radius_m), error_target)
-                rep.liggghts_status = "not measured"
-                rep.liggghts_reason = "the LIGGGHTS scene is a sphere on a wall; pairs: exact e only"
-                reports.append(rep)
-    _physics_hertz(pending, error_target)
+    reports, rows = [], []
+    for kind, model, p, q in _contacts(deck):
+        rep = _report(kind, model, p, q, deck, v)
+        reports.append(rep)
+        law = LAWS[model.model]
+        try:
+            lookup = deck_lookup(deck, model, *rep.types)
+            keys, notes = law.from_deck(lookup)
+            keys, more = law.complete_from_deck(keys, rep.mass_eff_kg)
+            notes = notes + more + law.deck_notes(lookup, keys)
+            for key, value in keys.items():
+                bound = law.keys.get(key)
+                if bound is not None and bound.first_bad([value]) is not None:
+                    raise LawInputError(f"{key} = {value!r} for types {rep.types}: must be {bound.text}")
+        except LawInputError as err:
+            rep.warnings.append(f"not evaluated: {err}")
+            continue
+        rep.keys = keys
+        rep.warnings.extend(notes)
+        density = p.density_kg_per_m3
+        # the reference problem: one sphere of mass m* and radius R*; Pi from the sphere of mass m* and this density
+        d_eq = (6.0 * rep.mass_eff_kg / (math.pi * density)) ** (1.0 / 3.0)
+        row = {"index": len(reports) - 1, "model": law.name, "mass": rep.mass_eff_kg, "radius": rep.radius_eff_m,
+               "rho": density, "diameter": d_eq, "impact_speed": v, "limit_force": rep.limit_force,
+               "gravity_normal": rep.gravity_normal_m_per_s2}
+        rows.append(row | {law.column_of(k): value for k, value in keys.items()})
+    if rows:
+        table = pd.DataFrame(rows)
+        for (model, g), part in table.groupby(["model", "gravity_normal"], sort=False):
+            _evaluate(LAWS[model], part, float(g), deck.timestep_s, reports, error_target)
     return reports
 
 
-def _abs(model):
-    return model.absolute_damping if model.model == "hooke/stiffness" else None
+def _evaluate(law, rows, g, dt, reports, error_target):
+    """Reference, steps per contact, stability, overlap and warnings of one law's contacts (in place)."""
+    rows = law.derive(rows)
+    ref = law.reference(rows, g)
+    ref_ng = law.reference(rows, 0.0) if g else ref
+    stable = law.stable(rows, dt) if dt is not None else np.ones(len(rows), dtype=bool)
+    safe = law.largest_stable_dt(rows)
+    for k, (_, row) in enumerate(rows.iterrows()):
+        rep = reports[int(row["index"])]
+        rep.stiffness, rep.damping = float(row[law.stiffness_column]), float(row[law.damping_column])
+        rep.pi = float(row[law.pi_column])
+        rep.e_requested = float(row["e_requested"]) if "e_requested" in row and pd.notna(row["e_requested"]) \
+            else math.nan
+        rep.e_exact, rep.e_exact_no_gravity = float(ref.e[k]), float(ref_ng.e[k])
+        rep.contact_time_s = float(row["t_contact"])
+        rep.dt_stability_limit_s = float(safe[k])
+        smaller_radius = min(rep.radius_m)
+        rep.overlap_max_over_radius = float(ref.overlap_max_m[k] / smaller_radius)
+        w = rep.warnings
+        if not bool(ref.leaves[k]):
+            w.append("the particle never leaves the contact (e = 0: stuck)" + (" with gravity" if g else ""))
+        if dt is not None:
+            rep.steps_per_contact = rep.contact_time_s / dt
+            rep.expected_error = float(law.expected_error(rep.steps_per_contact))
+            if rep.expected_error > error_target:
+                w.append(f"dt = {dt:.3g} s gives {rep.steps_per_contact:.3g} steps per contact: expected error in e "
+                         f"about {rep.expected_error:.2g} ({law.scheme_error_coefficient:g}/N for {law.name}) > "
+                         f"target {error_target:g}; dt <= {rep.contact_time_s / law.steps_for_error(error_target):.3g}"
+                         " s would reach it")
+            if not stable[k]:
+                w.append(f"dt = {dt:.3g} s is past the stability limit {rep.dt_stability_limit_s:.3g} s of this "
+                         "contact: LIGGGHTS blows up")
+        if rep.overlap_max_over_radius > OVERLAP_WARNING:
+            w.append(f"peak overlap {rep.overlap_max_over_radius:.3g} radii > {OVERLAP_WARNING:g}: the contact is "
+                     "soft for this impact speed")
+        if law.collapse_constant is not None and law.collapse_constant * rep.pi > EQ11_PI_RANGE[1]:
+            w.append(f"{law.pi_column} = {rep.pi:.3g}: outside eq 11's range (0 <= Pi <= 1"
+                     f"{'' if law.collapse_constant == 1.0 else f' at Pi = {law.collapse_constant:.4g} ' + law.pi_column})")
+        if not math.isnan(rep.e_requested) and abs(rep.e_exact - rep.e_requested) > error_target:
+            why = [r for r, on in (("gravity", g), ("limitForce on", rep.limit_force)) if on]
+            w.append(f"the deck asks for e = {rep.e_requested:g} but the contact gives {rep.e_exact:.6g} "
+                     f"({'exact' if law.closed_form else 'reference'}{', with ' + ' and '.join(why) if why else ''}) "
+                     f"at {rep.impact_speed_m_per_s:g} m/s")
 
 
 def measure_walls(deck, reports, binary=None, workdir=None):
     """LIGGGHTS' e on the single-sphere scene for every evaluated particle-wall contact (in place)."""
-    cases, where = [], []
+    items = []
     for k, rep in enumerate(reports):
         if rep.kind != "wall":
             continue
-        hertz = rep.model in HERTZ_MODELS
-        known = math.isfinite(rep.k_hertz_N_per_m1_5 if hertz else rep.kn_N_per_m)
-        if not known or deck.timestep_s is None:
+        if not rep.keys or deck.timestep_s is None:
             rep.liggghts_status, rep.liggghts_reason = "not measured", "contact or timestep not known"
             continue
         if rep.gravity_normal_m_per_s2 <= 0.0:
@@ -430,18 +307,13 @@ def measure_walls(deck, reports, binary=None, workdir=None):
             rep.liggghts_reason = "peak overlap > radius: LIGGGHTS' plane wall pushes the sphere through"
             continue
         g = rep.gravity_normal_m_per_s2
-        cases.append(SceneCase(kappa_N_per_m=rep.kn_N_per_m, rho_kg_per_m3=rep.density_kg_per_m3[0],
-                               diameter_m=2.0 * rep.radius_m[0], eta_N_s_per_m=rep.eta_N_s_per_m,
-                               h0_m=rep.impact_speed_m_per_s ** 2 / (2.0 * g), dt_s=deck.timestep_s,
-                               limit_force=rep.limit_force, model=SCENE_MODEL[rep.model],
-                               law=rep.scene_law if hertz else None))
-        where.append(k)
-    by_gravity = {}
-    for k, case in zip(where, cases):
-        by_gravity.setdefault(reports[k].gravity_normal_m_per_s2, []).append((k, case))
-    for n, (g, items) in enumerate(sorted(by_gravity.items())):
+        items.append((k, g, SceneCase(model=rep.model, keys=rep.keys, rho_kg_per_m3=rep.density_kg_per_m3[0],
+                                      diameter_m=2.0 * rep.radius_m[0], h0_m=rep.impact_speed_m_per_s ** 2 / (2.0 * g),
+                                      dt_s=deck.timestep_s, limit_force=rep.limit_force)))
+    for n, g in enumerate(sorted({g for _, g, _ in items})):
+        group = [(k, case) for k, gk, case in items if gk == g]
         sub = None if workdir is None else f"{workdir}/g{n}"
-        for (k, _), meas in zip(items, measure_restitution([c for _, c in items], g, binary=binary, workdir=sub)):
+        for (k, _), meas in zip(group, measure_restitution([c for _, c in group], g, binary=binary, workdir=sub)):
             reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
             reports[k].liggghts_reason = meas.reason
 
@@ -453,15 +325,18 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
     The impact speed is ``impact_speed_m_per_s`` if given, else the deck's
     ``characteristicVelocity``, else ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``).
     """
+    if impact_speed_m_per_s is not None and not (math.isfinite(impact_speed_m_per_s) and impact_speed_m_per_s > 0):
+        raise ValueError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a finite speed > 0 m/s")
+    if not (math.isfinite(error_target) and error_target > 0):
+        raise ValueError(f"--error-target = {error_target!r}: must be a finite number > 0")
     deck = read_deck(path)
     notes = []
+    cv = deck.properties.get("characteristicVelocity")
+    cv_value = cv.values[0] if cv is not None and cv.style == "scalar" and cv.values else None
     if impact_speed_m_per_s is not None:
-        if not (math.isfinite(impact_speed_m_per_s) and impact_speed_m_per_s > 0):
-            raise ValueError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a finite speed > 0 m/s")
         v, source = float(impact_speed_m_per_s), "given (--impact-velocity)"
-    elif "characteristicVelocity" in deck.properties and deck.properties["characteristicVelocity"].values[0] > 0:
-        prop = deck.properties["characteristicVelocity"]
-        v, source = float(prop.values[0]), f"characteristicVelocity (line {prop.line})"
+    elif cv_value is not None and math.isfinite(cv_value) and cv_value > 0:
+        v, source = float(cv_value), f"characteristicVelocity (line {cv.line})"
     else:
         v, source = DEFAULT_IMPACT_SPEED_M_PER_S, "default (the deck states no characteristicVelocity)"
         notes.append(f"impact speed {v:g} m/s assumed: the deck states no characteristicVelocity "
@@ -469,10 +344,14 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
     if not deck.gravity_m_per_s2:
         notes.append("the deck has no 'fix gravity ... vector': particle-wall e is computed without gravity")
     if deck.pair is not None:
-        notes.append("particle-particle contacts: exact e without gravity with m* = m_i m_j / (m_i + m_j) and "
+        notes.append("particle-particle contacts: reference e without gravity with m* = m_i m_j / (m_i + m_j) and "
                      "R* = R_i R_j / (R_i + R_j); overlap over the smaller radius; not measured by LIGGGHTS (its "
                      "scene is a sphere on a wall)")
     reports = analyse_contacts(deck, v, error_target)
+    for rep in reports:
+        if rep.kind == "pair":
+            rep.liggghts_status = "not measured"
+            rep.liggghts_reason = "the LIGGGHTS scene is a sphere on a wall; pairs: reference e only"
     if run_liggghts:
         measure_walls(deck, reports, binary=binary, workdir=workdir)
     else:

@@ -1,7 +1,8 @@
-"""Console script ``mastercurve``: ``calibrate`` a material, ``check`` a LIGGGHTS deck.
+"""Console script ``mastercurve``: ``calibrate`` a material, ``check`` a LIGGGHTS deck, for every law of the registry.
 
 Wiring only: arguments in, :mod:`mastercurve.cli.calibrate` / :mod:`mastercurve.cli.check`
-called, a table (or ``--json``) out.  Exit codes: 0 fine; 1 ``--strict`` and
+called, a table (or ``--json``) out.  The laws, their keys and their bounds come
+from :data:`mastercurve.models.LAWS`.  Exit codes: 0 fine; 1 ``--strict`` and
 warnings were found; 2 bad input (the message names the value); 3 LIGGGHTS failed.
 """
 
@@ -13,16 +14,18 @@ import json
 import math
 import sys
 
-from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate
-from .calibrate_hertz import HERTZ_DEFAULT_STEPS_PER_CONTACT, HertzCalibrationError, HertzMaterial, calibrate_hertz
-from .check import DEFAULT_ERROR_TARGET, check_deck
 from ..io.deckread import DeckReadError
 from ..io.runner import LiggghtsError
+from ..models import DEFAULT_LAW, LAWS, OLD_SPELLINGS, LawInputError
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
-from ..pipeline.plan import DEFAULT_STEPS_PER_CONTACT
+from ..pipeline.plan import MIN_STEPS_PER_CONTACT
+from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
+from .check import DEFAULT_ERROR_TARGET, check_deck
+from .tables import format_number as _g
+from .tables import table as _table
 
 EXIT_OK, EXIT_WARNINGS, EXIT_INPUT, EXIT_LIGGGHTS = 0, 1, 2, 3
-CSV_COLUMNS = ("rho", "diameter", "kappa", "e")  # required; optional: h0 or impact_velocity, limit_force, label
+SPHERE_COLUMNS = ("rho", "diameter", "e")  # every --csv needs these; optional: h0 or impact_velocity, limit_force, label
 
 
 class InputError(ValueError):
@@ -39,36 +42,61 @@ def _finite(text):
     return value
 
 
+def material_keys(law):
+    """The keys a calibration of ``law`` takes from the user: all but the calibrated one (and one_of keys)."""
+    return [k for k in law.keys if k != law.calibrated_key and k not in law.one_of]
+
+
+def _all_material_keys():
+    keys = {}
+    for law in LAWS.values():
+        for k in material_keys(law):
+            keys.setdefault(k, []).append(law)
+    return keys
+
+
+def _option(key):
+    return "--" + key.replace("_", "-")
+
+
+def _model(text):
+    if text in LAWS:
+        return text
+    if text in OLD_SPELLINGS:
+        raise argparse.ArgumentTypeError(f"{text!r} is the old spelling: use {OLD_SPELLINGS[text]!r}")
+    raise argparse.ArgumentTypeError(f"{text!r}: valid are {', '.join(LAWS)}")
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="mastercurve", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
-    cal = sub.add_parser("calibrate", help="eta for a material and a target e (SI units)",
-                         description="Damping eta (N s/m) of the linear spring-dashpot for a target e: exact with "
-                                     "and without gravity, paper eq 11 and eq 14, verified by one LIGGGHTS run.")
-    cal.add_argument("--model", choices=("hooke", "hertz"), default="hooke",
-                     help="hooke (default): eta of the linear spring-dashpot; hertz: the coefficientRestitution of "
-                          "LIGGGHTS' model hertz for a sphere on a wall of another material")
-    cal.add_argument("--youngs-modulus", type=_finite, help="hertz: particle Young's modulus, Pa")
-    cal.add_argument("--poisson-ratio", type=_finite, help="hertz: particle Poisson's ratio")
-    cal.add_argument("--youngs-modulus-wall", type=_finite, help="hertz: wall Young's modulus, Pa")
-    cal.add_argument("--poisson-ratio-wall", type=_finite, help="hertz: wall Poisson's ratio")
+    cal = sub.add_parser("calibrate", help="the damping setting for a material and a target e (SI units)",
+                         description="The damping setting of a LIGGGHTS contact law for a target e: every route "
+                                     "the law has, the e each really gives, verified by one LIGGGHTS run.")
+    cal.add_argument("--model", type=_model, default=DEFAULT_LAW, metavar="{" + ",".join(LAWS) + "}",
+                     help="; ".join(f"{law.name}: calibrates {law.calibrated_key}, needs "
+                                    f"{', '.join(_option(k) for k in material_keys(law))}" for law in LAWS.values())
+                     + f" (default {DEFAULT_LAW})")
+    for key, laws in _all_material_keys().items():
+        bounds = {law.keys[key].text for law in laws}
+        cal.add_argument(_option(key), type=_finite, dest=key,
+                         help=f"model {', '.join(law.name for law in laws)}: {key} ({'; '.join(sorted(bounds))})")
     cal.add_argument("--rho", type=_finite, help="particle density, kg/m^3")
     cal.add_argument("--diameter", type=_finite, help="particle diameter D, m")
-    cal.add_argument("--kappa", type=_finite, help="spring stiffness (LIGGGHTS kn), N/m")
     cal.add_argument("--e", type=_finite, help="target coefficient of restitution, 0 < e < 1")
     speed = cal.add_mutually_exclusive_group()
     speed.add_argument("--h0", type=_finite, help=f"drop height, m (impact speed sqrt(2 g h0); default {DEFAULT_H0_M})")
     speed.add_argument("--impact-velocity", type=_finite, help="impact speed, m/s")
     cal.add_argument("--limit-force", action="store_true", help="limitForce on: no attractive normal force")
-    cal.add_argument("--csv", help="materials, one per row: columns rho, diameter, kappa, e; optional h0 or "
-                                   "impact_velocity, limit_force, label")
+    cal.add_argument("--csv", help="materials, one per row: columns rho, diameter, e and the model's keys (as "
+                                   "above, with underscores); optional h0 or impact_velocity, limit_force, label")
     _common(cal)
     cal.add_argument("--gravity", type=_finite, default=None,
                      help=f"gravity into the wall, m/s^2 (default {STANDARD_GRAVITY_M_PER_S2})")
     cal.add_argument("--steps-per-contact", type=_finite, default=None,
-                     help=f"recommended dt = t_c / this (default {DEFAULT_STEPS_PER_CONTACT} for hooke, as "
-                          f"config/config.yaml; {HERTZ_DEFAULT_STEPS_PER_CONTACT} for hertz, as config/hertz.yaml)")
+                     help="recommended dt = t_c / this (default: the law's C / 1e-4, " + ", ".join(
+                         f"{law.name} {default_steps_per_contact(law):g}" for law in LAWS.values()) + ")")
 
     chk = sub.add_parser("check", help="read (never run) a LIGGGHTS deck and report the e of every contact",
                          description="Reads a LIGGGHTS input script without running it and reports, per contact, "
@@ -104,30 +132,41 @@ def _speed(h0, impact_velocity, g, where):
 
 
 def materials_from_args(args, g):
+    law = LAWS[args.model]
+    needed = material_keys(law)
+    foreign = [k for k in _all_material_keys() if k not in needed and getattr(args, k) is not None]
+    if foreign:
+        users = [m.name for m in LAWS.values() if foreign[0] in material_keys(m)]
+        raise InputError(f"{_option(foreign[0])} is for --model {' or '.join(users)}; --model {law.name} takes "
+                         f"{', '.join(_option(k) for k in needed)}")
     if args.csv:
-        given = [n for n in ("rho", "diameter", "kappa", "e", "h0", "impact_velocity") if getattr(args, n) is not None]
+        given = [n for n in ("rho", "diameter", "e", "h0", "impact_velocity", *needed) if getattr(args, n) is not None]
         if given:
-            raise InputError(f"--csv and --{given[0].replace('_', '-')} exclude each other: give materials either "
+            raise InputError(f"--csv and {_option(given[0])} exclude each other: give materials either "
                              "on the command line or in the CSV file")
-        return materials_from_csv(args.csv, g, args.limit_force)
-    missing = [f"--{n}" for n in ("rho", "diameter", "kappa", "e") if getattr(args, n) is None]
+        return materials_from_csv(args.csv, law, g, args.limit_force)
+    missing = [_option(n) for n in ("rho", "diameter", *needed, "e") if getattr(args, n) is None]
     if missing:
-        raise InputError(f"calibrate needs {', '.join(missing)} (or --csv FILE)")
-    return [Material(args.rho, args.diameter, args.kappa, args.e, _speed(args.h0, args.impact_velocity, g, ""),
-                     args.limit_force, label="material")]
+        raise InputError(f"calibrate --model {law.name} needs {', '.join(missing)} (or --csv FILE)")
+    return [Material(law.name, {k: getattr(args, k) for k in needed}, args.rho, args.diameter, args.e,
+                     _speed(args.h0, args.impact_velocity, g, ""), args.limit_force, label="material")]
 
 
-def materials_from_csv(path, g, limit_force_default=False):
+def materials_from_csv(path, law, g, limit_force_default=False):
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as err:
         raise InputError(f"--csv {path}: cannot read ({err.strerror})") from None
+    except (UnicodeDecodeError, csv.Error) as err:
+        raise InputError(f"--csv {path}: not a CSV text file ({err})") from None
+    columns = SPHERE_COLUMNS + tuple(material_keys(law))
     if not rows:
-        raise InputError(f"--csv {path}: no material rows (header {', '.join(CSV_COLUMNS)} and one row per material)")
-    missing = [c for c in CSV_COLUMNS if c not in rows[0]]
+        raise InputError(f"--csv {path}: no material rows (header {', '.join(columns)} and one row per material)")
+    missing = [c for c in columns if c not in rows[0]]
     if missing:
-        raise InputError(f"--csv {path}: missing column(s) {', '.join(missing)}; needed: {', '.join(CSV_COLUMNS)}")
+        raise InputError(f"--csv {path}: missing column(s) {', '.join(missing)}; model {law.name} needs "
+                         f"{', '.join(columns)}")
     out = []
     for n, row in enumerate(rows, start=2):
         where = f"{path} line {n}: "
@@ -144,7 +183,7 @@ def materials_from_csv(path, g, limit_force_default=False):
                 raise InputError(f"{where}{key} = {text!r} is not a finite number")
             return value
 
-        values = {k: num(k) for k in CSV_COLUMNS}
+        values = {k: num(k) for k in columns}
         empty = [k for k, v in values.items() if v is None]
         if empty:
             raise InputError(f"{where}empty {', '.join(empty)}")
@@ -155,53 +194,36 @@ def materials_from_csv(path, g, limit_force_default=False):
         if lf_text not in ("", "true", "false", "1", "0", "on", "off", "yes", "no"):
             raise InputError(f"{where}limit_force = {lf_text!r}: use true/false")
         limit = limit_force_default if not lf_text else lf_text in ("true", "1", "on", "yes")
-        out.append(Material(values["rho"], values["diameter"], values["kappa"], values["e"],
-                            _speed(h0, v, g, where), limit, label=(row.get("label") or f"row {n - 1}").strip()))
+        out.append(Material(law.name, {k: values[k] for k in material_keys(law)}, values["rho"], values["diameter"],
+                            values["e"], _speed(h0, v, g, where), limit,
+                            label=(row.get("label") or f"row {n - 1}").strip()))
     return out
-
-
-def _g(x, digits=6):
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "-"
-    return f"{x:.{digits}g}"
-
-
-def _table(headers, rows):
-    widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(headers)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)), "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
-    return "\n".join(lines)
 
 
 def print_calibration(results, out):
     for res in results:
         mat = res.material
-        print(f"{mat['label']}: rho = {mat['rho_kg_per_m3']:g} kg/m^3, D = {mat['diameter_m']:g} m, "
-              f"kappa = {mat['kappa_N_per_m']:g} N/m, target e = {mat['e_target']:g}, impact speed "
-              f"{mat['impact_speed_m_per_s']:.6g} m/s (h0 = {res.h0_m:.6g} m, g = {res.gravity_m_per_s2:g} m/s^2), "
+        law = LAWS[res.model]
+        keys = ", ".join(f"{k} = {v:g}" for k, v in mat["keys"].items())
+        print(f"{mat['label']}: model {law.name}; {keys}; rho = {mat['rho_kg_per_m3']:g} kg/m^3, "
+              f"D = {mat['diameter_m']:g} m; target e = {mat['e_target']:g}; impact speed "
+              f"{mat['impact_speed_m_per_s']:.6g} m/s (h0 = {res.h0_m:.6g} m, g = {res.gravity_m_per_s2:g} m/s^2); "
               f"limitForce {'on' if mat['limit_force'] else 'off'}", file=out)
-        rows = [
-            ["exact, gravity (recommended)", _g(res.eta_exact_N_s_per_m, 8), _g(res.pi_exact), _g(res.e_of_exact, 8),
-             _g(res.e_of_exact - mat["e_target"], 3)],
-            ["exact, no gravity" + ("" if mat["limit_force"] else " (Tsuji)"), _g(res.eta_no_gravity_N_s_per_m, 8), _g(res.pi_no_gravity),
-             _g(res.e_of_no_gravity, 8), _g(res.e_of_no_gravity - mat["e_target"], 3)],
-            ["paper eq 11" + ("" if res.eq11_in_range else " (out of range)"), _g(res.eta_eq11_N_s_per_m, 8),
-             _g(res.pi_eq11), _g(res.e_of_eq11, 8), _g(res.e_of_eq11 - mat["e_target"], 3)],
-            ["paper eq 14", _g(res.eta_eq14_N_s_per_m, 8), _g(res.pi_eq14), _g(res.e_of_eq14, 8),
-             _g(res.e_of_eq14 - mat["e_target"], 3)],
-        ]
-        print(_table(["route", "eta [N s/m]", "Pi", "e it gives (exact)", "e - target"], rows), file=out)
+        rows = [[r.name + ("" if r.available else " (out of range)"), _g(r.value, 8), _g(r.pi, 4), _g(r.e, 8),
+                 _g(r.e - mat["e_target"], 3), _g(r.e_no_gravity, 8)] for r in res.routes]
+        print(_table(["route", res.calibrated_key, res.pi_column, "e it gives (reference, gravity)", "e - target",
+                      "e without gravity"], rows), file=out)
         if res.liggghts_status in ("ok", "stuck"):
-            print(f"LIGGGHTS (single sphere, recommended eta, dt = {res.dt_recommended_s:.6g} s, "
+            print(f"LIGGGHTS (single sphere, recommended {res.calibrated_key}, dt = {res.dt_recommended_s:.6g} s, "
                   f"{res.liggghts_n_steps} steps): e = {res.e_liggghts:.8g}, e - target = "
-                  f"{res.e_liggghts - mat['e_target']:.3g} (expected about {res.expected_error:.2g} = 0.6/N)",
-                  file=out)
+                  f"{res.e_liggghts - mat['e_target']:.3g} (expected about {res.expected_error:.2g} = "
+                  f"{law.scheme_error_coefficient:g}/N)", file=out)
         else:
             print(f"LIGGGHTS: {res.liggghts_status} {res.liggghts_reason}".rstrip(), file=out)
         print(f"contact time t_c = {res.contact_time_s:.6g} s; recommended dt = t_c / {res.steps_per_contact:g} = "
               f"{res.dt_recommended_s:.6g} s (stability limit {res.dt_stability_limit_s:.3g} s); peak overlap "
               f"{res.overlap_max_over_radius:.3g} radii", file=out)
-        print(f"particle-particle with the same eta (m* = m/2, no gravity): e = {res.e_pair_of_exact:.6g}", file=out)
+        print(f"two such particles meeting (m* = m/2, R* = r/2, no gravity): e = {_g(res.e_pair)}", file=out)
         for flag in res.flags:
             print(f"FLAG: {flag}", file=out)
         print("LIGGGHTS snippet:", file=out)
@@ -209,88 +231,17 @@ def print_calibration(results, out):
         print(file=out)
 
 
-_HERTZ_ONLY = ("youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall")
-
-
-def print_hertz_calibration(res, out):
-    mat = res.material
-    print(f"{mat['label']}: model hertz; particle Y = {mat['youngs_modulus_Pa']:g} Pa, nu = {mat['poisson_ratio']:g}; "
-          f"wall Y = {mat['youngs_modulus_wall_Pa']:g} Pa, nu = {mat['poisson_ratio_wall']:g} (Y* = "
-          f"{res.youngs_effective_Pa:.6g} Pa); rho = {mat['rho_kg_per_m3']:g} kg/m^3, D = {mat['diameter_m']:g} m; "
-          f"target e = {mat['e_target']:g}; impact speed {mat['impact_speed_m_per_s']:.6g} m/s (h0 = {res.h0_m:.6g} m, "
-          f"g = {res.gravity_m_per_s2:g} m/s^2); limitForce {'on' if mat['limit_force'] else 'off'}", file=out)
-    rows = [["calibrated (recommended)", _g(res.e_set, 8), _g(res.e_of_set, 8),
-             _g(res.e_of_set - mat["e_target"], 3), _g(res.e_of_set_no_gravity, 8)],
-            ["naive (= target)", _g(mat["e_target"], 8), _g(res.e_of_naive, 8),
-             _g(res.e_of_naive - mat["e_target"], 3), "-"]]
-    print(_table(["particle-wall coefficientRestitution", "value", "e it gives (reference, gravity)", "e - target",
-                  "e without gravity"], rows), file=out)
-    if res.liggghts_status in ("ok", "stuck"):
-        print(f"LIGGGHTS (single sphere, model hertz, coefficientRestitution {res.e_set:.8g}, dt = "
-              f"{res.dt_recommended_s:.6g} s, {res.liggghts_n_steps} steps): e = {res.e_liggghts:.8g}, e - target = "
-              f"{res.e_liggghts - mat['e_target']:.3g} (expected about {res.expected_error:.2g} = 0.24/N)", file=out)
-    else:
-        print(f"LIGGGHTS: {res.liggghts_status} {res.liggghts_reason}".rstrip(), file=out)
-    print(f"Hertz contact time t_c = {res.contact_time_s:.6g} s (undamped, at the impact speed); recommended dt = t_c / "
-          f"{res.steps_per_contact:g} = {res.dt_recommended_s:.6g} s; k_H = {res.k_hertz_N_per_m1_5:.6g} N/m^1.5; "
-          f"Pi_H = {res.pi_hertz:.4g}; gravity group g X / v0^2 = {res.gravity_group:.3g}; peak overlap "
-          f"{res.overlap_max_over_radius:.3g} radii", file=out)
-    print(f"particle-particle (no gravity): coefficientRestitution {res.e_set_pair:.8g} gives e = {mat['e_target']:g}",
-          file=out)
-    for flag in res.flags:
-        print(f"FLAG: {flag}", file=out)
-    print("LIGGGHTS snippet:", file=out)
-    print(res.snippet, file=out)
-    print(file=out)
-
-
-def run_calibrate_hertz(args, out, g):
-    if args.csv:
-        raise InputError("--csv is for --model hooke only; give one material on the command line for --model hertz")
-    if args.kappa is not None:
-        raise InputError("--kappa is for --model hooke; --model hertz takes --youngs-modulus, --poisson-ratio, "
-                         "--youngs-modulus-wall, --poisson-ratio-wall")
-    needed = ("youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall", "rho", "diameter", "e")
-    missing = [f"--{n.replace('_', '-')}" for n in needed if getattr(args, n) is None]
-    if missing:
-        raise InputError(f"calibrate --model hertz needs {', '.join(missing)}")
-    steps = HERTZ_DEFAULT_STEPS_PER_CONTACT if args.steps_per_contact is None else args.steps_per_contact
-    if not steps >= 8:
-        raise InputError(f"--steps-per-contact = {steps!r}: must be >= 8")
-    material = HertzMaterial(args.youngs_modulus, args.poisson_ratio, args.youngs_modulus_wall, args.poisson_ratio_wall,
-                             args.rho, args.diameter, args.e, _speed(args.h0, args.impact_velocity, g, ""),
-                             args.limit_force)
-    try:
-        res = calibrate_hertz(material, g, steps, run_liggghts=not args.no_liggghts, binary=args.liggghts,
-                              workdir=args.workdir)
-    except (HertzCalibrationError, ValueError) as err:
-        raise InputError(str(err)) from None
-    if args.json:
-        json.dump(_nan_to_null([res.as_dict()]), out, indent=2, allow_nan=False, default=_json_default)
-        out.write("\n")
-    else:
-        print_hertz_calibration(res, out)
-    return EXIT_OK
-
-
 def run_calibrate(args, out):
     g = STANDARD_GRAVITY_M_PER_S2 if args.gravity is None else args.gravity
     if not g > 0:
         raise InputError(f"--gravity = {g!r}: must be > 0 m/s^2")
-    if args.model == "hertz":
-        return run_calibrate_hertz(args, out, g)
-    given = [f"--{n.replace('_', '-')}" for n in _HERTZ_ONLY if getattr(args, n) is not None]
-    if given:
-        raise InputError(f"{given[0]} is for --model hertz")
-    if args.steps_per_contact is None:
-        args.steps_per_contact = DEFAULT_STEPS_PER_CONTACT
-    if not args.steps_per_contact >= 8:
-        raise InputError(f"--steps-per-contact = {args.steps_per_contact!r}: must be >= 8")
+    if args.steps_per_contact is not None and not args.steps_per_contact >= MIN_STEPS_PER_CONTACT:
+        raise InputError(f"--steps-per-contact = {args.steps_per_contact!r}: must be >= {MIN_STEPS_PER_CONTACT}")
     materials = materials_from_args(args, g)
     try:
         results = calibrate(materials, g, args.steps_per_contact, run_liggghts=not args.no_liggghts,
                             binary=args.liggghts, workdir=args.workdir)
-    except (CalibrationError, ValueError) as err:
+    except (CalibrationError, LawInputError, ValueError) as err:
         raise InputError(str(err)) from None
     if args.json:
         json.dump(_nan_to_null([r.as_dict() for r in results]), out, indent=2, allow_nan=False, default=_json_default)
@@ -309,24 +260,19 @@ def print_check(report, out):
     for note in report.notes:
         print(f"note: {note}", file=out)
     if report.contacts:
-        rows = []
-        hertz = any(c.model.startswith("hertz") for c in report.contacts)
-        if hertz:
-            print("note: hertz rows: the kn column is k_H (N/m^1.5), eta is c (N s/m^(1+a)) of F = k_H x^(3/2) + "
-                  "c x^a x', Pi is Pi_H; e exact is the RK4 reference; steps per undamped Hertz contact time",
+        for name in dict.fromkeys(c.model for c in report.contacts):
+            law = LAWS[name]
+            print(f"note: {law.name} rows: stiffness is {law.stiffness_label}, damping {law.damping_label}, Pi is "
+                  f"{law.pi_column}; e ref is the {'exact solution' if law.closed_form else 'RK4 reference'}",
                   file=out)
+        rows = []
         for k, c in enumerate(report.contacts, start=1):
-            damping = "" if c.absolute_damping is None else (" abs" if c.absolute_damping else " mass-scaled")
-            if c.model.startswith("hertz"):
-                damping = " limitForce" if c.limit_force else ""
-                stiff, damp, pi = c.k_hertz_N_per_m1_5, c.c_hertz, c.pi_hertz
-            else:
-                stiff, damp, pi = c.kn_N_per_m, c.eta_N_s_per_m, c.pi
-            rows.append([str(k), c.contact, f"{c.model}{damping}", _g(stiff, 5), _g(damp, 5),
-                         _g(pi, 4), _g(c.e_requested, 4), _g(c.e_exact, 6), _g(c.e_liggghts, 6),
+            switches = "".join(f" {s}" for s, on in c.settings.items() if on)
+            rows.append([str(k), c.contact, f"{c.model}{switches}", _g(c.stiffness, 5), _g(c.damping, 5),
+                         _g(c.pi, 4), _g(c.e_requested, 4), _g(c.e_exact, 6), _g(c.e_liggghts, 6),
                          _g(c.steps_per_contact, 4), _g(c.overlap_max_over_radius, 3), str(len(c.warnings))])
-        print(_table(["#", "contact", "model", "kn [N/m]", "eta [N s/m]", "Pi", "e asked", "e exact",
-                      "e LIGGGHTS", "steps/contact", "overlap/r", "warnings"], rows), file=out)
+        print(_table(["#", "contact", "model", "stiffness", "damping", "Pi", "e asked", "e ref", "e LIGGGHTS",
+                      "steps/contact", "overlap/r", "warnings"], rows), file=out)
         for k, c in enumerate(report.contacts, start=1):
             for w in c.warnings:
                 print(f"  [{k}] WARNING: {w}", file=out)
@@ -347,7 +293,7 @@ def run_check(args, out):
     try:
         report = check_deck(args.deck, args.impact_velocity, args.error_target, run_liggghts=not args.no_liggghts,
                             binary=args.liggghts, workdir=args.workdir)
-    except DeckReadError as err:
+    except (DeckReadError, ValueError) as err:
         raise InputError(str(err)) from None
     if args.json:
         json.dump(_nan_to_null(report.as_dict() | {"n_warnings": report.n_warnings()}), out, indent=2, allow_nan=False,

@@ -1,23 +1,26 @@
-"""Measure e with the real LIGGGHTS on the single-sphere scene, for contacts given one by one.
+"""Measure e with the real LIGGGHTS on the pipeline's scene, for contacts given one by one.
 
-A thin bridge from a list of contacts (a user's material, or the contacts
-read from a user's deck) to the pipeline's own planner
+A thin bridge from a list of contacts (a user's material, or the contacts read
+from a user's deck) to the pipeline's own planner
 (:func:`mastercurve.pipeline.plan.plan_cases`) and batch runner
 (:func:`mastercurve.io.batch.simulate_batch`): one config group per contact,
-all of them in one LIGGGHTS process.  No deck or runner code lives here.
+all of them in one LIGGGHTS process.  No deck, runner or law code lives here:
+a contact names its law (a key of :data:`mastercurve.models.LAWS`) and gives
+that law's config keys.
 """
 
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..io.batch import simulate_batch
-from ..physics.integrator import restitution_from_frame
+from ..models import SCENES
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2
-from ..pipeline.plan import ConfigError, plan_cases
+from ..pipeline.config import ConfigError
+from ..pipeline.plan import plan_cases
 
 ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS process
 
@@ -26,24 +29,20 @@ ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS pro
 class SceneCase:
     """One sphere-on-wall contact to measure (SI units).
 
-    Give the time step either as ``dt_s`` or as ``steps_per_contact``.  The
-    contact law is ``model`` (a planner group's ``model``): ``hooke_stiffness``
-    uses ``kappa_N_per_m`` and ``eta_N_s_per_m``; ``hertz`` and
-    ``hertz_stiffness`` take their planner keys from ``law`` (``youngs_modulus``,
-    ``poisson_ratio``, ``youngs_modulus_wall``, ``poisson_ratio_wall``, ``e``;
-    or ``kn``, ``gamman``) and leave ``kappa``/``eta`` NaN.
+    ``model`` is a law of the registry and ``keys`` its config keys (for
+    ``hooke/stiffness``: ``kappa`` and ``eta``; for ``hertz``:
+    ``youngs_modulus``, ``poisson_ratio``, the wall's, ``e``; ...).  Give the
+    time step either as ``dt_s`` or as ``steps_per_contact``.
     """
 
-    kappa_N_per_m: float
+    model: str
+    keys: dict
     rho_kg_per_m3: float
     diameter_m: float
-    eta_N_s_per_m: float
     h0_m: float
     dt_s: float | None = None
     steps_per_contact: float | None = None
     limit_force: bool = False
-    model: str = "hooke_stiffness"
-    law: dict | None = None
 
 
 @dataclass
@@ -56,25 +55,24 @@ class Measurement:
     n_steps: int
     status: str  # "ok", "stuck" (still on the wall at the end) or "not measured"
     reason: str = ""
+    extra: dict = field(default_factory=dict)
 
 
 def _group(case, index):
     timestep = {"dt_s": float(case.dt_s)} if case.dt_s is not None else {
         "steps_per_contact": float(case.steps_per_contact)}
-    group = {"name": f"contact{index}", "rho": float(case.rho_kg_per_m3), "diameter": float(case.diameter_m),
-             "h0": float(case.h0_m), "timestep": timestep, "limit_force": bool(case.limit_force)}
-    if case.model == "hooke_stiffness":
-        return group | {"kappa": float(case.kappa_N_per_m), "eta": float(case.eta_N_s_per_m)}
-    return group | {"model": case.model} | {k: float(v) for k, v in (case.law or {}).items()}
+    return {"name": f"contact{index}", "model": case.model, "rho": float(case.rho_kg_per_m3),
+            "diameter": float(case.diameter_m), "h0": float(case.h0_m), "timestep": timestep,
+            "limit_force": bool(case.limit_force)} | {k: float(v) for k, v in case.keys.items()}
 
 
 def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binary=None, workdir=None):
     """Run LIGGGHTS once on all ``cases`` and return one :class:`Measurement` per case.
 
     Each case is first planned alone, so a case the planner refuses (too few
-    steps per contact, unstable dt) is reported with the planner's message
-    instead of stopping the others.  ``workdir`` keeps the decks, dump and
-    log (a temporary directory otherwise).
+    steps per contact, unstable dt, a value out of range) is reported with the
+    planner's message instead of stopping the others.  ``workdir`` keeps the
+    decks, dump and log (a temporary directory otherwise).
 
     Raises
     ------
@@ -98,17 +96,19 @@ def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binar
     plan = plan_cases({"gravity": gravity_m_per_s2, "groups": groups, "batch_size": ONE_BATCH, "min_batches": 1})
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix="mastercurve-") as tmp:
-            states = simulate_batch(plan, tmp, binary=binary, label="mastercurve verify")
+            states = simulate_batch(plan, tmp, binary=binary, label="mastercurve measure")
     else:
-        states = simulate_batch(plan, workdir, binary=binary, label="mastercurve verify")
+        states = simulate_batch(plan, workdir, binary=binary, label="mastercurve measure")
     merged = plan.merge(states, on="case_id", validate="one_to_one").sort_values("case_id")
-    e, in_contact = restitution_from_frame(merged["z"].to_numpy(), merged["vz"].to_numpy(),
-                                           merged["radius"].to_numpy(), merged["h0"].to_numpy(), gravity_m_per_s2)
-    for row, k, e_k, stuck in zip(merged.itertuples(), index_of_group, e, in_contact):
-        status = "stuck" if stuck else "ok"
-        reason = "still on the wall at the end of the run" if stuck else ""
-        if not np.isfinite(e_k):
-            status, reason = "not measured", "LIGGGHTS left the sphere's centre below the wall plane"
-        results[k] = Measurement(float(e_k), float(row.dt), float(row.steps_per_contact), int(row.n_steps),
-                                 status, reason)
+    for (scene, rows) in merged.groupby("scene", sort=False):
+        e, in_contact = SCENES[scene].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows["radius"].to_numpy(),
+                                              rows["h0"].to_numpy(), gravity_m_per_s2)
+        for row, e_k, stuck in zip(rows.itertuples(), e, in_contact):
+            k = index_of_group[int(row.case_id)]
+            status = "stuck" if stuck else "ok"
+            reason = "still on the wall at the end of the run" if stuck else ""
+            if not np.isfinite(e_k):
+                status, reason = "not measured", "LIGGGHTS left the sphere's centre below the wall plane"
+            results[k] = Measurement(float(e_k), float(row.dt), float(row.steps_per_contact), int(row.n_steps),
+                                     status, reason)
     return results

@@ -56,11 +56,11 @@ def calibrate(rows, e_target, gravity_m_per_s2):
     rows = derive(rows.assign(e_requested=1.0))
     lf = rows["limit_force"].to_numpy(dtype=bool)
     gg = gravity_group(column(rows, "mass"), column(rows, "k_hertz"), column(rows, "impact_speed"), gravity_m_per_s2)
-    found = [coefficient_restitution_for(e_target, g, limit_force=bool(f)) for g, f in zip(gg, lf)]
+    e_target = np.broadcast_to(np.asarray(e_target, dtype=float), gg.shape)
+    found = [coefficient_restitution_for(float(e), g, limit_force=bool(f)) for e, g, f in zip(e_target, gg, lf)]
     e_set = np.array([v for v, _ in found])
-    n = len(rows)
     return {"calibrated (recommended)": (e_set, np.array([ok for _, ok in found])),
-            "naive (= target)": (np.full(n, float(e_target)), np.full(n, True))}
+            "naive (= target)": (e_target.copy(), COEFFICIENT_RESTITUTION.test(e_target))}
 
 
 def snippet(row, particle_type=1):

@@ -49,6 +49,7 @@ def deck_notes(lookup, keys):
 def calibrate(rows, e_target, gravity_m_per_s2):
     """The ``gamman`` (1/(m s)) whose reference rebound is the target: e falls monotonically with gamman."""
     out, ok = np.full(len(rows), np.nan), np.zeros(len(rows), dtype=bool)
+    e_target = np.broadcast_to(np.asarray(e_target, dtype=float), out.shape)
     for k in range(len(rows)):
         row = rows.iloc[[k]]
 
@@ -56,7 +57,7 @@ def calibrate(rows, e_target, gravity_m_per_s2):
             trial = derive(row.loc[row.index.repeat(gamman.size)].assign(gamman_hertz=gamman))
             return reference(trial, gravity_m_per_s2, steps).e
 
-        out[k], ok[k] = invert_decreasing(e_of, float(e_target), coarse_steps=_CALIBRATION_STEPS,
+        out[k], ok[k] = invert_decreasing(e_of, float(e_target[k]), coarse_steps=_CALIBRATION_STEPS,
                                           fine_steps=None, scale=_gamman_scale(row))
     return {"calibrated (recommended)": (out, ok)}
 

@@ -25,7 +25,7 @@ from ..physics.integrator import hooke_stiffness_wall_force
 from ..physics.linear import contact_time_s, pi_group, restitution_no_gravity
 from . import hooke_stiffness as linear
 from .base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, MIN_CHARACTERISTIC_VELOCITY_SI, Bound, ContactLaw,
-                   LawInputError, checked, column, material_keys)
+                   checked, column, material_keys)
 
 CHARACTERISTIC_VELOCITY = Bound(lambda a: a >= MIN_CHARACTERISTIC_VELOCITY_SI,
                                 f">= {MIN_CHARACTERISTIC_VELOCITY_SI} m/s (LIGGGHTS' SI check)")
@@ -77,9 +77,9 @@ def calibrate(rows, e_target, gravity_m_per_s2):
     e_set = np.where(reachable, restitution_no_gravity(column(trial, "mass"), column(trial, "kappa"),
                                                        np.where(reachable, eta, 0.0)), np.nan)
     ok = reachable & COEFFICIENT_RESTITUTION.test(np.nan_to_num(e_set))
-    n = len(rows)
+    e_target = np.broadcast_to(np.asarray(e_target, dtype=float), e_set.shape)
     return {"calibrated (recommended)": (np.where(ok, e_set, np.nan), ok),
-            "naive (= target)": (np.full(n, float(e_target)), np.full(n, True))}
+            "naive (= target)": (e_target.copy(), COEFFICIENT_RESTITUTION.test(e_target))}
 
 
 def snippet(row, particle_type=1):

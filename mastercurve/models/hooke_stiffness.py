@@ -70,14 +70,14 @@ def deck_values(rows, n_types):
 def from_deck(lookup):
     """``kappa`` from the ``kn`` table; ``eta`` from ``gamman_abs`` (absolute damping) or ``gamman`` times ``m*``.
 
-    Returns ``{"kappa": ..., "eta": ... or None, "gamman_per_s": ...}``: with
-    ``absolute_damping off`` eta needs ``m*``, which the caller supplies
-    through :func:`eta_of_mass`.
+    Returns ``(keys, notes)``: with ``absolute_damping off`` the keys hold
+    ``gamman_mass_scaled`` (1/s) instead of eta, which needs ``m*``:
+    :func:`complete_from_deck` turns it into eta.
     """
     kn = lookup.pair("kn")
     if lookup.setting("absolute_damping"):
-        return {"kappa": kn, "eta": lookup.pair("gamman_abs")}
-    return {"kappa": kn, "gamman_mass_scaled": lookup.pair("gamman")}
+        return {"kappa": kn, "eta": lookup.pair("gamman_abs")}, []
+    return {"kappa": kn, "gamman_mass_scaled": lookup.pair("gamman")}, []
 
 
 def complete_from_deck(keys, mass_eff_kg):
