@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from ..models import DEFAULT_LAW, LAWS, LawInputError, law_columns, law_named, scene_named
-from ..models.base import NON_NEGATIVE, POSITIVE
+from ..models.base import POSITIVE, Bound
 from ..physics.linear import impact_speed_m_per_s, sphere_mass_kg
 from ..pipeline.config import ConfigError
 
@@ -42,7 +42,7 @@ PLANNING_STEPS_PER_CONTACT = 400
 # Cost model used to balance batches (seconds): per sphere-step and per segment.
 COST_PER_SPHERE_STEP_S = 1e-7
 COST_PER_SEGMENT_S = 2e-3
-SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": POSITIVE}
+SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": Bound(lambda a: a > 0, "> 0 m (the drop height)")}
 PLAN_COLUMNS = ["case_id", "group", "scene", "model", "rho", "diameter", "h0", "gravity", "limit_force", "mass",
                 "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0", "vz0", "t_run", "n_steps",
                 "segment", "sphere", "batch"]
@@ -120,10 +120,10 @@ def _refuse_coarse_or_unstable(cases, law):
         row = first.iloc[0]
         safe_dt = float(law.largest_stable_dt(first)[0])
         largest = min(row["t_contact"] / MIN_STEPS_PER_CONTACT, safe_dt)
-        values = " ".join(f"{k}={row[law.column_of(k)]:g}" for k in ("rho", "diameter", *law.keys)
+        values = " ".join(f"{k}={row[law.column_of(k)]:g}" for k in (*law.keys, "rho", "diameter")
                           if law.column_of(k) in row and pd.notna(row[law.column_of(k)]))
         raise ConfigError(
-            f"{bad.size} case(s) have a time step too large; first: {row['where']} (model {law.name}) {values}: "
+            f"{bad.size} case(s) have a time step too large; first: {row['where']} {values} (model {law.name}): "
             f"dt = {row['dt']:.3g} s gives {row['steps_per_contact']:.3g} steps per contact (minimum "
             f"{MIN_STEPS_PER_CONTACT}) and the stability limit is dt < {safe_dt:.3g} s; largest safe dt = "
             f"{largest:.3g} s")

@@ -19,6 +19,7 @@ from mastercurve.physics.inverse import (critical_eta_N_s_per_m, eq11_is_monoton
 from mastercurve.physics.linear import (exact_rebound, impact_speed_m_per_s, pi_group, restitution_no_gravity,
                                         sphere_mass_kg)
 from mastercurve.physics.paper import restitution_eq11, restitution_eq14_of_pi
+from mastercurve.models import LAWS
 from mastercurve.pipeline.plan import DEFAULT_STEPS_PER_CONTACT
 
 REPO = Path(__file__).resolve().parents[2]
@@ -127,41 +128,52 @@ def test_hooke_stiffness_damping_scaling():
 
 
 def test_calibrate_without_liggghts():
-    mat = Material(2500.0, 1e-3, 1e4, 0.5, float(impact_speed_m_per_s(1.0)), label="glass")
+    mat = Material("hooke/stiffness", {"kappa": 1e4}, 2500.0, 1e-3, 0.5, float(impact_speed_m_per_s(1.0)),
+                   label="glass")
     (res,) = calibrate([mat], run_liggghts=False)
-    assert res.e_of_exact == pytest.approx(0.5, abs=1e-10)  # the round-trip requirement
+    routes = {r.name: r for r in res.routes}
+    assert routes["exact, gravity (recommended)"].e == pytest.approx(0.5, abs=1e-10)  # the round-trip requirement
     # each route's e is the exact e of its eta (recomputed here independently: same function, 1e-15)
-    for eta, e in ((res.eta_eq11_N_s_per_m, res.e_of_eq11), (res.eta_eq14_N_s_per_m, res.e_of_eq14)):
-        m = sphere_mass_kg(2500.0, 1e-3)
-        assert exact_rebound(m, 1e4, eta, mat.impact_speed_m_per_s).e == pytest.approx(e, abs=1e-15)
+    m = sphere_mass_kg(2500.0, 1e-3)
+    for name in ("paper eq 11", "paper eq 14"):
+        r = routes[name]
+        assert exact_rebound(m, 1e4, r.value, mat.impact_speed_m_per_s).e == pytest.approx(r.e, abs=1e-15)
     # Pi of the recommended eta, and dt = t_c / steps per contact (round-off, 1e-12)
-    assert res.pi_exact == pytest.approx(pi_group(res.eta_exact_N_s_per_m, 2500.0, 1e4, 1e-3), rel=1e-12)
+    assert res.pi == pytest.approx(pi_group(res.value, 2500.0, 1e4, 1e-3), rel=1e-12)
     assert res.dt_recommended_s == pytest.approx(res.contact_time_s / DEFAULT_STEPS_PER_CONTACT, rel=1e-12)
-    assert "gamman_abs peratomtypepair 1 " + repr(res.eta_exact_N_s_per_m) in res.snippet
+    assert res.steps_per_contact == DEFAULT_STEPS_PER_CONTACT  # 0.6 / 1e-4 = 6000, rounded up to 6144
+    assert "gamman_abs peratomtypepair 1 " + repr(res.value) in res.snippet
     assert "absolute_damping on" in res.snippet
     assert res.liggghts_status == "not run"
 
 
 def test_calibrate_rejects_bad_material():
     with pytest.raises(CalibrationError, match=r"e = 1\.0: the target restitution must satisfy 0 < e < 1"):
-        calibrate([Material(2500.0, 1e-3, 1e4, 1.0, 1.0)], run_liggghts=False)
-    with pytest.raises(CalibrationError, match=r"diameter_m = -0\.001: must be a finite number > 0"):
-        calibrate([Material(2500.0, -1e-3, 1e4, 0.5, 1.0)], run_liggghts=False)
+        calibrate([Material("hooke/stiffness", {"kappa": 1e4}, 2500.0, 1e-3, 1.0, 1.0)], run_liggghts=False)
+    with pytest.raises(CalibrationError, match=r"diameter = -0\.001: must be a finite number > 0"):
+        calibrate([Material("hooke/stiffness", {"kappa": 1e4}, 2500.0, -1e-3, 0.5, 1.0)], run_liggghts=False)
+    with pytest.raises(CalibrationError, match=r"model hooke needs youngs_modulus, poisson_ratio"):
+        calibrate([Material("hooke", {"kappa": 1e4}, 2500.0, 1e-3, 0.5, 1.0)], run_liggghts=False)
 
 
 def test_csv_errors_name_line_and_value(tmp_path):
+    law = LAWS["hooke/stiffness"]
     bad = tmp_path / "bad.csv"
     bad.write_text("rho,diameter,kappa,e\n2500,1e-3,1e4,0.5\n2500,abc,1e4,0.5\n")
     with pytest.raises(InputError, match=r"bad\.csv line 3: diameter = 'abc' is not a number"):
-        materials_from_csv(bad, 9.81)
+        materials_from_csv(bad, law, 9.81)
     missing = tmp_path / "missing.csv"
     missing.write_text("rho,diameter,e\n2500,1e-3,0.5\n")
     with pytest.raises(InputError, match=r"missing column\(s\) kappa"):
-        materials_from_csv(missing, 9.81)
+        materials_from_csv(missing, law, 9.81)
     both = tmp_path / "both.csv"
     both.write_text("rho,diameter,kappa,e,h0,impact_velocity\n2500,1e-3,1e4,0.5,1,2\n")
     with pytest.raises(InputError, match=r"line 2: give h0 or impact_velocity, not both"):
-        materials_from_csv(both, 9.81)
+        materials_from_csv(both, law, 9.81)
+    hertz = tmp_path / "hertz.csv"
+    hertz.write_text("rho,diameter,e,kn\n2500,1e-3,0.5,5e7\n")
+    with pytest.raises(InputError, match=r"model hertz needs rho, diameter, e, youngs_modulus"):
+        materials_from_csv(hertz, LAWS["hertz"], 9.81)
 
 
 def test_default_steps_per_contact_is_the_configs():

@@ -2,8 +2,9 @@
 
 import pytest
 
-from mastercurve.io.deck import (DeckError, FileName, Table, format_value, pair_table, read_template, render,
-                                 segment_values)
+from mastercurve.io.deck import (DeckError, FileName, Table, contact_values, format_value, pair_table, read_template,
+                                 render, segment_values)
+from mastercurve.models import LAWS
 from mastercurve.pipeline.plan import plan_cases
 
 CONFIG = {"groups": [{"name": "g", "kappa": 1000.0, "rho": 2500.0, "diameter": 0.001, "Pi": [0.0, 0.5]}],
@@ -46,7 +47,10 @@ def test_pair_table_puts_damping_on_the_wall_pair():
 
 def test_segment_deck_renders_every_value():
     plan = plan_cases(CONFIG)
-    deck = render(read_template("drop_linear.in"), segment_values(plan, "segment_1.dump"))
-    assert "{{" not in deck and "shell" not in deck
+    deck = render(read_template("drop.in"), segment_values(plan, "segment_1.dump", "segment_1_contact.in"))
+    contact = render(read_template(LAWS["hooke/stiffness"].template), contact_values(plan))
+    assert "{{" not in deck + contact and "shell" not in deck + contact
+    assert "include         segment_1_contact.in" in deck
+    assert f"{float(plan['kappa'].iloc[0])!r}" in contact
     assert f"variable dt               string {float(plan['dt'].iloc[0])!r}" in deck
     assert "units           si" in deck

@@ -90,10 +90,10 @@ def test_mass_scaled_deck_and_single_letter_variables():
     wall_report = reports[0]
     m = sphere_mass_kg(1000.0, 0.004)
     # absolute_damping off: eta = gamman * m*, exactly one product
-    assert wall_report.eta_N_s_per_m == 3000.0 * m
+    assert wall_report.damping == 3000.0 * m
     assert any("absolute_damping off" in w and "mass-scaled" in w for w in wall_report.warnings)
     pair = reports[1]
-    assert pair.kind == "pair" and pair.eta_N_s_per_m == 3000.0 * (m * m / (m + m))
+    assert pair.kind == "pair" and pair.damping == 3000.0 * (m * m / (m + m))
 
 
 def test_hooke_deck_contacts_follow_liggghts_formulas():
@@ -105,18 +105,18 @@ def test_hooke_deck_contacts_follow_liggghts_formulas():
     # the same functions, tested against a hand computation in test_calibrate; here the deck wiring:
     # types (1, 2) take Y = 5e6/7e10, nu = 0.25/0.3 and e = 0.7; the pair (1, 1) takes e = 0.6, m* = m/2, R* = R/2
     y12 = 1.0 / ((1 - 0.25 ** 2) / 5e6 + (1 - 0.3 ** 2) / 7e10)
-    assert wall.kn_N_per_m == pytest.approx(float(hooke_kn_N_per_m(y12, 0.0015, m, 1.0)), rel=1e-15)
-    assert wall.eta_N_s_per_m == pytest.approx(float(hooke_gamman_N_s_per_m(m, wall.kn_N_per_m, 0.7)), rel=1e-15)
+    assert wall.stiffness == pytest.approx(float(hooke_kn_N_per_m(y12, 0.0015, m, 1.0)), rel=1e-15)
+    assert wall.damping == pytest.approx(float(hooke_gamman_N_s_per_m(m, wall.stiffness, 0.7)), rel=1e-15)
     assert wall.e_requested == 0.7 and pair.e_requested == 0.6
     # hooke's gamman is Tsuji's inverse: the pair (no gravity) gives exactly what it asks for (1e-12)
     assert pair.e_exact == pytest.approx(0.6, abs=1e-12)
     # the wall contact with gravity at 1 m/s misses 0.7 slightly; that is reported (exact value: 1e-12)
-    e_wall = float(exact_rebound(m, wall.kn_N_per_m, wall.eta_N_s_per_m, 1.0).e)
+    e_wall = float(exact_rebound(m, wall.stiffness, wall.damping, 1.0).e)
     assert wall.e_exact == pytest.approx(e_wall, abs=1e-12)
     assert abs(e_wall - 0.7) > 1e-4
     assert any("asks for e = 0.7" in w for w in wall.warnings)
-    assert wall.e_exact_no_gravity == pytest.approx(float(restitution_no_gravity(m, wall.kn_N_per_m,
-                                                                                 wall.eta_N_s_per_m)), rel=1e-15)
+    assert wall.e_exact_no_gravity == pytest.approx(float(restitution_no_gravity(m, wall.stiffness,
+                                                                                 wall.damping)), rel=1e-15)
 
 
 def test_polydisperse_template_deck():

@@ -54,7 +54,7 @@ def test_segments_capped_and_full_drops_alone():
     ({"kappa": -1.0}, r"kappa = -1.0: must be > 0"),
     ({"diameter": [0.001, 0.0]}, r"diameter = 0.0: must be > 0"),
     ({"Pi": [-0.1]}, r"Pi = -0.1: must be >= 0"),
-    ({"h0": 0.0}, r"h0 = 0.0: the drop height must be > 0"),
+    ({"h0": 0.0}, r"h0 = 0.0: must be > 0 m \(the drop height\)"),
     ({"timestep": {"steps_per_contact": 4}}, r"4 steps per contact \(minimum 8\).*largest safe dt"),
     ({"timestep": {"dt_s": 1.0}}, r"largest safe dt"),
 ])

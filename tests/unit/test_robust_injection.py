@@ -15,8 +15,8 @@ import pandas as pd
 import pytest
 
 from mastercurve.pipeline.config import key_path, load_schema, validated_config
-from mastercurve.io.deck import (BATCH_TEMPLATE, INCLUDED_DECKS, PLACEHOLDER, SEGMENT_TEMPLATE, DeckError,
-                                 read_template, render_batch)
+from mastercurve.io.deck import BATCH_TEMPLATE, INCLUDED_DECKS, PLACEHOLDER, DeckError, read_template, render_batch
+from mastercurve.models import LAWS, SCENES
 from mastercurve.pipeline.plan import ConfigError, plan_cases
 
 REPO = Path(__file__).resolve().parents[2]
@@ -32,8 +32,8 @@ FIELDS = [(k,) for k in ("h0", "gravity", "limit_force", "batch_size", "dt_bin_r
     ("groups", 0, k) for k in ("name", "kappa", "rho", "diameter", "Pi", "h0", "limit_force", "full_drop")] + [
     ("groups", 0, "kappa", 1), ("groups", 0, "timestep", "dt_s"), ("groups", 0, "Pi", "start"),
     ("groups", 0, "Pi", "num"), ("groups", 0, "Pi", "spacing")]
-# a number, a list of numbers, on/off, or a generated dump file name
-NUMBERS = r"(?:-?[0-9][0-9.e+-]*(?: -?[0-9][0-9.e+-]*)*|on|off|segment_[0-9]+\.dump)"
+# a number, a list of numbers, on/off, or a generated dump or contact-deck file name
+NUMBERS = r"(?:-?[0-9][0-9.e+-]*(?: -?[0-9][0-9.e+-]*)*|on|off|segment_[0-9]+\.dump|segment_[0-9]+_contact\.in)"
 
 
 def with_value(path, value):
@@ -58,14 +58,18 @@ def template_pattern(name):
 
 
 def assert_decks_clean(workdir):
-    segment, batch = template_pattern(SEGMENT_TEMPLATE), template_pattern(BATCH_TEMPLATE)
+    scenes = [template_pattern(t) for t in {s.template for s in SCENES.values()}]
+    contacts = [template_pattern(law.template) for law in LAWS.values()]
+    batch = template_pattern(BATCH_TEMPLATE)
     files = sorted(workdir.iterdir())
     assert files
     for path in files:
         text = path.read_text()
         assert MARK not in text, path
-        if path.name.startswith("segment_"):
-            assert segment.fullmatch(text), path
+        if path.name.endswith("_contact.in"):
+            assert any(p.fullmatch(text) for p in contacts), path
+        elif path.name.startswith("segment_"):
+            assert any(p.fullmatch(text) for p in scenes), path
         elif path.name == "batch.in":
             assert batch.fullmatch(text), path
         else:
@@ -99,7 +103,7 @@ def test_clean_plan_renders_template_shaped_decks(tmp_path):
     render_batch(plan_cases(validated_config(config, SCHEMA)), tmp_path)
     assert_decks_clean(tmp_path)
     # the two full drops of g alone; the three contact cases (same material, same dt) share one
-    assert len(list(tmp_path.glob("segment_*.in"))) == 3
+    assert len(list(tmp_path.glob("segment_*[0-9].in"))) == 3
 
 
 # plan.csv columns that become deck values (through segment_values)

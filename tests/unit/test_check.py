@@ -1,4 +1,4 @@
-"""Hertz decks in `check` and `calibrate --model hertz` (no LIGGGHTS).
+"""Decks of every law in `check`, and `calibrate` of every law (no LIGGGHTS).
 
 Tolerances: values parsed from deck text are compared exactly (the same text
 gives the same double, as in LIGGGHTS); the law k_H, c is computed by the same
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from mastercurve.calibrate_hertz import HertzCalibrationError, HertzMaterial, calibrate_hertz
+from mastercurve.cli.calibrate import CalibrationError, Material, calibrate
 from mastercurve.cli.check import analyse_contacts
 from mastercurve.cli.main import main
 from mastercurve.io.deckread import read_deck
@@ -63,9 +63,9 @@ def test_check_hertz_wall_law_reference_and_warnings():
     wall, pair = analyse_contacts(deck, 1.0)
     m, r = float(sphere_mass_kg(2500.0, 0.003)), 0.0015
     p = hertz_parameters_from_material(5.0e6, 0.25, 7.0e10, 0.3, 0.7, m, r)
-    assert wall.k_hertz_N_per_m1_5 == pytest.approx(float(p.k_N_per_m1_5), rel=1e-12)
-    assert wall.c_hertz == pytest.approx(float(p.c), rel=1e-12)
-    assert (wall.e_requested, wall.damping_exponent, wall.gravity_normal_m_per_s2) == (0.7, TSUJI_EXPONENT, 9.81)
+    assert wall.stiffness == pytest.approx(float(p.k_N_per_m1_5), rel=1e-12)
+    assert wall.damping == pytest.approx(float(p.c), rel=1e-12)
+    assert (wall.e_requested, wall.gravity_normal_m_per_s2) == (0.7, 9.81)
     ref = hertz_rebound(m, p.k_N_per_m1_5, p.c, TSUJI_EXPONENT, 1.0, 9.81)
     assert wall.e_exact == pytest.approx(float(ref.e[0]), abs=1e-12)
     assert abs(wall.e_exact_no_gravity - 0.7) <= REFERENCE_ERROR  # the requested e is exact without gravity
@@ -74,8 +74,8 @@ def test_check_hertz_wall_law_reference_and_warnings():
                                                    rel=1e-12)
     assert wall.expected_error == pytest.approx(0.24 / wall.steps_per_contact, rel=1e-12)
     assert any("0.24/N" in w for w in wall.warnings) and any("asks for e = 0.7" in w for w in wall.warnings)
-    assert wall.scene_law == {"youngs_modulus": 5.0e6, "poisson_ratio": 0.25, "youngs_modulus_wall": 7.0e10,
-                              "poisson_ratio_wall": 0.3, "e": 0.7}
+    assert wall.keys == {"youngs_modulus": 5.0e6, "poisson_ratio": 0.25, "youngs_modulus_wall": 7.0e10,
+                         "poisson_ratio_wall": 0.3, "e": 0.7}
     assert pair.kind == "pair" and pair.e_requested == 0.5 and abs(pair.e_exact - 0.5) <= REFERENCE_ERROR
 
 
@@ -90,7 +90,7 @@ def test_check_hertz_limit_force_and_stiffness_walls():
     x1 = [c for c in walls if c.model == "hertz/stiffness"][0]
     m, r = float(sphere_mass_kg(2500.0, 0.003)), 0.0015
     k, c = hertz_stiffness_parameters(5.0e7, 2.0e7, m, r)
-    assert x1.k_hertz_N_per_m1_5 == pytest.approx(float(k), rel=1e-12) and x1.c_hertz == pytest.approx(float(c))
+    assert x1.stiffness == pytest.approx(float(k), rel=1e-12) and x1.damping == pytest.approx(float(c), rel=1e-12)
     assert math.isnan(x1.e_requested) and x1.gravity_normal_m_per_s2 == 0.0
     assert x1.expected_error == pytest.approx(0.15 / x1.steps_per_contact, rel=1e-12)
     pairs = [c for c in reports if c.kind == "pair"]
@@ -115,18 +115,23 @@ def test_coefficient_restitution_for_unreachable():
 
 
 def test_calibrate_hertz_without_liggghts():
-    mat = HertzMaterial(5.0e6, 0.25, 7.0e10, 0.3, 2500.0, 3e-3, 0.5, 1.0)
-    res = calibrate_hertz(mat, run_liggghts=False)
-    assert res.reachable and abs(res.e_of_set - 0.5) <= ROUND_TRIP and res.e_set > 0.5  # gravity lowers e: ask for more
-    m = float(sphere_mass_kg(2500.0, 3e-3))
-    assert res.gravity_group == pytest.approx(float(gravity_group(m, res.k_hertz_N_per_m1_5, 1.0, 9.81)), rel=1e-12)
-    assert res.e_set_pair == 0.5  # exact without gravity and limitForce
+    mat = Material("hertz", {"youngs_modulus": 5.0e6, "poisson_ratio": 0.25, "youngs_modulus_wall": 7.0e10,
+                             "poisson_ratio_wall": 0.3}, 2500.0, 3e-3, 0.5, 1.0)
+    (res,) = calibrate([mat], run_liggghts=False, steps_per_contact=4096)
+    best = res.routes[0]
+    assert res.reachable and abs(best.e - 0.5) <= ROUND_TRIP and res.value > 0.5  # gravity lowers e: ask for more
+    naive = res.routes[1]
+    assert naive.value == 0.5 and abs(naive.e_no_gravity - 0.5) <= REFERENCE_ERROR  # exact without gravity
     assert res.dt_recommended_s == pytest.approx(res.contact_time_s / 4096, rel=1e-15)
-    assert f"coefficientRestitution peratomtypepair 2 0.5 {res.e_set!r} {res.e_set!r} {res.e_set!r}" in res.snippet
+    assert f"coefficientRestitution peratomtypepair 2 0.5 {res.value!r} {res.value!r} {res.value!r}" in res.snippet
     assert "hard_particles  yes" in res.snippet and "pair_style gran model hertz tangential no_history" in res.snippet
     assert "youngsModulus peratomtype 5000000.0 70000000000.0" in res.snippet
-    with pytest.raises(HertzCalibrationError, match="poisson_ratio_wall"):
-        calibrate_hertz(HertzMaterial(5.0e6, 0.25, 7.0e10, 0.7, 2500.0, 3e-3, 0.5, 1.0), run_liggghts=False)
+    # nu = 0.5 is LIGGGHTS' upper bound (0 <= nu <= 0.5): accepted by calibrate and by the planner alike
+    half = Material("hertz", dict(mat.keys, poisson_ratio_wall=0.5), 2500.0, 3e-3, 0.5, 1.0)
+    assert calibrate([half], run_liggghts=False)[0].reachable
+    with pytest.raises(CalibrationError, match=r"poisson_ratio_wall = 0\.7: must be in \[0, 0\.5\]"):
+        calibrate([Material("hertz", dict(mat.keys, poisson_ratio_wall=0.7), 2500.0, 3e-3, 0.5, 1.0)],
+                  run_liggghts=False)
 
 
 def test_cli_calibrate_hertz_input_errors(capsys):
@@ -134,7 +139,15 @@ def test_cli_calibrate_hertz_input_errors(capsys):
     assert "--youngs-modulus" in capsys.readouterr().err
     assert main(["calibrate", "--model", "hertz", "--kappa", "1e4", "--rho", "2500", "--diameter", "1e-3",
                  "--e", "0.5"]) == 2
-    assert "--kappa is for --model hooke" in capsys.readouterr().err
+    assert "--kappa is for --model hooke/stiffness" in capsys.readouterr().err
     assert main(["calibrate", "--youngs-modulus", "1e7", "--rho", "2500", "--diameter", "1e-3", "--kappa", "1e4",
                  "--e", "0.5", "--no-liggghts"]) == 2
-    assert "is for --model hertz" in capsys.readouterr().err
+    assert "--youngs-modulus is for --model hooke or hertz" in capsys.readouterr().err
+    # --model hooke is LIGGGHTS' material-based model hooke, not hooke/stiffness; old spellings are named
+    assert main(["calibrate", "--model", "hooke", "--kappa", "1e4", "--rho", "2500", "--diameter", "1e-3",
+                 "--e", "0.5", "--no-liggghts"]) == 2
+    assert "--kappa is for --model hooke/stiffness" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["calibrate", "--model", "hertz_stiffness", "--kn", "5e7", "--rho", "2500", "--diameter", "1e-3",
+              "--e", "0.5"])
+    assert "'hertz_stiffness' is the old spelling: use 'hertz/stiffness'" in capsys.readouterr().err
