@@ -63,13 +63,14 @@ def test_calibrate_json_against_liggghts_and_exact():
     n = 512
     (res,) = run_json("calibrate", "--rho", 2500, "--diameter", 1e-3, "--kappa", 1e4, "--e", 0.5, "--h0", 1.0,
                       "--steps-per-contact", n)
-    assert res["eta_exact_reachable"] and res["liggghts_status"] == "ok"
+    assert res["reachable"] and res["liggghts_status"] == "ok" and res["calibrated_key"] == "eta"
+    routes = {r["name"]: r for r in res["routes"]}
     # the exact inverse round-trips (1e-10, as required)
-    assert abs(res["e_of_exact"] - 0.5) <= 1e-10
+    assert abs(routes["exact, gravity (recommended)"]["e"] - 0.5) <= 1e-10
     # LIGGGHTS with that eta at t_c / 512: within 1 / N of the exact (and target) e
     assert abs(res["e_liggghts"] - 0.5) <= 1.0 / n
     # eq 11 and eq 14 are correlations: their eta miss the target by more than the LIGGGHTS error here
-    assert abs(res["e_of_eq11"] - 0.5) > abs(res["e_liggghts"] - 0.5)
+    assert abs(routes["paper eq 11"]["e"] - 0.5) > abs(res["e_liggghts"] - 0.5)
     assert res["dt_recommended_s"] == pytest.approx(res["contact_time_s"] / n, rel=1e-12)  # round-off
 
 
@@ -82,7 +83,7 @@ def test_calibrate_csv_table_and_snippet_round_trip(tmp_path):
     assert [r["material"]["label"] for r in results] == ["glass", "steel"]
     for res in results:
         target = res["material"]["e_target"]
-        assert abs(res["e_of_exact"] - target) <= 1e-10  # exact round trip
+        assert abs(res["routes"][0]["e"] - target) <= 1e-10  # exact round trip
         assert abs(res["e_liggghts"] - target) <= 1.0 / n  # LIGGGHTS within 1/N
     # the snippet pasted into a deck (plus gravity) and read back by `check`: same contact, same dt
     glass = results[0]
@@ -90,7 +91,7 @@ def test_calibrate_csv_table_and_snippet_round_trip(tmp_path):
     deck.write_text("units si\n" + glass["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
     report = run_json("check", deck, "--impact-velocity", repr(glass["material"]["impact_speed_m_per_s"]))
     wall = [c for c in report["contacts"] if c["kind"] == "wall"][0]
-    assert wall["eta_N_s_per_m"] == glass["eta_exact_N_s_per_m"]  # 17 digits through the deck text: the same double
+    assert wall["damping"] == glass["value"]  # 17 digits through the deck text: the same double
     assert abs(wall["e_exact"] - glass["material"]["e_target"]) <= 1e-10  # exact round trip
     assert abs(wall["e_liggghts"] - glass["e_liggghts"]) <= SAME_RUN_TOLERANCE
     assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)  # dt = t_c / n, printed with 17 digits
@@ -182,14 +183,15 @@ def test_calibrate_hertz_limit_force_and_snippet_round_trip(tmp_path):
             "--limit-force")
     res = run_json("calibrate", *args)[0]
     n = res["steps_per_contact"]
-    assert abs(res["e_of_set"] - 0.5) <= 1e-6  # inversion of the reference
-    assert res["e_set"] < 0.5 < res["e_of_naive"]  # limitForce raises e: ask for less
+    calibrated, naive = res["routes"]
+    assert abs(calibrated["e"] - 0.5) <= 1e-6  # inversion of the reference
+    assert res["value"] < 0.5 < naive["e"]  # limitForce raises e: ask for less
     assert res["liggghts_status"] == "ok" and abs(res["e_liggghts"] - 0.5) <= hertz_tolerance(n)
     deck = tmp_path / "snippet.in"
     deck.write_text("units si\n" + res["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
     report = run_json("check", deck, "--impact-velocity", 1.0)
     wall = [c for c in report["contacts"] if c["kind"] == "wall"][0]
-    assert wall["e_requested"] == res["e_set"]  # 17 digits through the deck text
+    assert wall["e_requested"] == res["value"]  # 17 digits through the deck text
     assert abs(wall["e_exact"] - 0.5) <= 1e-6
     assert abs(wall["e_liggghts"] - res["e_liggghts"]) <= SAME_RUN_TOLERANCE  # the same run
     assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)
@@ -209,3 +211,44 @@ def test_check_hertz_stiffness_wall_against_reference(tmp_path):
     for wall in walls:  # e depends on the speed here; LIGGGHTS (C = 0.15) within the same stated tolerance
         assert wall["liggghts_status"] == "ok"
         assert abs(wall["e_liggghts"] - wall["e_exact"]) <= hertz_tolerance(wall["steps_per_contact"])
+
+
+# ---- every law of the registry: calibrate, paste the snippet, check it, LIGGGHTS on both -------------------
+# One material per law (SI units); a new law adds its line here and gets the whole round trip.
+EXAMPLES = {
+    "hooke/stiffness": ["--kappa", 1e4],
+    "hooke": ["--youngs-modulus", 5e7, "--poisson-ratio", 0.3, "--youngs-modulus-wall", 7e10,
+              "--poisson-ratio-wall", 0.3, "--characteristic-velocity", 2.0],
+    "hertz": ["--youngs-modulus", 5e7, "--poisson-ratio", 0.3, "--youngs-modulus-wall", 7e10,
+              "--poisson-ratio-wall", 0.3],
+    "hertz/stiffness": ["--kn", 5e7],
+}
+
+
+def test_every_law_has_an_example():
+    from mastercurve.models import LAWS
+    assert sorted(EXAMPLES) == sorted(LAWS)
+
+
+@pytest.mark.parametrize("model", sorted(EXAMPLES))
+def test_calibrate_snippet_check_round_trip_for_every_law(model, tmp_path):
+    from mastercurve.models import LAWS
+    law = LAWS[model]
+    n = 512
+    (res,) = run_json("calibrate", "--model", model, *EXAMPLES[model], "--rho", 2500, "--diameter", 2e-3, "--e", 0.6,
+                      "--impact-velocity", 2.0, "--steps-per-contact", n)
+    # the law's reference round trip: closed forms to 1e-10, RK4 references to 1e-5 (their error < 3e-6 plus the
+    # inversion's interpolation)
+    round_trip = 1e-10 if law.closed_form else 1e-5
+    assert res["reachable"] and abs(res["routes"][0]["e"] - 0.6) <= round_trip
+    # LIGGGHTS on our scene: within the law's error law C / N (+ the reference's own error)
+    assert res["liggghts_status"] == "ok"
+    assert abs(res["e_liggghts"] - 0.6) <= 1.5 * law.scheme_error_coefficient / n + round_trip
+    deck = tmp_path / "snippet.in"
+    deck.write_text("units si\n" + res["snippet"] + "\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n")
+    report = run_json("check", deck, "--impact-velocity", 2.0)
+    (wall,) = [c for c in report["contacts"] if c["kind"] == "wall"]
+    assert wall["model"] == model and not any(i["kind"] == "unsupported" for i in report["issues"])
+    assert abs(wall["e_exact"] - 0.6) <= round_trip  # check reads back the contact that was calibrated
+    assert abs(wall["e_liggghts"] - res["e_liggghts"]) <= SAME_RUN_TOLERANCE  # the same LIGGGHTS run
+    assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)
