@@ -8,7 +8,7 @@ import pandas as pd
 from ..models import SCENES, law_columns
 
 # Columns of results/cases.csv (a contract: README, tests and other rules rely on them).
-CASE_COLUMNS = [
+CONTRACT_COLUMNS = [
     "case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "h0", "Pi", "limit_force",
     "dt", "steps_per_contact", "n_steps", "t_contact", "t_end_exact",
     "e_liggghts", "e_numpy", "e_exact", "e_exact_no_gravity",
@@ -17,8 +17,14 @@ CASE_COLUMNS = [
     "model", "impact_speed", "youngs_modulus", "poisson_ratio", "youngs_modulus_wall", "poisson_ratio_wall",
     "e_requested", "kn_hertz", "gamman_hertz", "k_hertz", "damping_hertz", "damping_exponent", "Pi_hertz",
 ]
-# every other column a law owns (the registry's order) comes after them, so a new law only appends
-CASE_COLUMNS += [c for c in law_columns() if c not in CASE_COLUMNS]
+
+
+def case_columns():
+    """``CONTRACT_COLUMNS``, then every other column a law of the registry owns: a new law only appends."""
+    return CONTRACT_COLUMNS + [c for c in law_columns() if c not in CONTRACT_COLUMNS]
+
+
+CASE_COLUMNS = case_columns()  # with the laws of the registry as shipped
 OVERLAP_LIMIT = 1.0  # peak overlap / radius beyond which the plane wall flips its normal
 
 
@@ -78,7 +84,7 @@ def assemble_cases(plan, states, references):
     cases["status"], cases["reason"] = classify(e, cases["z"].to_numpy(), in_contact,
                                                 cases["overlap_max_over_radius"].to_numpy(),
                                                 cases["exact_leaves"].to_numpy(), cases["t_end_exact"].to_numpy())
-    return cases.sort_values("case_id", ignore_index=True)[CASE_COLUMNS]
+    return cases.sort_values("case_id", ignore_index=True)[case_columns()]
 
 
 def read_cases(path):
