@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from ..models import LAWS, LawInputError
-from ..models.base import POSITIVE
+from ..models.base import ERROR_TARGET, POSITIVE
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, sphere_mass_kg
 from .measure import SceneCase, measure_restitution
 
@@ -204,7 +204,7 @@ def calibrate(materials, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, steps_per_c
     return results
 
 
-def default_steps_per_contact(law, error_target=1e-4):
+def default_steps_per_contact(law, error_target=ERROR_TARGET):
     """Steps per contact for an expected error below ``error_target``: ``C / target`` rounded up to 2^k or 1.5 2^k."""
     need = law.steps_for_error(error_target)
     candidates = sorted(c * 2 ** k for k in range(3, 20) for c in (1, 1.5))

@@ -27,12 +27,12 @@ import pandas as pd
 
 from ..io.deckread import read_deck
 from ..models import LAWS, LawInputError
-from ..models.base import DeckLookup
+from ..models.base import ERROR_TARGET, DeckLookup
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
 from .measure import SceneCase, measure_restitution
 
-DEFAULT_ERROR_TARGET = 1e-4  # |e - e_ref| a deck's dt should reach
+DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
 EQ11_PI_RANGE = (0.0, 1.0)  # eq 11 was fitted on 0 <= Pi <= 1 (collapsed Pi for other laws)

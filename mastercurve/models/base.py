@@ -57,6 +57,13 @@ from typing import Callable, Mapping
 
 import numpy as np
 
+from ..physics.limits import (MIN_CHARACTERISTIC_VELOCITY_SI, MIN_COEFFICIENT_RESTITUTION,  # noqa: F401 (re-exported)
+                              POISSON_RATIO_RANGE, YOUNGS_MODULUS_SI_RANGE_PA)
+
+# The accuracy every default of the project aims at: |e_liggghts - e_reference| <= 1e-4 (steps per contact
+# of the pipeline and of `calibrate`, the dt warning of `check`, the precision studies)
+ERROR_TARGET = 1e-4
+
 
 class LawInputError(ValueError):
     """A value a law cannot take (config, deck, CLI); the message names it and what is valid."""
@@ -195,14 +202,12 @@ def column(cases, name):
     return cases[name].to_numpy(dtype=float)
 
 
-# One home for LIGGGHTS' own bounds on material values (global_properties.cpp, sanity checks)
-POISSON = Bound(lambda a: (a >= 0.0) & (a <= 0.5), "in [0, 0.5] (LIGGGHTS requires 0 <= poissonsRatio <= 0.5)")
-MIN_COEFFICIENT_RESTITUTION = 0.05  # createCoeffRest: 0.05 < coefficientRestitution <= 1 required
+# LIGGGHTS' own bounds on material values (their numbers: mastercurve.physics.limits)
+POISSON = Bound(lambda a: (a >= POISSON_RATIO_RANGE[0]) & (a <= POISSON_RATIO_RANGE[1]),
+                "in [0, 0.5] (LIGGGHTS requires 0 <= poissonsRatio <= 0.5)")
 COEFFICIENT_RESTITUTION = Bound(lambda a: (a > MIN_COEFFICIENT_RESTITUTION) & (a <= 1.0),
                                 f"in ({MIN_COEFFICIENT_RESTITUTION}, 1] (LIGGGHTS requires 0.05 < "
                                 "coefficientRestitution <= 1)")
-YOUNGS_MODULUS_SI_RANGE_PA = (5e6, 1e9)  # outside: LIGGGHTS needs soft_particles / hard_particles yes (SI)
-MIN_CHARACTERISTIC_VELOCITY_SI = 1e-2  # createCharacteristicVelocity: >= 1e-2 required for SI units
 
 
 def checked(bound, value, what):

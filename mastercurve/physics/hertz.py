@@ -56,7 +56,9 @@ import numpy as np
 
 from .accurate import accurate_rebound
 from .effective import effective_youngs_modulus_Pa
+from .linear import SQRT_PI_OVER_6
 from .laws import HertzDamped
+from .limits import MIN_COEFFICIENT_RESTITUTION
 
 # sqrtFiveOverSix of normal_model_hertz.h, as LIGGGHTS spells it (rounds to the same double)
 SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875
@@ -167,7 +169,7 @@ def pi_hertz(c, density_kg_per_m3, diameter_m, k_N_per_m1_5, a, impact_speed_m_p
     """
     rho, d = np.asarray(density_kg_per_m3, dtype=float), np.asarray(diameter_m, dtype=float)
     m = rho * np.pi * d ** 3 / 6.0
-    return damping_group(m, k_N_per_m1_5, c, a, impact_speed_m_per_s) * np.sqrt(np.pi / 6.0)
+    return damping_group(m, k_N_per_m1_5, c, a, impact_speed_m_per_s) * SQRT_PI_OVER_6
 
 
 def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
@@ -233,26 +235,11 @@ def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass)
     return -gamman * vn + kn * overlap
 
 
-# LIGGGHTS' scheme is first order for Hertz too: max |e - e_ref| = C / N at N steps per Hertz contact time,
-# measured over 96 + 9 representative cases, N = 256 ... 8192 (docs/hertz.md, results/hertz_precision.csv)
-SCHEME_ERROR_COEFFICIENT = {"hertz": 0.24, "hertz/stiffness": 0.15}
-# model hertz: LIGGGHTS refuses coefficientRestitution <= 0.05 (createCoeffRest)
-MIN_COEFFICIENT_RESTITUTION = 0.05
 _INVERSE_POINTS = 33  # candidates per k-section round of :func:`coefficient_restitution_for`
 _INVERSE_ROUNDS = 3  # coarse bracket shrinks by 32^3 = 3e4
 _INVERSE_COARSE_STEPS = 1000  # RK4 steps per contact of the coarse rounds (error ~0.018 / N = 2e-5)
 _INVERSE_REFINE_WIDTH = 2e-4  # half width in e_set of the final bracket at the reference steps (10x the coarse error)
 
-
-
-def expected_restitution_error_hertz(model, steps_per_contact):
-    """Expected ``|e_liggghts - e_exact|`` at ``N`` steps per Hertz contact time: ``C / N``."""
-    return SCHEME_ERROR_COEFFICIENT[model] / np.asarray(steps_per_contact, dtype=float)
-
-
-def steps_for_restitution_error_hertz(model, error_target):
-    """Steps per Hertz contact time for an expected error of ``error_target``: ``C / error_target``."""
-    return SCHEME_ERROR_COEFFICIENT[model] / float(error_target)
 
 
 def hertz_rebound(mass_kg, k_N_per_m1_5, c, a, impact_speed_m_per_s, gravity_m_per_s2=0.0, limit_force=False,

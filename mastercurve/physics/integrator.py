@@ -50,11 +50,12 @@ def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
     return -eta * vn + kappa * overlap
 
 
-def _wall_force_z(z, vz, radius, kappa, eta, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):
+def _wall_force_z(z, vz, radius, p1, p2, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):
     """Normal wall force on the sphere as LIGGGHTS evaluates it (0 out of contact), and the overlap.
 
-    ``kappa`` and ``eta`` are the two per-case parameters of ``normal_force``
-    (``Y*`` and ``beta`` for Hertz, ``kn`` and ``gamman`` for hertz/stiffness).
+    ``p1`` and ``p2`` are the two per-case parameters of ``normal_force``, the
+    law's ``force_columns`` (``kappa, eta`` for the linear laws, ``Y*, beta``
+    for ``hertz``, ``kn, gamman`` for ``hertz/stiffness``).
     The gap ``|z| - r`` is bit for bit LIGGGHTS' two branches (``z - 0 - r``
     above the plane, ``0 - z - r`` below) and the overlap ``r - |z|`` its negation.
     """
@@ -63,7 +64,7 @@ def _wall_force_z(z, vz, radius, kappa, eta, limit_force, mass=None, normal_forc
     en_z = z * (1.0 / (radius - overlap))
     vn = vz * en_z
     with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked below
-        fn = normal_force(overlap, vn, kappa, eta, radius, mass)
+        fn = normal_force(overlap, vn, p1, p2, radius, mass)
     if limit_force:
         np.maximum(fn, 0.0, out=fn)
     fn *= en_z
@@ -92,16 +93,18 @@ def _flight_jump(m, r, z, vz, dt, steps, g):
     return k_skip
 
 
-def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s,
+def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
                     dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
                     replay=False, normal_force=hooke_stiffness_wall_force):
     """Run LIGGGHTS' velocity-Verlet scheme for every case at once.
 
     Parameters
     ----------
-    mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s, dt_s : array_like, shape (n,)
-        Per-case sphere, contact law, initial height of the centre, initial
-        vertical velocity (negative downwards) and time step.
+    mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s, dt_s : array_like, shape (n,)
+        Per-case sphere, the two force parameters of ``normal_force`` (a
+        law's ``force_columns``; kappa in N/m and eta in N s/m for the
+        default), initial height of the centre, initial vertical velocity
+        (negative downwards) and time step.
     n_steps : array_like of int, shape (n,)
         Steps of each case, as in its LIGGGHTS run.
     gravity_m_per_s2 : float
@@ -117,10 +120,9 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         :func:`rebound_height_m`), so its returned frame is the first one
         after separation.  The rebound e agrees with the replay to round-off.
     normal_force : callable
-        ``Fn(overlap, vn, p1, p2, radius, mass)`` of the contact model, with
-        ``p1, p2 = kappa_N_per_m, eta_N_s_per_m``; the default is
-        ``hooke/stiffness``, :mod:`mastercurve.physics.hertz` has the Hertz models
-        (then ``p1, p2`` are ``Y*, beta`` or ``kn, gamman``).
+        ``Fn(overlap, vn, p1, p2, radius, mass)`` of the contact law, operation
+        for operation as LIGGGHTS (a law's ``liggghts_force``); the default is
+        ``hooke/stiffness``.
 
     Returns
     -------
@@ -128,8 +130,8 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         Arrays of shape ``(n,)``.
     """
     arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
-        mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m_per_s, dt_s)))
-    m, r, kappa, eta, z, vz, dt = (a.copy().ravel() for a in arrays)
+        mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s, dt_s)))
+    m, r, p1, p2, z, vz, dt = (a.copy().ravel() for a in arrays)
     steps_left = np.broadcast_to(np.asarray(n_steps, dtype=np.int64), arrays[0].shape).copy().ravel()
     g = float(gravity_m_per_s2)
     dtf_m = (0.5 * dt) / m  # dtfm of fix_nve_sphere: dtf / rmass
@@ -137,21 +139,21 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
     if not replay:
         steps_left -= _flight_jump(m, r, z, vz, dt, steps_left, g)
 
-    f_wall, overlap = _wall_force_z(z, vz, r, kappa, eta, limit_force, m, normal_force)
+    f_wall, overlap = _wall_force_z(z, vz, r, p1, p2, limit_force, m, normal_force)
     f = f_wall + gravity_force
     overlap_max = overlap.copy()
     touched = overlap > 0.0
     out_z, out_vz, out_overlap = z.copy(), vz.copy(), overlap_max.copy()
     alive = np.flatnonzero(steps_left > 0)
-    state = [a[alive] for a in (m, r, kappa, eta, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
+    state = [a[alive] for a in (m, r, p1, p2, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
                                 steps_left)]
     while alive.size:
-        m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
+        m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
         chunk = int(min(left_.min(), _CHUNK_STEPS))
         for _ in range(chunk):
             vz_ += dtf_m_ * f_
             z_ += dt_ * vz_
-            f_wall, ov = _wall_force_z(z_, vz_, r_, kappa_, eta_, limit_force, m_, normal_force)
+            f_wall, ov = _wall_force_z(z_, vz_, r_, p1_, p2_, limit_force, m_, normal_force)
             f_ = f_wall + fg_
             vz_ += dtf_m_ * f_
             np.maximum(ovmax_, ov, out=ovmax_)
@@ -164,7 +166,7 @@ def liggghts_verlet(mass_kg, radius_m, kappa_N_per_m, eta_N_s_per_m, z0_m, vz0_m
         out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
         keep = ~done
         alive = alive[keep]
-        state = [a[keep] for a in (m_, r_, kappa_, eta_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
+        state = [a[keep] for a in (m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
     shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
                       overlap_max_m=out_overlap.reshape(shape))

@@ -88,7 +88,9 @@ def eta_from_pi(pi, density_kg_per_m3, kappa_N_per_m, diameter_m):
     return np.asarray(pi, dtype=float) * np.sqrt(density_kg_per_m3 * kappa_N_per_m * d * d * d)
 
 
-PI_CRITICAL = 2.0 * np.sqrt(np.pi / 6.0)
+SQRT_PI_OVER_6 = np.sqrt(np.pi / 6.0)
+"""``Pi = sqrt(pi/6) eta / sqrt(m kappa)`` for a sphere (``m = rho pi D^3 / 6``): the prefactor of every Pi group."""
+PI_CRITICAL = 2.0 * SQRT_PI_OVER_6
 """Pi at critical damping: ``zeta = Pi / (2 sqrt(pi/6))`` for a sphere on a wall."""
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+PAPER_DT_S = 1e-8  # the paper's fixed time step (19,145 points at dt = 1e-8 s)
 EQ11_COEFFICIENTS = (-0.8, 1.9, -2.1, 1.0)
 """Coefficients of eq 11, highest power of Pi first (``numpy.polyval`` order)."""
 

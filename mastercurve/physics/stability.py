@@ -20,21 +20,6 @@ import numpy as np
 _BISECTION_STEPS = 50
 # Eigenvalues of the undamped map lie on the unit circle; allow their round-off.
 _RADIUS_TOLERANCE = 1e-12
-# LIGGGHTS' scheme is first order: |e - e_exact| is about this / N at N steps
-# per contact, measured over the paper's grid (README, "Accuracy": 0.58).
-SCHEME_ERROR_COEFFICIENT = 0.6
-
-
-def expected_restitution_error(steps_per_contact):
-    """Expected ``|e_liggghts - e_exact|`` at ``N`` steps per contact: ``0.6 / N`` (first order)."""
-    return SCHEME_ERROR_COEFFICIENT / np.asarray(steps_per_contact, dtype=float)
-
-
-def steps_for_restitution_error(error_target):
-    """Steps per contact for an expected error of ``error_target``: ``0.6 / error_target``."""
-    return SCHEME_ERROR_COEFFICIENT / float(error_target)
-
-
 def step_matrix(omega0_dt, damping_dt):
     """One-step map of ``(x, v dt, f dt^2 / m)`` for arrays of ``omega0 dt`` and ``(eta/m) dt``.
 
