@@ -1,0 +1,541 @@
+"""NumPy replica of LIGGGHTS 3.8's 3-D granular contact with friction, vectorised over cases.
+
+Two scenes, each an array of independent cases:
+
+* a sphere on the primitive plane wall ``fix wall/gran ... primitive type W zplane 0.0``
+  (:func:`wall_impact`), with any velocity and spin;
+* two free spheres under ``pair_style gran`` (:func:`sphere_impact`).
+
+Contact laws: ``model hooke`` and ``model hertz`` (material based: Young's
+modulus, Poisson's ratio, coefficient of restitution per type pair), each with
+``tangential history`` and ``coefficientFriction``, the switches
+``tangential_damping``, ``limitForce`` and (``hooke`` only) ``ktToKnUser``.
+Every operation below is the one of the LIGGGHTS source, in its order, so the
+same doubles go through the same IEEE operations and the final velocities and
+spins agree with LIGGGHTS to the last bit (``tests/e2e/test_verlet3d.py``).
+
+Sources (LIGGGHTS-PUBLIC tag ``3.8.0``, which Debian's 3.8.0 is built from; the
+files below are unchanged up to the repository's HEAD 3d5c00f of 2024):
+
+* ``fix_nve_sphere.cpp:163-182`` (initial_integrate): ``v += dtfm f``,
+  ``x += dtv v``, ``omega += dtirotate torque`` with ``dtfm = dtf / m``,
+  ``dtf = 0.5 dt`` (``fix_nve.cpp:85-86``), ``dtirotate = (dtf / 0.4) / (r r m)``
+  (``INERTIA 0.4``, line 68); ``:231-245`` (final_integrate) the same kicks
+  without the drift.  Forces of a step therefore see the half-step v and omega.
+* ``setup`` evaluates the forces once before the first step with
+  ``shearupdate = 0`` (``fix_wall_gran.cpp:740``, ``pair_gran.cpp:667``): no
+  history increment then.
+* plane wall: ``primitive_wall_definitions.h:133-141`` (gap ``z - 0 - r`` above,
+  ``0 - z - r`` below the plane, ``delta = 0 - z``), ``fix_wall_gran.cpp:1062-1151``
+  (contact while ``gap <= 0``; the history is zeroed on every step out of
+  contact, ``:1145-1151``), ``fix_wall_gran_base.h:177-291`` (``r = radi - deltan``,
+  ``rinv = 1/r``, ``en = delta rinv``, ``meff = m``).
+* sphere pair: ``pair_gran_base.h:279-429`` (``delta = x_i - x_j``, contact while
+  ``rsq < radsum^2``, ``r = sqrt(rsq)``, ``en = delta / r``,
+  ``meff = mi mj / (mi + mj)``; ``f += 1.0 dF``).  With the default
+  ``contact_distance_factor`` 1 the branch that calls ``surfacesClose``
+  (``:414``) is never taken, so a pair's shear history is *not* zeroed when the
+  contact ends; it goes only when the neighbour list is rebuilt
+  (``fix_contact_history.cpp:348-351`` keeps flagged pairs).  For one impact this
+  changes nothing (no force acts after separation); on a second contact of the
+  same pair before a rebuild LIGGGHTS would start from the stale spring.
+  The replica zeroes it at separation (documented difference; it never enters
+  the single-impact cases it is verified on).
+* relative velocity at the contact: ``surface_model_default.h:150-203``
+  (``vn = vr.en``, ``vt = vr - vn en``, lever arm ``cr = r_i - deltan/2``,
+  ``wr = (cr_i w_i + cr_j w_j) / r``, ``vtr = vt - delta x wr``); for the wall
+  ``cr`` uses the overlap as passed in and the normal model the overlap
+  recomputed as ``radi - r`` (line 167 vs 176).
+* ``model hooke``: ``normal_model_hooke.h:269-298``:
+  ``kn = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5)`` (``V`` is
+  ``characteristicVelocity``), ``kt = kn`` or ``kt = 0.285714286 kn`` with
+  ``ktToKnUser on`` (the literal of line 271, not the double nearest 2/7),
+  ``gamman = sqrt(4 m* kn ln^2 e / (ln^2 e + pi^2))``, ``gammat = gamman`` or
+  0 (``tangential_damping off``), ``Fn = kn deltan - gamman vn``, clipped at 0
+  with ``limitForce on``.
+* ``model hertz``: ``normal_model_hertz.h:221-263``: with ``s = sqrt(R* deltan)``,
+  ``kn = 4/3 Y* s``, ``kt = 8 G* s``, ``gamman = -2 sqrt(5/6) beta sqrt(2 Y* s m*)``,
+  ``gammat = -2 sqrt(5/6) beta sqrt(8 G* s m*)`` (or 0), ``beta = ln e / sqrt(ln^2 e + pi^2)``.
+* ``1/Y* = (1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j``,
+  ``1/G* = 2 (2 - nu_i)(1 + nu_i)/Y_i + 2 (2 - nu_j)(1 + nu_j)/Y_j``
+  (``global_properties.cpp:432, 463``), ``ln e`` (``:516``), ``beta`` (``:539``).
+* ``tangential history``: ``tangential_model_history.h:147-262``: the spring
+  ``s += vtr dt`` and ``s -= (s.en) en`` (only when ``shearupdate``);
+  ``Ft = -kt s``; if ``kt |s| > mu |Fn|`` the force is scaled to ``mu |Fn|``
+  and the spring reset to ``s = -Ft / kt`` (slip), else ``Ft -= gammat vtr``
+  (stick: the damping is added *after* the Coulomb check); torque
+  ``-cr_i (en x Ft)`` on i, ``-cr_j (en x Ft)`` on j; ``Ft`` on i, ``-Ft`` on j.
+* ``force_update`` sums the normal and then the tangential force into
+  ``delta_F`` (zeroed per contact) and adds it to ``f`` (zeroed per step); a
+  ``fix gravity`` after the wall adds ``m (-g)`` to ``f_z``.
+
+The rigid plane: LIGGGHTS has no infinite modulus; the wall is an atom type
+with its own ``youngsModulus`` and ``poissonsRatio``.  A wall modulus of 1e30
+Pa makes ``(1 - nu_w^2)/Y_w`` smaller than half an ulp of the sphere's term for
+any sphere below 1e13 Pa, so ``Y*`` and ``G*`` are those of a rigid plane to the
+last bit (:data:`RIGID_WALL_YOUNGS_PA`); such moduli need ``hard_particles yes``
+(``global_properties.cpp:368-371``: 1e9 Pa is the SI limit otherwise).
+
+Diagnostics returned per case (:class:`ImpactState`): contact steps, slip
+steps, stick steps with ``|Ft| > mu |Fn|`` (damping beyond the Coulomb
+limit, behaviour (a) of issue 14), the tangential impulse of steps with an
+attractive ``Fn`` (behaviour (b)) and the largest ``|Ft| / (mu |Fn|)``.
+
+Options that switch one LIGGGHTS behaviour to the textbook one (for
+measuring what each behaviour does, never to model LIGGGHTS):
+``"cap_after_damping"`` caps ``|Ft|`` at ``mu |Fn|`` after the damping,
+``"no_friction_when_attractive"`` uses ``mu max(Fn, 0)`` as the Coulomb limit,
+``"incremental_stiffness"`` integrates ``dFt = -kt(deltan) ds`` instead of
+``Ft = -kt(deltan) s`` (Mindlin-Deresiewicz style, as Thornton's and Di Renzo
+& Di Maio's incremental Hertz-Mindlin schemes).
+
+References
+----------
+Chung, Y. C., Ooi, J. Y. (2011). Benchmark tests for verifying discrete element
+    modelling codes at particle impact level. Granular Matter 13, 643-656.
+Di Renzo, A., Di Maio, F. P. (2004). Comparison of contact-force models for the
+    simulation of collisions in DEM-based granular flow codes. Chem. Eng. Sci. 59, 525-541.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+INERTIA = 0.4  # fix_nve_sphere.cpp:68, moment of inertia prefactor of a sphere
+KT_TO_KN_USER = 0.285714286  # normal_model_hooke.h:271, literal used for ktToKnUser on ("2//7")
+SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875  # normal_model_hertz.h:236
+RIGID_WALL_YOUNGS_PA = 1.0e30  # wall modulus that leaves Y* and G* of spheres below 1e13 Pa bit-identical to rigid
+MODELS = ("hooke", "hertz")
+TEXTBOOK_OPTIONS = frozenset({"cap_after_damping", "no_friction_when_attractive", "incremental_stiffness"})
+_CHUNK_STEPS = 256  # steps between compactions of finished cases
+
+
+class ContactLaw(NamedTuple):
+    """Per-case contact law as LIGGGHTS derives it from the materials (SI units, shape ``(n,)``).
+
+    ``youngs_eff_Pa`` is ``Y*``, ``shear_eff_Pa`` is ``G*``, ``log_restitution``
+    is ``ln e`` (``coeffRestLog``), ``beta`` is ``betaeff``, ``friction`` is
+    ``mu``, ``char_vel_m_per_s`` is ``characteristicVelocity`` (``hooke`` only);
+    ``kt_to_kn``, ``tangential_damping``, ``limit_force`` are booleans.
+    ``model`` is ``"hooke"`` or ``"hertz"`` for all cases.
+    """
+
+    model: str
+    youngs_eff_Pa: np.ndarray
+    shear_eff_Pa: np.ndarray
+    log_restitution: np.ndarray
+    beta: np.ndarray
+    friction: np.ndarray
+    char_vel_m_per_s: np.ndarray
+    kt_to_kn: np.ndarray
+    tangential_damping: np.ndarray
+    limit_force: np.ndarray
+
+    def take(self, index):
+        """The law of the cases ``index``."""
+        return ContactLaw(self.model, *(a[index] for a in self[1:]))
+
+
+class ImpactState(NamedTuple):
+    """State of one sphere after the last step, plus contact diagnostics (shapes ``(n, 3)`` and ``(n,)``).
+
+    ``x_m``, ``v_m_per_s``, ``omega_rad_per_s``: position, velocity, angular
+    velocity.  ``shear_m``: the spring of the contact (zero after it ended).
+    ``contact_steps``, ``slip_steps``: steps with a contact force and steps in
+    which the Coulomb cap acted.  ``stick_over_limit_steps``: stick steps with
+    ``|Ft| > mu |Fn|`` (the damping added after the check).  ``ratio_max``:
+    largest ``|Ft| / (mu |Fn|)`` in any contact step.
+    ``attractive_impulse_N_s``: ``sum dt |Ft|`` over steps with ``Fn < 0``.
+    """
+
+    x_m: np.ndarray
+    v_m_per_s: np.ndarray
+    omega_rad_per_s: np.ndarray
+    shear_m: np.ndarray
+    contact_steps: np.ndarray
+    slip_steps: np.ndarray
+    stick_over_limit_steps: np.ndarray
+    ratio_max: np.ndarray
+    attractive_impulse_N_s: np.ndarray
+
+
+def _arr(value, n=None):
+    a = np.asarray(value, dtype=float)
+    return a if n is None else np.broadcast_to(a, (n,) + a.shape[a.ndim:]).astype(float)
+
+
+def youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j):
+    """``Y* = 1 / ((1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j)`` (``global_properties.cpp:432``, ``pow(nu, 2.)`` is exact ``nu*nu``)."""
+    yi, ni, yj, nj = (np.asarray(v, dtype=float) for v in (youngs_i, poisson_i, youngs_j, poisson_j))
+    return 1.0 / ((1.0 - ni * ni) / yi + (1.0 - nj * nj) / yj)
+
+
+def shear_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j):
+    """``G* = 1 / (2 (2 - nu_i)(1 + nu_i)/Y_i + 2 (2 - nu_j)(1 + nu_j)/Y_j)`` (``global_properties.cpp:463``)."""
+    yi, ni, yj, nj = (np.asarray(v, dtype=float) for v in (youngs_i, poisson_i, youngs_j, poisson_j))
+    return 1.0 / (2.0 * (2.0 - ni) * (1.0 + ni) / yi + 2.0 * (2.0 - nj) * (1.0 + nj) / yj)
+
+
+def _libm(fn, *arrays):
+    """``fn`` of the C library (:mod:`math`) element by element, for bit-identity with LIGGGHTS' ``log``/``pow``."""
+    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in arrays))
+    out = np.array([fn(*map(float, vals)) for vals in zip(*(a.ravel() for a in arrays))], dtype=float)
+    return out.reshape(arrays[0].shape)
+
+
+def contact_law(model, youngs_i, poisson_i, youngs_j, poisson_j, restitution, friction, *,
+                char_vel_m_per_s=1.0, kt_to_kn=False, tangential_damping=True, limit_force=False):
+    """The :class:`ContactLaw` LIGGGHTS builds from a deck's materials, one element per case.
+
+    Parameters
+    ----------
+    model : {"hooke", "hertz"}
+        ``model hooke`` or ``model hertz`` (both with ``tangential history``).
+    youngs_i, poisson_i, youngs_j, poisson_j : array_like, shape (n,)
+        ``youngsModulus`` (Pa) and ``poissonsRatio`` of the two atom types
+        (for a wall: the wall's type, e.g. :data:`RIGID_WALL_YOUNGS_PA`).
+    restitution, friction : array_like, shape (n,)
+        ``coefficientRestitution`` (0.05 < e <= 1) and ``coefficientFriction`` of the type pair.
+    char_vel_m_per_s : array_like
+        ``characteristicVelocity`` (``hooke`` only; LIGGGHTS needs >= 1e-2 m/s in SI).
+    kt_to_kn, tangential_damping, limit_force : bool or array_like of bool
+        The model switches ``ktToKnUser`` (``hooke`` only), ``tangential_damping``, ``limitForce``.
+    """
+    if model not in MODELS:
+        raise ValueError(f"model {model!r}: one of {MODELS}")
+    y = youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
+    n = np.broadcast_shapes(y.shape, np.shape(restitution), np.shape(friction), np.shape(char_vel_m_per_s),
+                            np.shape(kt_to_kn), np.shape(tangential_damping), np.shape(limit_force))
+    shape = n if n else (1,)
+    log_e = _libm(math.log, np.broadcast_to(restitution, shape))  # global_properties.cpp:516
+    beta = log_e / np.sqrt(log_e * log_e + math.pi * math.pi)  # :539 (pow(x, 2.) == x*x)
+    g = shear_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
+    return ContactLaw(model, np.broadcast_to(y, shape).astype(float), np.broadcast_to(g, shape).astype(float),
+                      log_e, beta, np.broadcast_to(np.asarray(friction, float), shape).astype(float),
+                      np.broadcast_to(np.asarray(char_vel_m_per_s, float), shape).astype(float),
+                      np.broadcast_to(np.asarray(kt_to_kn, bool), shape).copy(),
+                      np.broadcast_to(np.asarray(tangential_damping, bool), shape).copy(),
+                      np.broadcast_to(np.asarray(limit_force, bool), shape).copy())
+
+
+def hooke_coefficients(law, reff_m, meff_kg):
+    """``(kn, kt, gamman, gammat)`` of ``model hooke`` (``normal_model_hooke.h:244, 269-279``), shape ``(n,)``.
+
+    Constant over a contact (they depend on ``R*``, ``m*`` and the materials
+    only); ``pow`` of the C library as LIGGGHTS.
+    """
+    sqrtval = np.sqrt(np.asarray(reff_m, dtype=float))
+    y, v, m = law.youngs_eff_Pa, law.char_vel_m_per_s, np.asarray(meff_kg, dtype=float)
+    inner = 15.0 * m * v * v / (16.0 * sqrtval * y)
+    kn = 16.0 / 15.0 * sqrtval * y * _libm(math.pow, inner, 0.2)
+    kt = np.where(law.kt_to_kn, kn * KT_TO_KN_USER, kn)
+    lsq = law.log_restitution * law.log_restitution
+    gamman = np.sqrt(4.0 * m * kn * lsq / (lsq + math.pi * math.pi))
+    gammat = np.where(law.tangential_damping, gamman, 0.0)
+    return kn, kt, gamman, gammat  # kn /= nktv2p and kt /= nktv2p: nktv2p = 1 in SI
+
+
+def _hertz_coefficients(law, reff, meff, deltan):
+    """``(kn, kt, gamman, gammat)`` of ``model hertz`` at overlap ``deltan`` (``normal_model_hertz.h:221-238``)."""
+    sqrtval = np.sqrt(reff * deltan)
+    sn = 2.0 * law.youngs_eff_Pa * sqrtval
+    st = 8.0 * law.shear_eff_Pa * sqrtval
+    kn = 4.0 / 3.0 * law.youngs_eff_Pa * sqrtval
+    kt = st
+    gamman = -2.0 * SQRT_FIVE_OVER_SIX * law.beta * np.sqrt(sn * meff)
+    gammat = np.where(law.tangential_damping, -2.0 * SQRT_FIVE_OVER_SIX * law.beta * np.sqrt(st * meff), 0.0)
+    return kn, kt, gamman, gammat
+
+
+def _cross_sub(vt, d, wr):
+    """``vt - (d x wr)`` written as ``surface_model_default.h:192-194``."""
+    out = np.empty_like(vt)
+    out[:, 0] = vt[:, 0] - (d[:, 2] * wr[:, 1] - d[:, 1] * wr[:, 2])
+    out[:, 1] = vt[:, 1] - (d[:, 0] * wr[:, 2] - d[:, 2] * wr[:, 0])
+    out[:, 2] = vt[:, 2] - (d[:, 1] * wr[:, 0] - d[:, 0] * wr[:, 1])
+    return out
+
+
+def _dot(a, b):
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+
+class _Diag:
+    """Running diagnostics of the alive cases."""
+
+    def __init__(self, n):
+        self.contact = np.zeros(n, dtype=np.int64)
+        self.slip = np.zeros(n, dtype=np.int64)
+        self.over = np.zeros(n, dtype=np.int64)
+        self.ratio = np.zeros(n)
+        self.attractive = np.zeros(n)
+        self.kt_prev = np.zeros(n)  # only for the "incremental_stiffness" option
+
+    def take(self, keep):
+        d = _Diag(0)
+        d.contact, d.slip, d.over, d.ratio, d.attractive, d.kt_prev = (a[keep] for a in (
+            self.contact, self.slip, self.over, self.ratio, self.attractive, self.kt_prev))
+        return d
+
+
+def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, shear, reff, meff, shearupdate,
+             dt, textbook, diag):
+    """Normal and tangential force of the touching cases (``surface_model_default.h``, normal model,
+    ``tangential_model_history.h``).  Returns ``(Fvec, torque_i, torque_j)`` of shape ``(n, 3)`` and updates
+    ``shear`` in place.  ``crj`` is None for the wall.  ``deltan_n`` is the overlap the normal model sees."""
+    vn = _dot(vr, en)
+    vt = vr - vn[:, None] * en
+    if crj is None:
+        wr = (cri[:, None] * wi) * rinv[:, None]
+    else:
+        wr = (cri[:, None] * wi + crj[:, None] * wj) * rinv[:, None]
+    vtr = _cross_sub(vt, d, wr)
+    if law.model == "hooke":
+        kn, kt, gamman, gammat = consts
+    else:
+        kn, kt, gamman, gammat = _hertz_coefficients(law, reff, meff, deltan_n)
+    fn_damping = -gamman * vn
+    fn_contact = kn * deltan_n
+    fn = fn_damping + fn_contact
+    fn = np.where(law.limit_force & (fn < 0.0), 0.0, fn)
+    mu = law.friction
+    if shearupdate:
+        if "incremental_stiffness" in textbook and diag is not None:
+            # textbook: dFt = -kt(deltan) ds, so the stored force kt_prev s is kept as kt s before the increment
+            with np.errstate(invalid="ignore", divide="ignore"):
+                scale = np.where((diag.kt_prev > 0.0) & (kt > 0.0), diag.kt_prev / kt, 1.0)
+            shear *= scale[:, None]
+            diag.kt_prev = np.where(touch, kt, 0.0)
+        shear += vtr * dt[:, None]
+        rsht = _dot(shear, en)
+        shear -= rsht[:, None] * en
+    shrmag = np.sqrt(_dot(shear, shear))
+    ft = -(kt[:, None] * shear)
+    ft_shear = kt * shrmag
+    limit = mu * np.abs(fn)
+    if "no_friction_when_attractive" in textbook:
+        limit = mu * np.maximum(fn, 0.0)
+    slip = (ft_shear > limit) & touch
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(shrmag != 0.0, limit / ft_shear, 0.0)
+    ft_slip = np.where((shrmag != 0.0)[:, None], ft * ratio[:, None], 0.0)
+    if shearupdate:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            reset = -ft_slip / kt[:, None]
+        shear[...] = np.where(slip[:, None], reset, shear)
+    ft_stick = ft - gammat[:, None] * vtr
+    if "cap_after_damping" in textbook:
+        mag = np.sqrt(_dot(ft_stick, ft_stick))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scale = np.where(mag > limit, limit / mag, 1.0)
+        ft_stick = ft_stick * scale[:, None]
+    ft = np.where(slip[:, None], ft_slip, ft_stick)
+    ft = np.where(touch[:, None], ft, 0.0)
+    fn = np.where(touch, fn, 0.0)
+    tor = np.empty_like(ft)
+    tor[:, 0] = en[:, 1] * ft[:, 2] - en[:, 2] * ft[:, 1]
+    tor[:, 1] = en[:, 2] * ft[:, 0] - en[:, 0] * ft[:, 2]
+    tor[:, 2] = en[:, 0] * ft[:, 1] - en[:, 1] * ft[:, 0]
+    torque_i = -cri[:, None] * tor
+    torque_j = None if crj is None else -crj[:, None] * tor
+    force = (0.0 + fn[:, None] * en) + ft  # delta_F: memset 0, += Fn en (normal model), += Ft (tangential)
+    if shearupdate and diag is not None:
+        ftmag = np.sqrt(_dot(ft, ft))
+        diag.contact += touch
+        diag.slip += slip
+        with np.errstate(invalid="ignore", divide="ignore"):
+            r = np.where(touch & (limit > 0.0), ftmag / limit, np.where(touch & (ftmag > 0.0), np.inf, 0.0))
+        diag.over += touch & ~slip & (ftmag > limit)
+        np.maximum(diag.ratio, r, out=diag.ratio)
+        diag.attractive += np.where(touch & (fn < 0.0), ftmag * dt, 0.0)
+    shear[...] = np.where(touch[:, None], shear, 0.0)  # out of contact: history zeroed
+    return force, torque_i, torque_j
+
+
+def _wall_forces(law, consts, x, v, w, shear, radius, mass, shearupdate, dt, textbook, diag):
+    """Force and torque of the plane ``z = 0`` on each sphere (``fix_wall_gran.cpp:1062-1151``)."""
+    pz = x[:, 2]
+    above = pz > 0.0
+    gap = np.where(above, pz - 0.0 - radius, 0.0 - pz - radius)  # primitive_wall_definitions.h:135-140
+    touch = gap <= 0.0
+    deltan = -gap  # fix_wall_gran.cpp:1131
+    d = np.zeros_like(x)
+    d[:, 0] = -0.0
+    d[:, 1] = -0.0
+    d[:, 2] = -(0.0 - pz)  # :1132-1134, delta = param - pos negated
+    r = radius - deltan  # fix_wall_gran_base.h:181
+    with np.errstate(divide="ignore"):
+        rinv = 1.0 / r
+    en = d * rinv[:, None]
+    deltan_n = radius - r  # surface_model_default.h:167 (radsum = radi), what the normal model sees
+    cr = radius - 0.5 * deltan  # :176, with the overlap as passed in
+    vr = v - 0.0  # v_wall = 0
+    force, torque, _ = _contact(law, consts, touch, np.where(touch, deltan_n, 0.0), cr, None, en, d, rinv, vr, w,
+                                None, shear, radius, mass, shearupdate, dt, textbook, diag)
+    return force, torque
+
+
+def _cases(n_steps, n):
+    steps = np.broadcast_to(np.asarray(n_steps, dtype=np.int64), (n,)).copy()
+    if (steps < 0).any():
+        raise ValueError("n_steps must be >= 0")
+    return steps
+
+
+def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps, *,
+                gravity_m_per_s2=0.0, textbook=()):
+    """Run ``fix nve/sphere`` with ``fix wall/gran ... primitive zplane 0.0`` for every case at once.
+
+    Parameters
+    ----------
+    law : ContactLaw
+        From :func:`contact_law` with the sphere's and the wall's materials, shape ``(n,)``.
+    radius_m, mass_kg : array_like, shape (n,)
+        Sphere radius and mass (``set density``: :func:`mastercurve.physics.linear.sphere_mass_kg`).
+    x0_m, v0_m_per_s, omega0_rad_per_s : array_like, shape (n, 3)
+        Start position (``z > 0``: above the plane), velocity and angular velocity.
+    dt_s : float or array_like, shape (n,)
+    n_steps : int or array_like of int, shape (n,)
+        Steps of each case, as its LIGGGHTS ``run``.
+    gravity_m_per_s2 : float
+        ``fix gravity g vector 0 0 -1`` after the wall (0: none).
+    textbook : iterable of str
+        Options of :data:`TEXTBOOK_OPTIONS` (default none: LIGGGHTS as it is).
+
+    Returns
+    -------
+    ImpactState
+    """
+    textbook = frozenset(textbook)
+    if not textbook <= TEXTBOOK_OPTIONS:
+        raise ValueError(f"unknown textbook options {sorted(textbook - TEXTBOOK_OPTIONS)}")
+    x = np.array(x0_m, dtype=float, ndmin=2)
+    n = x.shape[0]
+    v = np.array(np.broadcast_to(v0_m_per_s, (n, 3)), dtype=float)
+    w = np.array(np.broadcast_to(omega0_rad_per_s, (n, 3)), dtype=float)
+    r = _arr(radius_m, n).copy()
+    m = _arr(mass_kg, n).copy()
+    dt = _arr(dt_s, n).copy()
+    steps = _cases(n_steps, n)
+    lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
+    consts = hooke_coefficients(lw, r, m) if lw.model == "hooke" else None
+    return _run([x], [v], [w], [r], [m], dt, steps, lw, consts, gravity_m_per_s2, textbook, pair=False)
+
+
+def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad_per_s,
+                  radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, omega0_j_rad_per_s, dt_s, n_steps, *, textbook=()):
+    """Run ``fix nve/sphere`` with ``pair_style gran`` for every two-sphere case at once (no gravity).
+
+    Sphere ``i`` is the one LIGGGHTS visits first (the lower atom id; the
+    result is the same either way, the formulas being odd in ``i <-> j``).
+    Shapes as in :func:`wall_impact`; returns ``(ImpactState_i, ImpactState_j)``
+    (the diagnostics are those of the contact, the same in both).
+    """
+    textbook = frozenset(textbook)
+    if not textbook <= TEXTBOOK_OPTIONS:
+        raise ValueError(f"unknown textbook options {sorted(textbook - TEXTBOOK_OPTIONS)}")
+    xi = np.array(x0_i_m, dtype=float, ndmin=2)
+    n = xi.shape[0]
+    xj = np.array(np.broadcast_to(x0_j_m, (n, 3)), dtype=float)
+    vi, vj, wi, wj = (np.array(np.broadcast_to(a, (n, 3)), dtype=float) for a in (
+        v0_i_m_per_s, v0_j_m_per_s, omega0_i_rad_per_s, omega0_j_rad_per_s))
+    ri, rj, mi, mj = (_arr(a, n).copy() for a in (radius_i_m, radius_j_m, mass_i_kg, mass_j_kg))
+    dt = _arr(dt_s, n).copy()
+    steps = _cases(n_steps, n)
+    lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
+    reff = ri * rj / (ri + rj)  # normal_model_hooke.h:236
+    meff = mi * mj / (mi + mj)  # pair_gran_base.h:384
+    consts = hooke_coefficients(lw, reff, meff) if lw.model == "hooke" else None
+    return _run([xi, xj], [vi, vj], [wi, wj], [ri, rj], [mi, mj], dt, steps, lw, consts, 0.0, textbook, pair=True)
+
+
+def _pair_forces(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbook, diag):
+    """Force and torque on both spheres (``pair_gran_base.h:279-429``)."""
+    (xi, xj), (vi, vj), (wi, wj), (ri, rj), (mi, mj) = xs, vs, ws, rs, ms
+    d = xi - xj
+    rsq = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
+    radsum = ri + rj
+    touch = rsq < radsum * radsum
+    r = np.sqrt(rsq)
+    rinv = 1.0 / r
+    en = d * rinv[:, None]
+    meff = mi * mj / (mi + mj)
+    reff = ri * rj / (ri + rj)
+    deltan = radsum - r  # surface_model_default.h:167
+    cri = ri - 0.5 * deltan
+    crj = rj - 0.5 * deltan
+    vr = vi - vj
+    force, ti, tj = _contact(law, consts, touch, np.where(touch, deltan, 0.0), cri, crj, en, d, rinv, vr, wi, wj,
+                             shear, reff, meff, shearupdate, dt, textbook, diag)
+    return (force, -force), (ti, tj)
+
+
+def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair):
+    n = steps.size
+    shear = np.zeros((n, 3))
+    diag = _Diag(n)
+    k = len(xs)
+    out = [[np.empty((n, 3)) for _ in range(4)] for _ in range(k)]
+    out_diag = _Diag(n)
+    dtf = 0.5 * dt  # fix_nve.cpp:86 (ftm2v = 1 in SI)
+    dtfm = [dtf / m for m in ms]  # fix_nve_sphere.cpp:167 (onePlusCAddRhoFluid = 1)
+    dtirot = [(dtf / INERTIA) / (r * r * m) for r, m in zip(rs, ms)]  # :158, :178
+
+    def forces(xs_, vs_, ws_, shear_, rs_, ms_, law_, consts_, dt_, shearupdate, diag_):
+        if pair:
+            f, t = _pair_forces(law_, consts_, xs_, vs_, ws_, shear_, rs_, ms_, shearupdate, dt_, textbook, diag_)
+            return list(f), list(t)
+        f, t = _wall_forces(law_, consts_, xs_[0], vs_[0], ws_[0], shear_, rs_[0], ms_[0], shearupdate, dt_,
+                            textbook, diag_)
+        if g != 0.0:
+            f[:, 2] += ms_[0] * (-g)  # fix_gravity: f += m * (g * -1)
+        return [f], [t]
+
+    idx = np.arange(n)
+    f, t = forces(xs, vs, ws, shear, rs, ms, law, consts, dt, False, None)  # setup: shearupdate = 0
+    state = dict(xs=xs, vs=vs, ws=ws, rs=rs, ms=ms, dt=dt, dtfm=dtfm, dtirot=dtirot, steps=steps, shear=shear,
+                 law=law, consts=consts, f=f, t=t, diag=diag)
+    while idx.size:
+        s = state
+        finished = s["steps"] <= 0
+        if finished.any():
+            for a in range(k):
+                for slot, arr in enumerate((s["xs"][a], s["vs"][a], s["ws"][a], s["shear"])):
+                    out[a][slot][idx[finished]] = arr[finished]
+            for name in ("contact", "slip", "over", "ratio", "attractive"):
+                getattr(out_diag, name)[idx[finished]] = getattr(s["diag"], name)[finished]
+            keep = ~finished
+            idx = idx[keep]
+            state = s = dict(
+                xs=[a[keep] for a in s["xs"]], vs=[a[keep] for a in s["vs"]], ws=[a[keep] for a in s["ws"]],
+                rs=[a[keep] for a in s["rs"]], ms=[a[keep] for a in s["ms"]], dt=s["dt"][keep],
+                dtfm=[a[keep] for a in s["dtfm"]], dtirot=[a[keep] for a in s["dtirot"]], steps=s["steps"][keep],
+                shear=s["shear"][keep], law=s["law"].take(keep),
+                consts=None if s["consts"] is None else tuple(c[keep] for c in s["consts"]),
+                f=[a[keep] for a in s["f"]], t=[a[keep] for a in s["t"]], diag=s["diag"].take(keep))
+            if not idx.size:
+                break
+        chunk = int(min(s["steps"].min(), _CHUNK_STEPS))
+        xs_, vs_, ws_, f, t = s["xs"], s["vs"], s["ws"], s["f"], s["t"]
+        dtv = s["dt"][:, None]
+        for _ in range(chunk):
+            for a in range(k):  # initial_integrate: v, x, omega
+                vs_[a] += s["dtfm"][a][:, None] * f[a]
+                xs_[a] += dtv * vs_[a]
+                ws_[a] += s["dtirot"][a][:, None] * t[a]
+            f, t = forces(xs_, vs_, ws_, s["shear"], s["rs"], s["ms"], s["law"], s["consts"], s["dt"], True,
+                          s["diag"])
+            for a in range(k):  # final_integrate
+                vs_[a] += s["dtfm"][a][:, None] * f[a]
+                ws_[a] += s["dtirot"][a][:, None] * t[a]
+        s["f"], s["t"] = f, t
+        s["steps"] = s["steps"] - chunk
+    states = []
+    for a in range(k):
+        states.append(ImpactState(out[a][0], out[a][1], out[a][2], out[a][3], out_diag.contact.copy(),
+                                  out_diag.slip.copy(), out_diag.over.copy(), out_diag.ratio.copy(),
+                                  out_diag.attractive.copy()))
+    return states[0] if not pair else tuple(states)
