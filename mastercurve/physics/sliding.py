@@ -81,7 +81,7 @@ at ``v_n = v_n0`` and ``v_n = -e v_n0``:
 
 This is *below* the rigid-body threshold (4) by ``mu e / lambda``: for ``mu = 0.3``,
 ``e = 1``, Hooke (``lambda = 1``) 60.95 deg instead of 64.54 deg, ``ktToKnUser``
-46.40 deg, Hertz with ``nu = 0.33`` 61.89 deg.  Between (7) and (4) LIGGGHTS gives
+46.40 deg, Hertz with ``nu = 0.33`` 61.62 deg.  Between (7) and (4) LIGGGHTS gives
 the gross-sliding ``v_t'`` of (3) with a contact point that rebounds backwards
 (``u' < 0``), where a rigid contact would roll (``e_t = 5/7``).
 With a normal dashpot (``e < 1``) ``Fn`` jumps to ``gamma_n v_n0`` at the first

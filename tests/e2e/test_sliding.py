@@ -4,7 +4,7 @@ Elastic normal contact (e = 1: no dashpot, so no initial stick phase and no
 attractive force), mu = 0.3, no initial spin: the rigid limit slides
 throughout above theta_c = arctan(3.5 mu (1 + e)) = 64.54 deg; LIGGGHTS' spring
 is capped in every step above the lower angle of eq 7 of sliding.py
-(Hooke 60.95, ktToKnUser 46.40, Hertz 61.89 deg).
+(Hooke 60.95, ktToKnUser 46.40, Hertz 61.62 deg).
 """
 
 import shutil
