@@ -130,3 +130,23 @@ def test_spheres_bit_for_bit(tmp_path, model, e, td, lf, kt):
         np.testing.assert_array_equal(rep.v_m_per_s, lig.v)  # tolerance 0
         np.testing.assert_array_equal(rep.omega_rad_per_s, lig.omega)
         np.testing.assert_array_equal(rep.x_m, lig.x)
+
+
+def test_setup_damping_kick_with_zero_friction(tmp_path):
+    """A contact that exists when ``run`` starts gets one tangential dashpot half-kick even with mu = 0.
+
+    At setup the spring is zero and not updated (shearupdate = 0), so ``kt |s| > mu |Fn|`` is false
+    and the stick branch adds ``-gammat vtr`` (tangential_model_history.h:178, 212-217); every later
+    step slips with a zero cap.  Measured on LIGGGHTS and reproduced bit for bit by the replica.
+    """
+    _require_liggghts()
+    spec = LawSpec("hooke", YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, 0.5, 0.0, char_vel=SPEED)
+    r, m = 0.5 * DIAMETER, sphere_mass_kg(DENSITY, DIAMETER)
+    ang = np.radians([20.0, 60.0])
+    v0 = np.column_stack([np.sin(ang), 0 * ang, -np.cos(ang)]) * SPEED
+    w0 = np.array([[10.0, -30.0, 5.0]] * 2)
+    x0, fin = run_wall(spec, np.full(2, DIAMETER), DENSITY, np.full(2, r), v0, w0, 1e-7, 600, tmp_path)
+    s = V.wall_impact(_law(spec, V.RIGID_WALL_YOUNGS_PA, POISSON), r, m, x0, v0, w0, 1e-7, 600)
+    np.testing.assert_array_equal(s.v_m_per_s, fin.v)  # tolerance 0
+    np.testing.assert_array_equal(s.omega_rad_per_s, fin.omega)
+    assert (np.abs(fin.v[:, 0] - v0[:, 0]) > 1e-3).all()  # measured -0.0047 and -0.0112 m/s with mu = 0
