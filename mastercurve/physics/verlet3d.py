@@ -162,13 +162,16 @@ class ImpactState(NamedTuple):
     attractive_impulse_N_s: np.ndarray
 
 
-def _arr(value, n=None):
-    a = np.asarray(value, dtype=float)
-    return a if n is None else np.broadcast_to(a, (n,) + a.shape[a.ndim:]).astype(float)
+def _arr(value, n):
+    """``value`` as a float array of shape ``(n,)``."""
+    return np.broadcast_to(np.asarray(value, dtype=float), (n,)).astype(float)
 
 
 def youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j):
-    """``Y* = 1 / ((1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j)`` (``global_properties.cpp:432``, ``pow(nu, 2.)`` is exact ``nu*nu``)."""
+    """``Y* = 1 / ((1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j)`` (``global_properties.cpp:432``).
+
+    ``pow(nu, 2.)`` there is the correctly rounded ``nu*nu``.
+    """
     yi, ni, yj, nj = (np.asarray(v, dtype=float) for v in (youngs_i, poisson_i, youngs_j, poisson_j))
     return 1.0 / ((1.0 - ni * ni) / yi + (1.0 - nj * nj) / yj)
 
