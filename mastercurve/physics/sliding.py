@@ -234,3 +234,20 @@ def initial_stick_time_hooke(friction, gamma_n, kn, kt, normal_speed, slip_speed
     denom = kt * u - mu * kn * vn
     with np.errstate(divide="ignore"):
         return np.where(denom > 0.0, mu * g * vn / denom, np.inf)
+
+
+def normalised_rebound(psi_in, restitution, inertia_factor=SOLID_SPHERE_INERTIA):
+    """Chung & Ooi's normalised test-5/6 axes in the rigid limit, from ``psi_in = u_0 / (mu v_n0)``.
+
+    Returns ``(psi_out, spin)``: ``psi_out = u' / (mu v_n')`` (contact-point recoil,
+    ``v_n' = e v_n0``) and ``spin = R (omega' - omega_0) / (mu v_n0)``.  Gross sliding
+    (``psi_in >= (1 + 1/kappa)(1 + e)``, eq 4): ``psi_out = (psi_in - (1 + 1/kappa)(1 + e)) / e``,
+    ``spin = (1 + e) / kappa`` (eq 3); below it the rolling limit ``psi_out = 0``,
+    ``spin = psi_in / (1 + kappa)``.  Signs for ``u_0 > 0``.
+    """
+    psi, e, k = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (psi_in, restitution, inertia_factor)))
+    limit = (1.0 + 1.0 / k) * (1.0 + e)
+    sliding = psi >= limit
+    psi_out = np.where(sliding, (psi - limit) / e, 0.0)
+    spin = np.where(sliding, (1.0 + e) / k, psi / (1.0 + k))
+    return psi_out, spin

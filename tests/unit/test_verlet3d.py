@@ -150,3 +150,14 @@ def test_replica_threshold_converges_to_eq7():
     x0 = np.array([[0.0, 0.0, R]] * 2)
     s = V.wall_impact(law, R, M, x0, _oblique(angles), 0.0, dt, 2200)
     assert (s.slip_steps == s.contact_steps).tolist() == [False, True]
+
+
+def test_normalised_rebound_matches_rigid_rebound():
+    from mastercurve.physics.sliding import normalised_rebound
+
+    vn, mu, e = 5.0, 0.3, 0.9
+    vt = np.array([0.1, 0.5, 1.0, 5.0, 10.0, 30.0, 70.0])
+    ref = rigid_rebound(vn, vt, 0.0, R, mu, e)
+    psi_out, spin = normalised_rebound(vt / (mu * vn), e)
+    np.testing.assert_allclose(psi_out, ref.slip / (mu * ref.v_n), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(spin, R * ref.omega / (mu * vn), rtol=1e-12)
