@@ -161,3 +161,22 @@ def test_normalised_rebound_matches_rigid_rebound():
     psi_out, spin = normalised_rebound(vt / (mu * vn), e)
     np.testing.assert_allclose(psi_out, ref.slip / (mu * ref.v_n), rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(spin, R * ref.omega / (mu * vn), rtol=1e-12)
+
+
+def test_initial_stick_phase_duration():
+    """Damped Hooke contact: the start-up stick steps are t*/dt of sliding.initial_stick_time_hooke.
+
+    Measured at N = 3200 steps per contact: 88 and 37 stick steps against t*/dt = 91.9 and 38.4
+    (60, 75 deg); the formula freezes u and v_n at their start values, so it overestimates by a few %.
+    """
+    from mastercurve.physics.sliding import initial_stick_time_hooke
+
+    law = _law("hooke", e=0.5, tangential_damping=False, limit_force=True)
+    kn, kt, gamman, _ = (a[0] for a in V.hooke_coefficients(law, R, M))
+    n = 3200
+    dt = np.pi * np.sqrt(M / kn) / n
+    v0 = _oblique([60.0, 75.0])
+    s = V.wall_impact(law, R, M, np.array([[0.0, 0.0, R]] * 2), v0, 0.0, dt, int(1.3 * n))
+    predicted = initial_stick_time_hooke(0.3, gamman, kn, kt, -v0[:, 2], v0[:, 0]) / dt
+    stick = s.contact_steps - s.slip_steps
+    np.testing.assert_allclose(stick, predicted, rtol=0.06)
