@@ -1,11 +1,17 @@
 """Reference pipeline for calibrating DEM contact damping (Lim 2008 master curve).
 
-Four places, one concern each:
+One contract, many implementations:
 
-* ``mastercurve.physics``: closed forms, the NumPy integrator, the fits (pure).
-* ``mastercurve.io``: deck rendering, running LIGGGHTS, dump parsing.
+* ``mastercurve.models``: the registries ``LAWS`` (LIGGGHTS' normal contact
+  models) and ``SCENES``, and the contract each entry fulfils (``models.base``).
+* ``mastercurve.physics``: closed forms, the NumPy replicas of LIGGGHTS, the
+  accurate integrator, the fits (pure functions).
+* ``mastercurve.io``: deck rendering, reading a user's deck, running LIGGGHTS, dumps.
+* ``mastercurve.pipeline``: what the Snakemake rules call (config, plan, references,
+  case table), generic over the registries.
+* ``mastercurve.studies`` and ``mastercurve.plots``: the studies and their figures.
+* ``mastercurve.cli``: the ``mastercurve`` command (``calibrate``, ``check``).
 * ``workflow/``: orchestration (Snakemake).
-* ``mastercurve.plots.master_curve``: presentation.
 """
 
 __version__ = "0.1.0"
