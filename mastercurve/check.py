@@ -49,7 +49,6 @@ SCENE_MODEL = {"hooke": "hooke_stiffness", "hooke/stiffness": "hooke_stiffness",
 DEFAULT_ERROR_TARGET = 1e-4  # |e - e_exact| a deck's dt should reach (LIGGGHTS' error is about 0.6 / N)
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the linear contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
-_AXIS = {"xplane": 0, "yplane": 1, "zplane": 2}
 
 
 @dataclass
@@ -294,12 +293,7 @@ def _hertz_report(report, mass_eff, k_h, c, a, v, g, dt, radius_for_overlap, den
 
 
 def _gravity_normal(deck, wall):
-    g = deck.gravity_m_per_s2
-    if not g:
-        return 0.0
-    vec = np.asarray(deck.gravity_vector, dtype=float)
-    axis = _AXIS.get(wall.wall_style, 2)
-    return float(g * abs(vec[axis]) / np.linalg.norm(vec))
+    return wall.gravity_normal_m_per_s2(deck.gravity_m_per_s2, deck.gravity_vector) or 0.0  # planes, cylinders, meshes
 
 
 def _physics(report, mass_eff, kn, eta, v, g, dt, radius_for_overlap, error_target):

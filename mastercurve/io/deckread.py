@@ -10,10 +10,64 @@ variable values outside quotes, and the line is split into words.  It keeps:
   formulas go to the safe evaluator of :mod:`mastercurve.io.deckexpr`);
 * ``fix property/global`` tables (``scalar``, ``vector``/``peratomtype``,
   ``peratomtypepair``/``matrix``);
-* ``pair_style gran`` and ``fix wall/gran`` (model, settings, wall type);
+* ``pair_style gran`` and ``fix wall/gran`` (model, settings, cohesion, wall
+  type): every primitive LIGGGHTS 3.8 has (``xplane yplane zplane`` with one
+  argument, ``xcylinder ycylinder zcylinder`` with three) and mesh walls
+  (``mesh n_meshes N meshes id ...``), one :class:`ContactModel` per
+  primitive and per mesh, each keeping the id of its ``wall/gran`` fix;
+* ``fix mesh/surface`` (and ``mesh/surface/planar``, ``/stress``,
+  ``/stress/servo`` of other LIGGGHTS versions): id, material ``type``, the STL
+  file (read and checked by :mod:`mastercurve.io.stl`) and ``move``/``rotate``/
+  ``scale``, applied in order as LIGGGHTS does (:class:`MeshSurface`);
 * particles: ``fix particletemplate/sphere`` (radius and density, a range
   for distributions), ``fix particledistribution/discrete``,
-  ``create_atoms`` with ``set ... diameter/density``.
+  ``create_atoms`` with ``set ... diameter/density``, and ``read_data`` files
+  (:mod:`mastercurve.io.datafile`);
+* ``fix check/timestep/gran`` (its limits, for the time-step fractions of
+  :mod:`mastercurve.physics.timestep_criteria`).
+
+Every number the reader returns is finite and inside a sane range
+(``MAX_ABS_VALUE`` and the per-quantity ``SANE_RANGES``); anything else is an
+issue naming the line and the value, and the value is not used.
+
+What LIGGGHTS computes for a wall contact
+-----------------------------------------
+Read in LIGGGHTS-PUBLIC 3.8 (``src/``):
+
+* **Primitive walls** (``primitive_wall_definitions.h``): a plane
+  (``Plane<dim>::resolveContact``, lines 133-142) returns the gap
+  ``|x_dim - offset| - r`` and ``delta = offset - x_dim`` along the axis; a
+  cylinder (``Cylinder<dim>::resolveContact``, lines 172-194) with ``param =
+  (R, c1, c2)`` measures the radial distance ``d`` from its axis and returns
+  ``d - R - r`` outside and ``R - d - r`` inside, the normal radial.  The
+  centre coordinates are those of ``Dim<dim>`` (line 126): ``c1`` along axis
+  ``(dim + 1) % 3``, ``c2`` along ``(dim + 2) % 3`` -- for ``ycylinder`` that is
+  ``(z, x)``, not ``(x, z)``.  No wall radius or curvature enters anywhere.
+* **Mesh walls, face contact**: ``FixWallGran::post_force_mesh``
+  (``fix_wall_gran.cpp`` lines 943-952) passes the particle radius
+  ``sidata.radi = radius[i]`` to ``TriMesh::resolveTriSphereContactBary``
+  (``tri_mesh_I.h`` lines 65-114); inside the triangle (all barycentric
+  coordinates positive, ``barySign == 7``) ``resolveFaceContactBary``
+  (lines 244-251) projects the centre on the face plane and returns the
+  centre-plane distance minus the radius, ``delta`` along the face normal,
+  exactly as a primitive plane does.  The mesh's material is its ``type``
+  (``fix_wall_gran.cpp`` line 888: ``atom_type_wall_ =
+  FixMesh_list_[iMesh]->atomTypeWall()``).
+* **The force is the same code for both**: ``FixWallGranBase::compute_force``
+  (``fix_wall_gran_base.h`` lines 148-252) sets ``r = radi - deltan``,
+  ``meff = mi = rmass[i]`` (the particle's mass, line 195), ``radsum = radi``
+  (line 252), ``jtype = atom_type_wall`` (line 200), and the normal models
+  take ``reff = radi`` for a wall (``normal_model_hooke.h`` line 236:
+  ``sidata.is_wall ? radi : radi*radj/(radi+radj)``; the Hertz models the same).
+  So a sphere on a mesh face meets the same normal law, with its own radius
+  and mass, as on a primitive plane of the same material (the e2e test
+  ``tests/e2e/test_mesh_wall.py`` finds the rebound identical to 17 digits).
+* **Not covered**: edge and corner contacts of a mesh (``barySign`` 1-6:
+  ``resolveEdgeContactBary``, ``resolveCornerContactBary``, whose normal
+  points from the edge or node to the centre), the ``contactDistanceMultiplier``
+  band, moving meshes (``v_wall`` from ``move/mesh``), and a sphere whose
+  centre reaches a face; one ``fix wall/gran`` of mesh style per deck is
+  allowed (``fix_wall_gran.cpp`` line 634).
 
 Nothing of the deck is executed: ``shell``, ``python`` and the like are
 reported and skipped, control flow (``jump``, ``label``, ``if``, ``next``)
@@ -28,17 +82,53 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
+from .datafile import DataFileError, read_data_file
 from .deckexpr import ExpressionError, evaluate
+from .stl import StlError, read_stl, triangle_normals
 
 MAX_DECK_BYTES = 5_000_000  # a deck larger than this is refused unread
 MAX_INCLUDE_DEPTH = 8
 MAX_LINE_CHARS = 100_000  # a line growing past this while substituting is refused
 MAX_SUBSTITUTIONS = 10_000  # per line
 GAUSSIAN_SIGMAS = 3.0  # a gaussian radius distribution is reported over mu +- 3 sigma
+MAX_ABS_VALUE = 1e100  # any number read beyond this is refused as absurd
+# SI ranges outside which a value is refused as absurd (not a physical particle, time step, ...)
+SANE_RANGES = {
+    "radius": (1e-9, 1e3),  # m
+    "diameter": (2e-9, 2e3),  # m
+    "density": (1e-3, 1e6),  # kg/m^3
+    "timestep": (1e-15, 1e3),  # s
+    "gravity": (0.0, 1e6),  # m/s^2
+    "property": (0.0, 1e30),  # |value| of any property/global entry
+}
+PARALLEL_TOLERANCE = 1e-12  # faces whose unit normals differ by less than this share one normal
+# fix wall/gran primitive styles and their numbers of arguments (primitive_wall_definitions.h lines 75-93)
+PRIMITIVE_WALL_ARGS = {"xplane": 1, "yplane": 1, "zplane": 1, "xcylinder": 3, "ycylinder": 3, "zcylinder": 3}
+PRIMITIVE_AXIS = {"xplane": 0, "yplane": 1, "zplane": 2, "xcylinder": 0, "ycylinder": 1, "zcylinder": 2}
+# fix wall/gran keywords that do not change the normal contact, and how many words follow them
+# (fix_wall_gran.cpp lines 184-365)
+WALL_KEYWORD_ARGS = {"track_energy": 0, "store_force": 1, "store_force_contact": 1, "store_force_contact_every": 1,
+                     "store_force_contact_stress": 1, "allow_special_domain_periodic": 1, "shear": 2,
+                     "temperature": 1}
+# fix mesh/surface keywords not used by the contact analysis and their number of values (fix_mesh.cpp lines
+# 131-270, fix_mesh_surface.cpp lines 118-215, mesh_module_stress*.cpp)
+MESH_KEYWORD_ARGS = {"verbose": 1, "region": 1, "heal": 1, "precision": 1, "min_feature_length": 1,
+                     "element_exclusion_list": 2, "temperature": 1, "mass_temperature": 1, "surface_vel": 3,
+                     "surface_ang_vel": 10, "curvature": 1, "curvature_tolerant": 1, "extrude_planar": 1,
+                     "stress": 1, "reference_point": 3, "wear": 1, "com": 3, "ctrlPV": 1, "axis": 3,
+                     "target_val": 1, "vel_max": 1, "kp": 1, "ki": 1, "kd": 1, "mode": 1, "ratio": 1}
+ROTATE_AXIS_MIN = 1e-5  # fix_mesh.cpp line 658
+ROTATE_PI = 3.14159265  # fix_mesh.cpp line 667: phi * 3.14159265 / 180
+MAX_DATA_DENSITIES = 8  # a data-file type with more distinct densities is analysed at its extremes
+MESH_STYLES_DEBIAN = ("mesh/surface", "mesh/surface/planar")  # what Debian's LIGGGHTS 3.8.0 has
 
 # Property tables the contact analysis reads (fix property/global).
 CONTACT_PROPERTIES = ("kn", "kt", "gamman", "gamman_abs", "gammat", "gammat_abs", "youngsModulus",
                       "poissonsRatio", "coefficientRestitution", "coefficientFriction", "characteristicVelocity")
+# read and kept, used by cohesion models (cohesion sjkr: cohesionEnergyDensity) or rolling friction
+MODEL_PROPERTIES = ("cohesionEnergyDensity", "coefficientRollingFriction", "coefficientRollingViscousDamping")
 LINEAR_MODELS = ("hooke", "hooke/stiffness")
 HERTZ_MODELS = ("hertz", "hertz/stiffness")
 SUPPORTED_MODELS = LINEAR_MODELS + HERTZ_MODELS
@@ -57,9 +147,8 @@ NEVER_RUN_COMMANDS = {"shell", "python"}
 NEUTRAL_FIXES = {
     "nve/sphere", "nve", "nve/limit", "nve/asphere", "insert/pack", "insert/stream", "insert/rate/region",
     "move/mesh", "ave/time", "ave/atom", "ave/euler", "ave/histo", "ave/spatial", "ave/correlate", "print",
-    "check/timestep/gran", "freeze", "enforce2d", "setforce", "addforce", "property/atom", "store/state",
+    "freeze", "enforce2d", "setforce", "addforce", "property/atom", "store/state",
     "massflow/mesh", "contactproperty/atom/wall", "heat/gran", "heat/gran/conduction", "viscous",
-    "mesh/surface", "mesh/surface/stress", "mesh/surface/planar",
 }
 _VAR_NAME = re.compile(r"^[A-Za-z0-9_]+$")
 
@@ -98,17 +187,98 @@ class Property:
 
 
 @dataclass
-class ContactModel:
-    """A granular contact law: ``pair_style gran`` or one ``fix wall/gran``."""
+class MeshSurface:
+    """A ``fix mesh/surface`` (or ``mesh/surface/planar``, ``/stress``, ...): a triangle mesh wall's geometry.
 
-    source: str  # "pair_style gran" or "fix <id> wall/gran"
+    Attributes
+    ----------
+    fix_id, style : str
+        The fix id and style, as in the deck.
+    line : int
+        Its line (of ``file``).
+    file : str
+        The mesh file as written in the deck; ``path`` is where it was looked
+        for (relative names against the deck's folder).
+    atom_type : int or None
+        The material ``type`` (the wall's atom type in the property tables);
+        None if missing or invalid (an issue says so).
+    transforms : list of (str, tuple)
+        ``("move", (dx, dy, dz))``, ``("rotate", (ax, ay, az, angle_deg))``,
+        ``("scale", (s,))`` in deck order (LIGGGHTS applies them in that order).
+    format : str
+        ``"ascii"`` or ``"binary"``; ``""`` if the file could not be read.
+    triangles : numpy.ndarray or None, shape (n, 3, 3)
+        Vertices after the transforms; None if the file could not be read.
+    error : str
+        Why the file could not be read (``""`` if it was).
+    """
+
+    fix_id: str
+    style: str
+    line: int
+    file: str
+    path: str = ""
+    atom_type: int | None = None
+    transforms: list = field(default_factory=list)
+    format: str = ""
+    triangles: object = field(default=None, repr=False)
+    error: str = ""
+
+    @property
+    def n_triangles(self):
+        return 0 if self.triangles is None else int(self.triangles.shape[0])
+
+    def face_normals(self):
+        """Unit normals ``(n, 3)`` of the (transformed) faces; empty if the file was not read."""
+        return np.zeros((0, 3)) if self.triangles is None else triangle_normals(self.triangles)
+
+    def common_normal(self):
+        """The unit normal all faces share (up to sign, the first face's sign), or None."""
+        normals = self.face_normals()
+        if not len(normals) or not np.isfinite(normals).all():
+            return None
+        ref = normals[0]
+        same = np.minimum(np.abs(normals - ref).max(axis=1), np.abs(normals + ref).max(axis=1))
+        return tuple(float(c) for c in ref) if (same < PARALLEL_TOLERANCE).all() else None
+
+
+@dataclass
+class ContactModel:
+    """A granular contact law: ``pair_style gran`` or one wall of a ``fix wall/gran``.
+
+    A ``fix wall/gran`` with ``mesh n_meshes N meshes id1 ... idN`` gives one
+    ``ContactModel`` per mesh (``mesh_id``, ``mesh``, ``wall_type`` = the mesh's
+    ``type``); a primitive gives one.
+
+    Attributes added for mesh and curved walls (all optional, defaults keep the
+    old meaning):
+
+    fix_id : str
+        Id of the ``fix wall/gran`` (``""`` for ``pair_style gran``).
+    primitive_args : tuple of float
+        The primitive's arguments as LIGGGHTS reads them: ``(offset,)`` for a
+        plane, ``(R, c1, c2)`` for a cylinder (see :attr:`cylinder_centre`).
+    mesh_id : str
+        For a mesh wall: the ``fix mesh/surface`` id of this entry.
+    mesh : MeshSurface or None
+        For a mesh wall: its geometry and material.
+    cohesion : str
+        The ``cohesion`` model (``"sjkr"``, ...; ``""`` if none or ``off``).
+    """
+
+    source: str  # "pair_style gran" or "fix <id> wall/gran" (a mesh wall: "fix <id> wall/gran mesh <mesh id>")
     line: int
     model: str
     tangential: str = ""
     settings: dict = field(default_factory=dict)  # on/off settings, as booleans
     wall_type: int | None = None
-    wall_style: str = ""  # zplane, xplane, ..., or "mesh"
+    wall_style: str = ""  # xplane, yplane, zplane, xcylinder, ycylinder, zcylinder, or "mesh"
     group: str = "all"
+    fix_id: str = ""
+    primitive_args: tuple = ()
+    mesh_id: str = ""
+    mesh: MeshSurface | None = None
+    cohesion: str = ""
 
     @property
     def absolute_damping(self):
@@ -117,6 +287,69 @@ class ContactModel:
     @property
     def limit_force(self):
         return bool(self.settings.get("limitForce", False))
+
+    @property
+    def axis(self):
+        """0, 1, 2: a plane's normal axis or a cylinder's axis; None for a mesh."""
+        return PRIMITIVE_AXIS.get(self.wall_style)
+
+    @property
+    def is_cylinder(self):
+        return self.wall_style.endswith("cylinder")
+
+    @property
+    def cylinder_radius_m(self):
+        """A cylinder's radius (``param[0]``), else None."""
+        return self.primitive_args[0] if self.is_cylinder and self.primitive_args else None
+
+    @property
+    def cylinder_centre(self):
+        """A cylinder's axis point ``(x, y, z)`` with NaN along its axis (c1 on ``(dim+1)%3``, c2 on ``(dim+2)%3``)."""
+        if not (self.is_cylinder and len(self.primitive_args) == 3):
+            return None
+        dim = self.axis
+        out = [math.nan] * 3
+        out[(dim + 1) % 3], out[(dim + 2) % 3] = self.primitive_args[1], self.primitive_args[2]
+        return tuple(out)
+
+    @property
+    def normal(self):
+        """Unit normal of a plane or of a mesh whose faces are all parallel; None otherwise (cylinders)."""
+        if self.wall_style in ("xplane", "yplane", "zplane"):
+            n = [0.0, 0.0, 0.0]
+            n[self.axis] = 1.0
+            return tuple(n)
+        if self.mesh is not None:
+            return self.mesh.common_normal()
+        return None
+
+    def gravity_normal_m_per_s2(self, g, vector):
+        """Gravity's component towards the wall where a falling sphere meets it (m/s^2), or None if unknown.
+
+        Plane, or mesh with one normal ``n``: ``g |v . n| / |v|``.  Cylinder:
+        the component perpendicular to the axis (the sphere meets the wall
+        head-on where the radial normal is along it).  Mesh with faces of
+        several orientations: the largest over its faces.  None for a mesh
+        that could not be read, or no gravity.
+        """
+        if not g or vector is None:
+            return None
+        v = np.asarray(vector, dtype=float)
+        norm = float(np.linalg.norm(v))
+        if not (norm > 0 and math.isfinite(norm)):
+            return None
+        if self.wall_style in ("xplane", "yplane", "zplane"):
+            return float(g * abs(v[self.axis]) / norm)  # the expression check.py always used
+        if self.is_cylinder:
+            return float(g * math.sqrt(max(0.0, 1.0 - (v[self.axis] / norm) ** 2)))
+        n = self.normal
+        if n is not None:
+            return float(g * abs(float(np.dot(v, n))) / norm)
+        if self.mesh is not None and self.mesh.n_triangles:
+            normals = self.mesh.face_normals()
+            normals = normals[np.isfinite(normals).all(axis=1)]
+            return float(g * np.abs(normals @ v).max() / norm) if len(normals) else None
+        return None
 
 
 @dataclass
@@ -129,6 +362,20 @@ class Species:
     radius_max_m: float
     density_kg_per_m3: float
     line: int
+    source: str = ""  # "particletemplate/sphere", "create_atoms" or "read_data" (added field)
+    count: int | None = None  # read_data: number of atoms of this species (added field)
+
+
+@dataclass
+class TimestepCheck:
+    """A ``fix check/timestep/gran ID group N fraction_rayleigh fraction_hertz [warn ..] [error ..] [vmax v]``."""
+
+    fix_id: str
+    line: int
+    every: int
+    fraction_rayleigh_limit: float
+    fraction_hertz_limit: float
+    vmax_m_per_s: float = 0.0
 
 
 @dataclass
@@ -146,9 +393,14 @@ class DeckModel:
     soft_particles: bool = False  # 'soft_particles yes': allows youngsModulus < 5e6 Pa
     properties: dict = field(default_factory=dict)
     pair: ContactModel | None = None
-    walls: list = field(default_factory=list)
+    walls: list = field(default_factory=list)  # ContactModel per primitive and per mesh of each fix wall/gran
     species: list = field(default_factory=list)
     issues: list = field(default_factory=list)
+    # added fields (mesh walls, data files, time-step checks)
+    atom_style: str | None = None
+    meshes: dict = field(default_factory=dict)  # fix id -> MeshSurface
+    data_files: list = field(default_factory=list)  # DataFile of each read_data that could be read
+    timestep_checks: list = field(default_factory=list)  # TimestepCheck of each fix check/timestep/gran
 
 
 @dataclass
@@ -165,7 +417,8 @@ class _Reader:
         self.templates = {}  # fix id -> Species
         self.created_types = []  # atom types of create_atoms, in order
         self.type_sizes = {}  # atom type -> {"diameter": (value, line), "density": ...}
-        self.meshes = set()
+        self.wall_fixes_of_mesh_style = []  # fix ids of mesh wall/gran fixes
+        self.data_species = []  # Species from read_data files
         self.include_stack = []
         self.file = str(path)
 
@@ -367,8 +620,13 @@ class _Reader:
                                               "(known: index, string, loop, equal)")
 
     # ---- numbers ------------------------------------------------------------------------------------
-    def number(self, number, word, what):
-        """A finite float from a deck word, or None with an issue naming ``what``."""
+    def number(self, number, word, what, sane=None):
+        """A finite float from a deck word, or None with an issue naming ``what``, the line and the value.
+
+        Refused: text that is not a number, NaN and inf, ``|x| > MAX_ABS_VALUE``,
+        and, with ``sane`` (a key of ``SANE_RANGES``), a non-zero value whose
+        magnitude is outside that range (zero and negative values are left to the caller).
+        """
         try:
             value = float(word)
         except (TypeError, ValueError):
@@ -377,6 +635,15 @@ class _Reader:
         if not math.isfinite(value):
             self.issue(number, "warning", f"{what} = {word!r}: not a finite number; not interpreted")
             return None
+        if abs(value) > MAX_ABS_VALUE:
+            self.issue(number, "warning", f"{what} = {word!r}: absurd (|x| > {MAX_ABS_VALUE:g}); not interpreted")
+            return None
+        if sane is not None and value != 0.0:  # zero and the sign are judged by the caller
+            lo, hi = SANE_RANGES[sane]
+            if not lo <= abs(value) <= hi:
+                self.issue(number, "warning", f"{what} = {word!r}: outside the sane range [{lo:g}, {hi:g}] "
+                                              f"(SI) for a {sane}; not interpreted")
+                return None
         return value
 
     def integer(self, number, word, what, minimum=1):
@@ -438,7 +705,7 @@ class _Reader:
         if len(args) != 1:
             self.issue(number, "warning", "timestep: needs one value; not interpreted")
             return
-        dt = self.number(number, args[0], "timestep")
+        dt = self.number(number, args[0], "timestep", sane="timestep")
         if dt is not None and not dt > 0:
             self.issue(number, "warning", f"timestep = {dt!r}: must be > 0 s; not interpreted")
             dt = None
@@ -462,11 +729,58 @@ class _Reader:
         self.issue(number, "info", "'clear' resets LIGGGHTS; everything read so far is kept (the analysis sees "
                                    "the deck as one)")
 
-    def cmd_read_data(self, number, args, directory):
-        self.issue(number, "unsupported", "read_data: particles from a data file are not read; their sizes "
-                                          "are unknown here")
+    def cmd_atom_style(self, number, args, directory):
+        if args:
+            self.model.atom_style = args[0]
 
-    cmd_read_restart = cmd_read_data
+    def cmd_read_data(self, number, args, directory):
+        """``read_data FILE [keywords]``: the sizes, densities and types of its atoms become species.
+
+        One :class:`Species` per atom type (``source = "read_data"``, ``count`` atoms,
+        the radius range of that type), or per (type, density) if a type has
+        several densities (at most ``MAX_DATA_DENSITIES`` per type: then its
+        lightest and heaviest).
+        """
+        if not args:
+            self.issue(number, "warning", "read_data: needs a file name; not interpreted")
+            return
+        target = Path(args[0])
+        target = target if target.is_absolute() else Path(directory) / target
+        if len(args) > 1:
+            self.issue(number, "info", f"read_data {args[0]}: keywords {' '.join(args[1:])[:60]!r} are not "
+                                       "interpreted (the atoms are read as in the file)")
+        style = self.model.atom_style or "atomic"
+        try:
+            data = read_data_file(target, atom_style=style)
+        except DataFileError as err:
+            self.issue(number, "warning", f"read_data {args[0]}: {err}; its particles are not analysed")
+            return
+        self.model.data_files.append(data)
+        if self.model.n_atom_types is None:
+            self.model.n_atom_types = data.n_atom_types
+        label = f"read_data {Path(args[0]).name}"
+        for t in np.unique(data.types):
+            sel = data.types == t
+            radii = 0.5 * data.diameters_m[sel]
+            densities = np.unique(data.densities_kg_per_m3[sel])
+            if len(densities) > MAX_DATA_DENSITIES:
+                self.issue(number, "info", f"{label}: type {t} has {len(densities)} densities; analysed at the "
+                                           "lightest and the heaviest")
+                densities = densities[[0, -1]]
+            for rho in densities:
+                of_rho = radii[data.densities_kg_per_m3[sel] == rho] if len(densities) > 1 else radii
+                self.data_species.append(Species(
+                    label=label if len(densities) == 1 else f"{label} rho {rho:g}", atom_type=int(t),
+                    radius_min_m=float(of_rho.min()) if of_rho.size else float(radii.min()),
+                    radius_max_m=float(of_rho.max()) if of_rho.size else float(radii.max()),
+                    density_kg_per_m3=float(rho), line=number, source="read_data",
+                    count=int(of_rho.size) if of_rho.size else int(sel.sum())))
+        if not data.n_atoms:
+            self.issue(number, "warning", f"{label}: the file has no atoms")
+
+    def cmd_read_restart(self, number, args, directory):
+        self.issue(number, "unsupported", "read_restart: particles from a restart file are not read; their sizes "
+                                          "are unknown here")
 
     def cmd_include(self, number, args, directory):
         if len(args) != 1:
@@ -511,21 +825,162 @@ class _Reader:
         elif style.startswith("particledistribution/discrete"):
             self.particle_distribution(number, fix_id, rest)
         elif style == "wall/gran":
-            model = self.contact_model(number, f"fix {fix_id} wall/gran", rest, wall=True)
-            if model is not None:
-                model.group = group
-                if group != "all":
-                    self.issue(number, "info", f"fix {fix_id} wall/gran acts on group {group!r}; groups are not "
-                                               "tracked: every particle type is analysed against it")
-                self.model.walls.append(model)
+            self.wall_gran(number, fix_id, group, rest)
         elif style == "gravity":
             self.gravity(number, fix_id, rest)
-        elif style in ("mesh/surface", "mesh/surface/stress", "mesh/surface/planar"):
-            self.meshes.add(fix_id)
+        elif style.startswith("mesh/surface"):
+            self.mesh_surface(number, fix_id, style, rest, directory)
+        elif style == "check/timestep/gran":
+            self.check_timestep(number, fix_id, rest)
         elif style in NEUTRAL_FIXES:
             return
         else:
             self.issue(number, "unsupported", f"fix {fix_id} {style}: fix style not interpreted")
+
+    def wall_gran(self, number, fix_id, group, args):
+        """One :class:`ContactModel` per primitive, or per mesh of ``meshes id ...``, into ``DeckModel.walls``."""
+        source = f"fix {fix_id} wall/gran"
+        model = self.contact_model(number, source, args, wall=True)
+        if model is None:
+            return
+        model.group, model.fix_id = group, fix_id
+        if group != "all":
+            self.issue(number, "info", f"{source} acts on group {group!r}; groups are not tracked: every particle "
+                                       "type is analysed against it")
+        if model.wall_style != "mesh":
+            self.model.walls.append(model)
+            return
+        if self.wall_fixes_of_mesh_style:
+            self.issue(number, "warning", f"{source}: a second wall/gran of mesh style (the first is fix "
+                                          f"{self.wall_fixes_of_mesh_style[0]}); LIGGGHTS 3.8 stops: 'More than one "
+                                          "wall of type 'mesh' is not supported' (fix_wall_gran.cpp line 634)")
+        self.wall_fixes_of_mesh_style.append(fix_id)
+        for mesh_id in model.mesh_id.split():
+            mesh = self.model.meshes.get(mesh_id)
+            if mesh is None:
+                self.issue(number, "warning", f"{source}: mesh {mesh_id!r} is not a fix mesh/surface defined above "
+                                              "(LIGGGHTS: 'could not find fix mesh id you provided'); not analysed")
+                continue
+            if mesh.atom_type is None:
+                self.issue(number, "warning", f"{source}: mesh {mesh_id} (line {mesh.line}) has no valid 'type'; "
+                                              "its contact is not analysed")
+                continue
+            if mesh.error:
+                self.issue(number, "info", f"{source}: mesh {mesh_id} (line {mesh.line}): its file could not be "
+                                           f"read, so its geometry is unknown; its face contact (material type "
+                                           f"{mesh.atom_type}) is analysed")
+            entry = ContactModel(source=f"{source} mesh {mesh_id}", line=number, model=model.model,
+                                 tangential=model.tangential, settings=dict(model.settings),
+                                 wall_type=mesh.atom_type, wall_style="mesh", group=group, fix_id=fix_id,
+                                 mesh_id=mesh_id, mesh=mesh, cohesion=model.cohesion)
+            self.model.walls.append(entry)
+
+    def mesh_surface(self, number, fix_id, style, args, directory):
+        """``fix ID group mesh/surface file F [type T] [...] [move ...] [rotate ...] [scale s] [...]``."""
+        where = f"fix {fix_id} {style}"
+        if style not in MESH_STYLES_DEBIAN:
+            self.issue(number, "info", f"{where}: style {style} is not in Debian's LIGGGHTS 3.8.0 (it has "
+                                       f"{', '.join(MESH_STYLES_DEBIAN)}); read as mesh/surface")
+        if len(args) < 2 or args[0] not in ("file", "fix", "generate"):
+            self.issue(number, "warning", f"{where}: expects 'file NAME' (LIGGGHTS: expecting keyword 'file', "
+                                          "'generate' or 'fix'); not interpreted")
+            return
+        if args[0] != "file":
+            self.issue(number, "unsupported", f"{where}: meshes from '{args[0]}' are not read (only 'file')")
+            return
+        mesh = MeshSurface(fix_id=fix_id, style=style, line=number, file=args[1])
+        k = 2
+        while k < len(args):
+            key = args[k]
+            if key == "type" and k + 1 < len(args):
+                mesh.atom_type = self.integer(number, args[k + 1], f"{where} type")
+                k += 2
+            elif key == "move" and k + 3 < len(args):
+                vals = [self.number(number, w, f"{where} move", sane="property") for w in args[k + 1:k + 4]]
+                if None not in vals:
+                    mesh.transforms.append(("move", tuple(vals)))
+                k += 4
+            elif key == "rotate" and k + 6 < len(args) and args[k + 1] == "axis" and args[k + 5] == "angle":
+                vals = [self.number(number, w, f"{where} rotate", sane="property")
+                        for w in args[k + 2:k + 5] + [args[k + 6]]]
+                if None not in vals:
+                    if math.hypot(*vals[:3]) < ROTATE_AXIS_MIN:
+                        self.issue(number, "warning", f"{where}: rotate axis of magnitude < {ROTATE_AXIS_MIN:g} "
+                                                      "(LIGGGHTS: 'illegal magnitude of rotation axis'); ignored")
+                    else:
+                        mesh.transforms.append(("rotate", tuple(vals)))
+                k += 7
+            elif key == "scale" and k + 1 < len(args):
+                factor = self.number(number, args[k + 1], f"{where} scale", sane="property")
+                if factor is not None:
+                    if factor == 0.0:
+                        self.issue(number, "warning", f"{where}: scale 0 collapses the mesh; ignored")
+                    else:
+                        mesh.transforms.append(("scale", (factor,)))
+                k += 2
+            elif key in MESH_KEYWORD_ARGS:
+                n = MESH_KEYWORD_ARGS[key]
+                if k + n >= len(args):
+                    self.issue(number, "warning", f"{where}: keyword {key!r} needs {n} value(s)")
+                    break
+                self.issue(number, "info", f"{where}: {key} {' '.join(args[k + 1:k + 1 + n])} is not used by the "
+                                           "normal-contact analysis")
+                k += 1 + n
+            else:
+                self.issue(number, "info", f"{where}: keyword {key!r} not interpreted")
+                k += 1
+        if mesh.atom_type is None and "type" not in args[2:]:
+            self.issue(number, "warning", f"{where}: no 'type T' (the mesh's material); its contact cannot be "
+                                          "analysed")
+        target = Path(mesh.file)
+        target = target if target.is_absolute() else Path(directory) / target
+        mesh.path = str(target)
+        try:
+            stl = read_stl(target)
+        except StlError as err:
+            mesh.error = str(err)
+            self.issue(number, "warning", f"{where}: mesh file {mesh.file!r}: {err}; LIGGGHTS would stop here. "
+                                          "The rest of the deck is still read")
+        else:
+            mesh.format, mesh.triangles = stl.format, _transformed(stl.triangles, mesh.transforms)
+            if not np.isfinite(mesh.triangles).all():
+                mesh.error = "the transforms give non-finite coordinates"
+                mesh.triangles = None
+                self.issue(number, "warning", f"{where}: move/rotate/scale give non-finite coordinates; geometry "
+                                              "not used")
+            elif not np.isfinite(triangle_normals(mesh.triangles)).all():
+                self.issue(number, "info", f"{where}: {mesh.file} has facets without area (LIGGGHTS may refuse them)")
+        if fix_id in self.model.meshes:
+            self.issue(number, "info", f"{where}: fix id {fix_id} defined again (line "
+                                       f"{self.model.meshes[fix_id].line}); the last one is used")
+        self.model.meshes[fix_id] = mesh
+
+    def check_timestep(self, number, fix_id, args):
+        """``fix ID group check/timestep/gran [check_every_time] N f_rayleigh f_hertz [warn ..] [error ..] [vmax v]``."""
+        where = f"fix {fix_id} check/timestep/gran"
+        k = 1 if args[:1] == ["check_every_time"] else 0
+        if len(args) < k + 3:
+            self.issue(number, "warning", f"{where}: needs N, the Rayleigh and the Hertz fraction; not interpreted")
+            return
+        every = self.integer(number, args[k], f"{where} N")
+        fr = self.number(number, args[k + 1], f"{where} Rayleigh fraction", sane="property")
+        fh = self.number(number, args[k + 2], f"{where} Hertz fraction", sane="property")
+        vmax = 0.0
+        j = k + 3
+        while j < len(args):
+            if args[j] in ("warn", "error") and j + 1 < len(args):
+                j += 2
+            elif args[j] == "vmax" and j + 1 < len(args):
+                vmax = self.number(number, args[j + 1], f"{where} vmax", sane="property")
+                j += 2
+            else:
+                self.issue(number, "info", f"{where}: keyword {args[j]!r} not interpreted")
+                j += 1
+        if None in (every, fr, fh, vmax):
+            return
+        self.model.timestep_checks.append(TimestepCheck(fix_id=fix_id, line=number, every=every,
+                                                        fraction_rayleigh_limit=fr, fraction_hertz_limit=fh,
+                                                        vmax_m_per_s=abs(vmax)))
 
     def property_global(self, number, args):
         if len(args) < 2:
@@ -539,7 +994,8 @@ class _Reader:
             n = self.integer(number, rest[0], f"property/global {name} columns")
             if n is None:
                 return
-            values = [self.number(number, w, f"property/global {name} value {k + 1}") for k, w in enumerate(rest[1:])]
+            values = [self.number(number, w, f"property/global {name} value {k + 1}", sane="property")
+                      for k, w in enumerate(rest[1:])]
             if any(v is None for v in values):
                 return
             if len(values) != n * n and style != "matrix":
@@ -552,7 +1008,8 @@ class _Reader:
                 return
             prop = Property(name, "peratomtypepair", values, n, number)
         elif style in ("scalar", "vector", "peratomtype", "atomtype"):
-            values = [self.number(number, w, f"property/global {name} value {k + 1}") for k, w in enumerate(rest)]
+            values = [self.number(number, w, f"property/global {name} value {k + 1}", sane="property")
+                      for k, w in enumerate(rest)]
             if any(v is None for v in values) or not values:
                 if not values:
                     self.issue(number, "warning", f"property/global {name}: no values; not interpreted")
@@ -567,7 +1024,10 @@ class _Reader:
             self.issue(number, "info", f"property/global {name} defined again (first on line "
                                        f"{self.model.properties[name].line}); LIGGGHTS refuses a second fix of "
                                        "the same name; the last one is analysed")
-        if name not in CONTACT_PROPERTIES:
+        if name in MODEL_PROPERTIES:
+            self.issue(number, "info", f"property/global {name}: read (cohesion / rolling-friction models); not "
+                                       "used by the normal-contact analysis")
+        elif name not in CONTACT_PROPERTIES:
             self.issue(number, "info", f"property/global {name}: not used by the normal-contact analysis")
         self.model.properties[name] = prop
 
@@ -575,7 +1035,7 @@ class _Reader:
         """Parse ``model M tangential T [cohesion C] [rolling_friction R] [surface S] ... key on|off``."""
         words = list(args)
         found = ContactModel(source=source, line=number, model="")
-        k = 0
+        k, n_meshes = 0, None
         while k < len(words):
             key = words[k]
             if key in ("model", "tangential", "cohesion", "rolling_friction", "surface") and k + 1 < len(words):
@@ -585,23 +1045,45 @@ class _Reader:
                 elif key == "tangential":
                     found.tangential = value
                 elif key == "cohesion" and value != "off":
+                    found.cohesion = value
                     self.issue(number, "unsupported", f"{source}: cohesion {value} changes the normal force; "
                                                       "its effect on e is not included")
                 elif key == "surface" and value != "default":
                     self.issue(number, "unsupported", f"{source}: surface {value} is not interpreted")
                 k += 2
-            elif wall and key == "primitive" and k + 3 < len(words) and words[k + 1] == "type":
-                found.wall_type = self.integer(number, words[k + 2], f"{source} primitive type")
-                found.wall_style = words[k + 3]
-                if found.wall_style not in ("xplane", "yplane", "zplane"):
-                    self.issue(number, "unsupported", f"{source}: primitive wall {found.wall_style} (only planes "
-                                                      "xplane/yplane/zplane are interpreted)")
-                k += 5  # type T style offset (curved primitives take more; the rest is read as settings)
+            elif wall and key == "primitive":
+                k = self.primitive(number, source, words, k, found)
+                if k is None:
+                    return None
             elif wall and key == "mesh":
                 found.wall_style = "mesh"
                 k += 1
-                while k < len(words) and words[k] not in ("absolute_damping", "limitForce", "tangential_damping"):
-                    k += 1
+            elif wall and key == "n_meshes" and k + 1 < len(words):
+                n_meshes = self.integer(number, words[k + 1], f"{source} n_meshes")
+                if n_meshes is None:
+                    return None
+                k += 2
+            elif wall and key == "meshes":
+                if found.wall_style != "mesh" or n_meshes is None:
+                    self.issue(number, "warning", f"{source}: 'meshes' needs 'mesh' and 'n_meshes N' before it "
+                                                  "(LIGGGHTS stops); not interpreted")
+                    return None
+                ids = words[k + 1:k + 1 + n_meshes]
+                if len(ids) < n_meshes:
+                    self.issue(number, "warning", f"{source}: n_meshes {n_meshes} but {len(ids)} mesh ids follow "
+                                                  "'meshes'; not interpreted")
+                    return None
+                found.mesh_id = " ".join(ids)  # all ids of the fix; wall_gran() makes one entry per id
+                k += 1 + n_meshes
+            elif wall and key in WALL_KEYWORD_ARGS and k + WALL_KEYWORD_ARGS[key] < len(words):
+                n = WALL_KEYWORD_ARGS[key]
+                if key != "track_energy":
+                    self.issue(number, "info", f"{source}: {key} {' '.join(words[k + 1:k + 1 + n])} is not used by "
+                                               "the normal-contact analysis")
+                k += 1 + n
+            elif wall and key == "contact_area" and k + 1 < len(words):
+                k += 3 if words[k + 1] == "constant" and k + 2 < len(words) else 2
+                self.issue(number, "info", f"{source}: contact_area is not used by the normal-contact analysis")
             elif k + 1 < len(words) and words[k + 1] in ("on", "off", "yes", "no"):
                 found.settings[key] = words[k + 1] in ("on", "yes")
                 k += 2
@@ -626,12 +1108,50 @@ class _Reader:
                                               "not interpreted")
             return None
         if wall and found.wall_style == "mesh":
-            self.issue(number, "unsupported", f"{source}: mesh walls are not interpreted (only primitive planes)")
-            return None
+            if not found.mesh_id:
+                self.issue(number, "warning", f"{source}: mesh wall without 'n_meshes N meshes id ...' (LIGGGHTS "
+                                              "stops); not interpreted")
+                return None
+            return found
         if wall and found.wall_type is None:
-            self.issue(number, "warning", f"{source}: no 'primitive type T'; not interpreted")
+            self.issue(number, "warning", f"{source}: no 'primitive type T ...' and no 'mesh'; not interpreted")
             return None
         return found
+
+    def primitive(self, number, source, words, k, found):
+        """Parse ``primitive type T style args...`` at ``words[k]``; the next index, or None (with an issue).
+
+        The number of arguments of each style is LIGGGHTS' (``PRIMITIVE_WALL_ARGS``,
+        ``primitive_wall_definitions.h`` lines 85-93); all are numbers (``force->numeric``).
+        """
+        if found.wall_style == "mesh":
+            self.issue(number, "warning", f"{source}: 'mesh' and 'primitive' are incompatible (LIGGGHTS stops)")
+            return None
+        if k + 3 >= len(words) or words[k + 1] != "type":
+            self.issue(number, "warning", f"{source}: expects 'primitive type T style args'; not interpreted")
+            return None
+        found.wall_type = self.integer(number, words[k + 2], f"{source} primitive type")
+        style = words[k + 3]
+        if style not in PRIMITIVE_WALL_ARGS:
+            self.issue(number, "unsupported", f"{source}: primitive wall {style!r} is not a LIGGGHTS 3.8 primitive "
+                                              f"({', '.join(PRIMITIVE_WALL_ARGS)}; LIGGGHTS stops: 'unknown "
+                                              "primitive wall style')")
+            return None
+        n = PRIMITIVE_WALL_ARGS[style]
+        given = words[k + 4:k + 4 + n]
+        if len(given) < n:
+            self.issue(number, "warning", f"{source}: primitive {style} needs {n} argument(s), got {len(given)} "
+                                          "(LIGGGHTS: 'not enough arguments for primitive wall')")
+            return None
+        names = ("offset",) if n == 1 else ("radius", "centre c1", "centre c2")
+        values = [self.number(number, w, f"{source} {style} {name}", sane="property") for w, name in zip(given, names)]
+        if None in values or found.wall_type is None:
+            return None
+        if n == 3 and not values[0] > 0:
+            self.issue(number, "warning", f"{source}: {style} radius {given[0]} must be > 0; not interpreted")
+            return None
+        found.wall_style, found.primitive_args = style, tuple(values)
+        return k + 4 + n
 
     def particle_template(self, number, fix_id, args):
         if not args:
@@ -647,7 +1167,7 @@ class _Reader:
             elif key == "density" and k + 2 < len(args):
                 if args[k + 1] != "constant":
                     self.issue(number, "unsupported", f"fix {fix_id}: density {args[k + 1]} (only constant)")
-                density = self.number(number, args[k + 2], f"fix {fix_id} density")
+                density = self.number(number, args[k + 2], f"fix {fix_id} density", sane="density")
                 k += 3
             elif key == "radius" and k + 2 < len(args):
                 radius, k = self.radius_spec(number, fix_id, args, k)
@@ -667,12 +1187,13 @@ class _Reader:
             self.issue(number, "warning", f"fix {fix_id}: {', '.join(bad)} must be > 0; not analysed")
             return
         self.templates[fix_id] = Species(label=f"{fix_id}", atom_type=atom_type, radius_min_m=radius[0],
-                                         radius_max_m=radius[1], density_kg_per_m3=density, line=number)
+                                         radius_max_m=radius[1], density_kg_per_m3=density, line=number,
+                                         source="particletemplate/sphere")
 
     def radius_spec(self, number, fix_id, args, k):
         style = args[k + 1]
         if style == "constant":
-            r = self.number(number, args[k + 2], f"fix {fix_id} radius")
+            r = self.number(number, args[k + 2], f"fix {fix_id} radius", sane="radius")
             return (None if r is None else (r, r)), k + 3
         if style in ("uniform", "gaussian", "lognormal") and k + 4 < len(args):
             a = self.number(number, args[k + 3], f"fix {fix_id} radius {style} parameter 1")
@@ -689,11 +1210,17 @@ class _Reader:
                 self.issue(number, "info", f"fix {fix_id}: gaussian radius analysed over mu +- "
                                            f"{GAUSSIAN_SIGMAS:g} sigma")
             else:
-                rng = (math.exp(a - GAUSSIAN_SIGMAS * b), math.exp(a + GAUSSIAN_SIGMAS * b))
+                lo_exp, hi_exp = a - GAUSSIAN_SIGMAS * b, a + GAUSSIAN_SIGMAS * b
+                rng = (math.exp(min(lo_exp, 700.0)), math.exp(min(hi_exp, 700.0)))  # exp(700) is finite
                 self.issue(number, "info", f"fix {fix_id}: lognormal radius analysed over exp(mu +- "
                                            f"{GAUSSIAN_SIGMAS:g} sigma)")
             if not (rng[0] > 0 and rng[1] >= rng[0]):
                 self.issue(number, "warning", f"fix {fix_id}: radius range {rng} is not a range of positive radii")
+                return None, k + 5
+            lo, hi = SANE_RANGES["radius"]
+            if not (lo <= rng[0] and rng[1] <= hi):
+                self.issue(number, "warning", f"fix {fix_id}: radius range ({rng[0]:g}, {rng[1]:g}) m is outside the "
+                                              f"sane range [{lo:g}, {hi:g}] m; not analysed")
                 return None, k + 5
             return rng, k + 5
         self.issue(number, "unsupported", f"fix {fix_id}: radius {style} not interpreted")
@@ -719,7 +1246,7 @@ class _Reader:
 
     def gravity(self, number, fix_id, args):
         if len(args) >= 5 and args[1] == "vector":
-            g = self.number(number, args[0], f"fix {fix_id} gravity magnitude")
+            g = self.number(number, args[0], f"fix {fix_id} gravity magnitude", sane="gravity")
             vec = [self.number(number, w, f"fix {fix_id} gravity vector") for w in args[2:5]]
             if g is None or any(v is None for v in vec) or not any(vec):
                 return
@@ -753,7 +1280,7 @@ class _Reader:
             return
         for key, value in zip(rest[::2], rest[1::2]):
             if key in ("diameter", "density"):
-                x = self.number(number, value, f"set {key}")
+                x = self.number(number, value, f"set {key}", sane=key)
                 if x is not None:
                     for t in types:
                         self.type_sizes.setdefault(t, {"line": number})[key] = x
@@ -762,7 +1289,7 @@ class _Reader:
 
     def finish(self):
         m = self.model
-        m.species = list(self.templates.values())
+        m.species = list(self.templates.values()) + list(self.data_species)
         for t in self.created_types:
             sizes = self.type_sizes.get(t, {})
             d, rho = sizes.get("diameter"), sizes.get("density")
@@ -775,16 +1302,42 @@ class _Reader:
                 self.issue(sizes.get("line", 0), "warning", f"type {t}: diameter {d!r}, density {rho!r} must be > 0")
                 continue
             m.species.append(Species(label="create_atoms", atom_type=t, radius_min_m=0.5 * d,
-                                     radius_max_m=0.5 * d, density_kg_per_m3=rho, line=sizes["line"]))
+                                     radius_max_m=0.5 * d, density_kg_per_m3=rho, line=sizes["line"],
+                                     source="create_atoms"))
         if m.units is None:
             self.issue(0, "warning", "no 'units' command: LIGGGHTS defaults to lj, the numbers are read as SI")
         if m.timestep_s is None:
             self.issue(0, "warning", "no 'timestep' command: steps per contact cannot be judged")
         if not m.species:
-            self.issue(0, "warning", "no particles found (particletemplate/sphere or create_atoms + set)")
+            self.issue(0, "warning", "no particles found (particletemplate/sphere, create_atoms + set, or "
+                                     "read_data)")
         if m.pair is None and not m.walls:
             self.issue(0, "warning", "no granular contact found (pair_style gran / fix wall/gran)")
         return m
+
+
+def _transformed(triangles, transforms):
+    """``triangles`` after ``move``/``rotate``/``scale`` in deck order, as ``FixMesh`` applies them.
+
+    ``move``: add ``(dx, dy, dz)``; ``rotate``: about the axis through the origin by
+    ``angle * 3.14159265 / 180`` (fix_mesh.cpp line 667; Rodrigues' formula here,
+    LIGGGHTS uses quaternions: equal to round-off); ``scale``: multiply every coordinate.
+    """
+    tri = np.array(triangles, dtype=float)
+    for kind, values in transforms:
+        if kind == "move":
+            tri = tri + np.asarray(values, dtype=float)
+        elif kind == "scale":
+            tri = tri * values[0]
+        elif kind == "rotate":
+            axis = np.asarray(values[:3], dtype=float)
+            axis = axis / np.linalg.norm(axis)
+            phi = values[3] * ROTATE_PI / 180.0
+            c, s_ = math.cos(phi), math.sin(phi)
+            kx = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+            rot = np.eye(3) + s_ * kx + (1.0 - c) * (kx @ kx)
+            tri = tri @ rot.T
+    return tri
 
 
 def read_deck(path):

@@ -161,7 +161,7 @@ def test_hostile_deck_is_read_safely(tmp_path, monkeypatch):
         13: "3 values, LIGGGHTS needs 2x2 = 4",
         14: "not symmetric",
         15: "model hooke/hysteresis is not interpreted",
-        16: "mesh walls are not interpreted",
+        16: "mesh 'cad1' is not a fix mesh/surface defined above",
         17: "'undefined_name' is not defined",
         18: "unbalanced quote",
         19: "'python' command not executed",
