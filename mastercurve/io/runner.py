@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 from pathlib import Path
@@ -61,8 +62,19 @@ def singleton_env(environ=None):
             if key not in STEP_VARIABLES and not key.startswith(STEP_PREFIXES)}
 
 
+def screen_path(log_path):
+    """Where :func:`run_liggghts` sends LIGGGHTS' screen output: beside the log, suffix ``.screen``."""
+    return Path(log_path).with_suffix(".screen")
+
+
 def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     """Run ``liggghts -in deck`` in ``workdir``, writing its log to ``log_path``.
+
+    The screen output goes to :func:`screen_path` (``-screen FILE``), never
+    ``-screen none``: Debian's LIGGGHTS 3.8.0 then has a NULL ``screen`` and
+    segfaults in ``InputMeshTri::meshtrifile`` (``input_mesh_tri.cpp`` line
+    121: ``fprintf(screen, "\nReading STL file ...")``) as soon as a deck reads an
+    STL mesh (``tests/e2e/test_runner_screen.py`` shows both).
 
     Raises
     ------
@@ -76,7 +88,8 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
         exe = resolve_binary(binary)
     except LiggghtsError as err:
         raise LiggghtsError(f"{label}: {err}; log: {log_path} (not written)") from None
-    cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", "none", "-nocite"]
+    cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", str(screen_path(log_path)),
+           "-nocite"]
     try:
         proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                               env=singleton_env())
@@ -85,6 +98,12 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     error = first_error_line(log_path)
     if proc.returncode != 0 or error is not None:
         detail = error or (proc.stdout.strip().splitlines() or ["(no output)"])[-1]
+        if proc.returncode < 0:
+            try:
+                name = signal.Signals(-proc.returncode).name
+            except ValueError:
+                name = f"signal {-proc.returncode}"
+            detail = f"killed by {name}; {detail}"
         raise LiggghtsError(f"{label}: LIGGGHTS failed (exit code {proc.returncode}): {detail}; log: {log_path}")
     return log_path
 
