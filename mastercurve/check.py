@@ -49,6 +49,11 @@ SCENE_MODEL = {"hooke": "hooke_stiffness", "hooke/stiffness": "hooke_stiffness",
 DEFAULT_ERROR_TARGET = 1e-4  # |e - e_exact| a deck's dt should reach (LIGGGHTS' error is about 0.6 / N)
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the linear contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
+MAX_IMPACT_SPEED_M_PER_S = 1e4  # faster is not a granular impact (and the Hertz reference would not end)
+
+
+class CheckInputError(ValueError):
+    """An option of ``check`` that cannot be used (e.g. the impact speed); the message names it."""
 
 
 @dataclass
@@ -450,8 +455,9 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
     deck = read_deck(path)
     notes = []
     if impact_speed_m_per_s is not None:
-        if not (math.isfinite(impact_speed_m_per_s) and impact_speed_m_per_s > 0):
-            raise ValueError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a finite speed > 0 m/s")
+        if not (math.isfinite(impact_speed_m_per_s) and 0 < impact_speed_m_per_s <= MAX_IMPACT_SPEED_M_PER_S):
+            raise CheckInputError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a speed in (0, "
+                                  f"{MAX_IMPACT_SPEED_M_PER_S:g}] m/s")
         v, source = float(impact_speed_m_per_s), "given (--impact-velocity)"
     elif "characteristicVelocity" in deck.properties and deck.properties["characteristicVelocity"].values[0] > 0:
         prop = deck.properties["characteristicVelocity"]

@@ -15,7 +15,7 @@ import sys
 
 from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate
 from .calibrate_hertz import HERTZ_DEFAULT_STEPS_PER_CONTACT, HertzCalibrationError, HertzMaterial, calibrate_hertz
-from .check import DEFAULT_ERROR_TARGET, check_deck
+from .check import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
 from .io.deckread import DeckReadError
 from .io.runner import LiggghtsError
 from .physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
@@ -347,7 +347,7 @@ def run_check(args, out):
     try:
         report = check_deck(args.deck, args.impact_velocity, args.error_target, run_liggghts=not args.no_liggghts,
                             binary=args.liggghts, workdir=args.workdir)
-    except DeckReadError as err:
+    except (DeckReadError, CheckInputError) as err:
         raise InputError(str(err)) from None
     if args.json:
         json.dump(_nan_to_null(report.as_dict() | {"n_warnings": report.n_warnings()}), out, indent=2, allow_nan=False,

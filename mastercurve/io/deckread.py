@@ -103,6 +103,9 @@ SANE_RANGES = {
     "gravity": (0.0, 1e6),  # m/s^2
     "property": (0.0, 1e30),  # |value| of any property/global entry
 }
+# property/global entries with a narrower sane range (SI): a faster "characteristic" speed is no granular
+# impact, a stiffer material than 1e14 Pa does not exist
+PROPERTY_RANGES = {"characteristicVelocity": (0.0, 1e4), "youngsModulus": (0.0, 1e14)}
 PARALLEL_TOLERANCE = 1e-12  # faces whose unit normals differ by less than this share one normal
 # fix wall/gran primitive styles and their numbers of arguments (primitive_wall_definitions.h lines 75-93)
 PRIMITIVE_WALL_ARGS = {"xplane": 1, "yplane": 1, "zplane": 1, "xcylinder": 3, "ycylinder": 3, "zcylinder": 3}
@@ -1020,6 +1023,13 @@ class _Reader:
             self.issue(number, "warning", f"property/global {name}: style {style!r} is unknown (valid: scalar, "
                                           "vector, peratomtype, peratomtypepair, matrix); not interpreted")
             return
+        if name in PROPERTY_RANGES:
+            lo, hi = PROPERTY_RANGES[name]
+            bad = [v for v in prop.values if not lo <= abs(v) <= hi]
+            if bad:
+                self.issue(number, "warning", f"property/global {name} = {bad[0]!r}: outside the sane range "
+                                              f"[{lo:g}, {hi:g}] (SI); not interpreted")
+                return
         if name in self.model.properties:
             self.issue(number, "info", f"property/global {name} defined again (first on line "
                                        f"{self.model.properties[name].line}); LIGGGHTS refuses a second fix of "

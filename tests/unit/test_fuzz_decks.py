@@ -1,0 +1,182 @@
+"""Seeded fuzz: mutated test decks never give a traceback, never hang, and exit 0, 1 or 2.
+
+Every deck of tests/fixtures/decks (with its STL meshes and data file) is mutated by a seeded
+generator -- drop, duplicate, swap or truncate lines; junk, NaN, inf or huge numbers in place of
+values; an unbalanced '&'; now and then the mesh or data file it reads -- and fed to
+``mastercurve check --no-liggghts`` (the console script's ``main``, in-process, so that a few
+hundred mutations take seconds; a handful also run as real subprocesses).  No LIGGGHTS is run.
+
+Asserted per mutation: ``main`` returns (an exception escaping it is a traceback), within
+``TIMEOUT_S`` (SIGALRM), with an exit status in {0, 1, 2}.  A failure names the seed and the
+mutation, so it replays with ``_case(workspace, seed)``.
+
+Cost: the Hertz reference (RK4 over every contact) takes 1-2 s per Hertz deck, so on seven of
+eight mutations it is replaced by a stand-in that only asserts what the real one needs -- finite
+masses, stiffnesses, damping and speeds, all > 0 (the exponent and gravity finite) -- and returns
+a plausible rebound; every eighth mutation runs the real reference.
+"""
+
+import contextlib
+import io
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import numpy as np
+
+from mastercurve import check, cli
+
+DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+N_MUTATIONS = 400
+N_SUBPROCESS = 4
+TIMEOUT_S = 20  # per mutation; a clean deck takes well under a second
+SEED = 20261215
+VALUES = ["nan", "NaN", "-nan", "inf", "-inf", "1e308", "1e400", "-1e308", "1e-320", "0", "-0", "-1", "1e30",
+          "abc", "${undefined}", "$", "&", '"', "'", "#", "9" * 400, "0x10", "1e-300", "${v0}", "v_x", "()",
+          "2^2000", "type", "mesh", "primitive", "zcylinder"]
+_NUMBER = re.compile(r"(?<![\w.$])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+
+
+def mutate(rng, lines):
+    """One mutation of ``lines`` (a list of str); returns the new lines and a description."""
+    lines = list(lines)
+    kind = rng.choice(["drop", "duplicate", "truncate", "value", "value", "value", "ampersand", "swap", "word"])
+    k = rng.randrange(len(lines)) if lines else 0
+    if not lines:
+        return ["&"], "empty deck -> '&'"
+    if kind == "drop":
+        del lines[k]
+    elif kind == "duplicate":
+        lines.insert(k, lines[k])
+    elif kind == "truncate":
+        lines[k] = lines[k][:rng.randrange(len(lines[k]) + 1)]
+    elif kind == "swap":
+        j = rng.randrange(len(lines))
+        lines[k], lines[j] = lines[j], lines[k]
+    elif kind == "ampersand":
+        lines[k] = lines[k] + " &"
+        if rng.random() < 0.5:
+            lines = lines[:k + 1]  # the file ends on the continuation
+    elif kind == "word":
+        words = lines[k].split()
+        if words:
+            words[rng.randrange(len(words))] = rng.choice(VALUES)
+            lines[k] = " ".join(words)
+    else:
+        numbers = [m for n, line in enumerate(lines) for m in [(n, mm) for mm in _NUMBER.finditer(line)]]
+        if numbers:
+            n, m = rng.choice(numbers)
+            lines[n] = lines[n][:m.start()] + rng.choice(VALUES) + lines[n][m.end():]
+            k = n
+    return lines, f"{kind} at line {k + 1}"
+
+
+@pytest.fixture(scope="module")
+def workspace(tmp_path_factory):
+    root = tmp_path_factory.mktemp("fuzz")
+    shutil.copytree(DECKS, root / "pristine")
+    return root
+
+
+def _case(workspace, seed):
+    rng = random.Random(seed)
+    decks = sorted((workspace / "pristine").glob("*.in"))
+    deck = rng.choice(decks)
+    work = workspace / f"m{seed}"
+    if work.exists():
+        shutil.rmtree(work)
+    shutil.copytree(workspace / "pristine", work)
+    target = work / deck.name
+    what = []
+    n = 1 + (rng.random() < 0.3) + (rng.random() < 0.1)
+    for _ in range(n):
+        lines, desc = mutate(rng, target.read_text().splitlines())
+        target.write_text("\n".join(lines) + "\n")
+        what.append(desc)
+    if rng.random() < 0.15:  # the files the decks read
+        side = rng.choice(sorted(work.glob("meshes/*.stl")) + [work / "particles.data"])
+        data = side.read_bytes()
+        if b"\0" in data or not data:
+            side.write_bytes(data[:rng.randrange(len(data) + 1)])
+            what.append(f"{side.name} truncated")
+        else:
+            lines, desc = mutate(rng, data.decode().splitlines())
+            side.write_text("\n".join(lines) + "\n")
+            what.append(f"{side.name}: {desc}")
+    flags = rng.choice([[], ["--json"], ["--strict"], ["--impact-velocity", "nan"], ["--impact-velocity", "1e300"]])
+    return target, flags, f"seed {seed}: {deck.name}: {'; '.join(what)}; flags {flags}"
+
+
+class _Timeout(Exception):
+    pass
+
+
+class _BadReferenceInput(Exception):
+    pass
+
+
+def _hertz_stand_in(m, k, c, a, v, g, limit_force=False):
+    """What the real ``hertz_rebound`` needs, asserted; a cheap rebound returned."""
+    for name, x in (("m", m), ("k", k), ("v", v)):
+        if not (np.all(np.isfinite(x)) and np.all(np.asarray(x) > 0)):
+            raise _BadReferenceInput(f"hertz_rebound given {name} = {x!r}")
+    for name, x in (("c", c), ("a", a), ("g", g)):
+        if not (np.all(np.isfinite(x)) and np.all(np.asarray(x) >= 0)):
+            raise _BadReferenceInput(f"hertz_rebound given {name} = {x!r}")
+    n = np.size(m)
+    return type("Ref", (), {"e": np.full(n, 0.5), "overlap_max_m": np.full(n, 1e-6), "leaves": np.ones(n, bool)})
+
+
+def _alarm(signum, frame):
+    raise _Timeout()
+
+
+def test_fuzz_check_in_process(workspace, monkeypatch):
+    monkeypatch.chdir(workspace)  # a 'shell' line must never run; if it did, it would be here
+    real_hertz = check.hertz_rebound
+    old = signal.signal(signal.SIGALRM, _alarm)
+    failures, statuses = [], {}
+    try:
+        for seed in range(SEED, SEED + N_MUTATIONS):
+            target, flags, label = _case(workspace, seed)
+            monkeypatch.setattr(check, "hertz_rebound", real_hertz if seed % 8 == 0 else _hertz_stand_in)
+            out, err = io.StringIO(), io.StringIO()
+            signal.alarm(TIMEOUT_S)
+            try:
+                with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+                    status = cli.main(["check", str(target), "--no-liggghts", *flags])
+            except _Timeout:
+                failures.append(f"{label}: no answer within {TIMEOUT_S} s")
+                continue
+            except SystemExit as exc:  # argparse refusing an option value exits 2 itself
+                status = exc.code
+            except Exception as exc:  # a traceback
+                failures.append(f"{label}: {type(exc).__name__}: {exc}")
+                continue
+            finally:
+                signal.alarm(0)
+            statuses[status] = statuses.get(status, 0) + 1
+            if status not in (0, 1, 2):
+                failures.append(f"{label}: exit status {status!r}")
+            shutil.rmtree(target.parent)
+    finally:
+        signal.signal(signal.SIGALRM, old)
+    assert not failures, "\n".join(failures[:20])
+    assert sum(statuses.values()) == N_MUTATIONS
+    assert len(statuses) >= 2  # the mutations reach both clean reports and refusals
+
+
+def test_fuzz_check_as_a_command(workspace):
+    exe = Path(sys.executable).with_name("mastercurve")
+    for seed in range(SEED + N_MUTATIONS, SEED + N_MUTATIONS + N_SUBPROCESS):
+        target, flags, label = _case(workspace, seed)
+        proc = subprocess.run([str(exe), "check", str(target), "--no-liggghts", *flags], cwd=workspace,
+                              capture_output=True, text=True, timeout=60)
+        assert proc.returncode in (0, 1, 2), label
+        assert "Traceback" not in proc.stderr + proc.stdout, f"{label}\n{proc.stderr[-2000:]}"
