@@ -103,9 +103,12 @@ SANE_RANGES = {
     "gravity": (0.0, 1e6),  # m/s^2
     "property": (0.0, 1e30),  # |value| of any property/global entry
 }
-# property/global entries with a narrower sane range (SI): a faster "characteristic" speed is no granular
-# impact, a stiffer material than 1e14 Pa does not exist
-PROPERTY_RANGES = {"characteristicVelocity": (0.0, 1e4), "youngsModulus": (0.0, 1e14)}
+# property/global entries with a narrower sane range (SI, inclusive): a faster "characteristic" speed is no
+# granular impact, no material is stiffer than 1e14 Pa, a zero or negative spring or modulus is no contact,
+# a negative dashpot gains energy, and LIGGGHTS takes 0 <= nu <= 0.5 only
+PROPERTY_RANGES = {"characteristicVelocity": (1e-6, 1e4), "youngsModulus": (1.0, 1e14), "kn": (1e-6, 1e15),
+                   "kt": (0.0, 1e15), "gamman": (0.0, 1e15), "gamman_abs": (0.0, 1e15), "gammat": (0.0, 1e15),
+                   "gammat_abs": (0.0, 1e15), "poissonsRatio": (0.0, 0.5)}
 PARALLEL_TOLERANCE = 1e-12  # faces whose unit normals differ by less than this share one normal
 # fix wall/gran primitive styles and their numbers of arguments (primitive_wall_definitions.h lines 75-93)
 PRIMITIVE_WALL_ARGS = {"xplane": 1, "yplane": 1, "zplane": 1, "xcylinder": 3, "ycylinder": 3, "zcylinder": 3}
@@ -1025,7 +1028,7 @@ class _Reader:
             return
         if name in PROPERTY_RANGES:
             lo, hi = PROPERTY_RANGES[name]
-            bad = [v for v in prop.values if not lo <= abs(v) <= hi]
+            bad = [v for v in prop.values if not lo <= v <= hi]
             if bad:
                 self.issue(number, "warning", f"property/global {name} = {bad[0]!r}: outside the sane range "
                                               f"[{lo:g}, {hi:g}] (SI); not interpreted")

@@ -162,3 +162,17 @@ def test_nan_in_a_deck_value_gives_a_report_not_a_crash(tmp_path):
         path.write_text(text.replace(old, new, 1))
         report = check_deck(path, run_liggghts=False)
         assert report.n_warnings() > 0
+
+
+@pytest.mark.parametrize("old, new", [("kn peratomtypepair 2 2.0e4", "kn peratomtypepair 2 0"),
+                                      ("kn peratomtypepair 2 2.0e4", "kn peratomtypepair 2 -2.0e4"),
+                                      ("gamman_abs peratomtypepair 2 0.02", "gamman_abs peratomtypepair 2 -0.02")])
+def test_zero_or_negative_spring_is_refused_at_the_reader(tmp_path, old, new):
+    # found by the fuzz (seed 100242): kn = 0 in one pair reached numpy.linalg.eigvals as inf (LinAlgError)
+    path = tmp_path / "p.in"
+    path.write_text((DECKS / "polydisperse.in").read_text().replace(old, new, 1))
+    deck = read_deck(path)
+    line = 11 if old.startswith("kn") else 12
+    assert any("outside the sane range" in m for m in issues_at(deck, line))
+    report = check_deck(path, run_liggghts=False)
+    assert all(any("not evaluated" in w for w in r.warnings) for r in report.contacts)
