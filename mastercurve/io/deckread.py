@@ -58,7 +58,9 @@ Read in LIGGGHTS-PUBLIC 3.8 (``src/``):
   ``meff = mi = rmass[i]`` (the particle's mass, line 195), ``radsum = radi``
   (line 252), ``jtype = atom_type_wall`` (line 200), and the normal models
   take ``reff = radi`` for a wall (``normal_model_hooke.h`` line 236:
-  ``sidata.is_wall ? radi : radi*radj/(radi+radj)``; the Hertz models the same).
+  ``sidata.is_wall ? radi : radi*radj/(radi+radj)``; ``normal_model_hertz.h``
+  line 211 and ``normal_model_hertz_stiffness.h`` line 111 the same;
+  ``hooke/stiffness`` uses no radius).
   So a sphere on a mesh face meets the same normal law, with its own radius
   and mass, as on a primitive plane of the same material (the e2e test
   ``tests/e2e/test_mesh_wall.py`` finds the rebound identical to 17 digits).
