@@ -964,7 +964,7 @@ class _Reader:
         self.model.meshes[fix_id] = mesh
 
     def check_timestep(self, number, fix_id, args):
-        """``fix ID group check/timestep/gran [check_every_time] N f_rayleigh f_hertz [warn ..] [error ..] [vmax v]``."""
+        """``fix ID group check/timestep/gran [check_every_time] N f_rayleigh f_hertz [warn ..] [vmax v]``."""
         where = f"fix {fix_id} check/timestep/gran"
         k = 1 if args[:1] == ["check_every_time"] else 0
         if len(args) < k + 3:

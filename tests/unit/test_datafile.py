@@ -54,7 +54,8 @@ def test_bad_atoms_lines(tmp_path, body, message):
     ("title\n\nmany atoms\n", r"line 3: atoms = 'many': not an integer"),
     ("title\n\n2 atoms\n1 atom types\n0 inf xlo xhi\n", r"line 5: xlo xhi value 'inf'"),
     ("title\n\n2 atoms\n1 atom types\nbanana\n", r"line 5: header line 'banana' is not understood"),
-    ("title\n\n2 atoms\n1 atom types\n\nAtoms # ellipsoid\n\n", r"line 6: Atoms are written for atom_style 'ellipsoid'"),
+    ("title\n\n2 atoms\n1 atom types\n\nAtoms # ellipsoid\n\n", r"line 6: Atoms are written for atom_style "
+                                                                  r"'ellipsoid'"),
     ("title\n\n2 atoms\n1 atom types\n\nPotatoes\n\n", r"line 6: header line 'Potatoes' is not understood"),
     ("title\n\n2 atoms\n1 atom types\n\nMasses\n\n1 1.0\n", r"the header says 2 atoms but there is no Atoms"),
 ])

@@ -5,6 +5,7 @@ geometry computed from them states its tolerance.
 """
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -130,7 +131,7 @@ def test_bad_wall_arguments(tmp_path, line, message):
     path.write_text(f"units si\nfix w all wall/gran model hooke/stiffness tangential no_history {line}\n")
     deck = read_deck(path)
     assert not deck.walls
-    assert any(__import__("re").search(message, m) for m in issues_at(deck, 2)), issues_at(deck, 2)
+    assert any(re.search(message, m) for m in issues_at(deck, 2)), issues_at(deck, 2)
 
 
 @pytest.mark.parametrize("text, line, message", [
@@ -150,7 +151,7 @@ def test_non_finite_and_absurd_values_are_named(tmp_path, text, line, message):
     path = tmp_path / "v.in"
     path.write_text(text + "\n")
     deck = read_deck(path)
-    assert any(__import__("re").search(message, m) for m in issues_at(deck, line)), deck.issues
+    assert any(re.search(message, m) for m in issues_at(deck, line)), deck.issues
     assert deck.timestep_s is None and not deck.species and not deck.properties
 
 
