@@ -122,6 +122,9 @@ WALL_KEYWORD_ARGS = {"track_energy": 0, "store_force": 1, "store_force_contact":
                      "temperature": 1}
 # fix mesh/surface keywords not used by the contact analysis and their number of values (fix_mesh.cpp lines
 # 131-270, fix_mesh_surface.cpp lines 118-215, mesh_module_stress*.cpp)
+# wall/gran keywords that LIGGGHTS reads before handing the rest to the model's settings (fix_wall_gran.cpp
+# lines 184-365): after an on/off setting such as absolute_damping they stop LIGGGHTS
+WALL_ORDER_KEYWORDS = {"primitive", "mesh", "n_meshes", "meshes", "contact_area", *WALL_KEYWORD_ARGS}
 MESH_KEYWORD_ARGS = {"verbose": 1, "region": 1, "heal": 1, "precision": 1, "min_feature_length": 1,
                      "element_exclusion_list": 2, "temperature": 1, "mass_temperature": 1, "surface_vel": 3,
                      "surface_ang_vel": 10, "curvature": 1, "curvature_tolerant": 1, "extrude_planar": 1,
@@ -1050,9 +1053,15 @@ class _Reader:
         """Parse ``model M tangential T [cohesion C] [rolling_friction R] [surface S] ... key on|off``."""
         words = list(args)
         found = ContactModel(source=source, line=number, model="")
-        k, n_meshes = 0, None
+        k, n_meshes, first_setting, order_warned = 0, None, None, False
         while k < len(words):
             key = words[k]
+            if wall and first_setting and not order_warned and key in WALL_ORDER_KEYWORDS:
+                self.issue(number, "warning", f"{source}: {key!r} comes after the model setting {first_setting!r}; "
+                                              "LIGGGHTS 3.8 stops ('Unknown argument or wrong keyword order', "
+                                              "fix_wall_gran_base.h line 131): wall keywords go before the model's "
+                                              "on/off settings")
+                order_warned = True
             if key in ("model", "tangential", "cohesion", "rolling_friction", "surface") and k + 1 < len(words):
                 value = words[k + 1]
                 if key == "model":
@@ -1101,6 +1110,7 @@ class _Reader:
                 self.issue(number, "info", f"{source}: contact_area is not used by the normal-contact analysis")
             elif k + 1 < len(words) and words[k + 1] in ("on", "off", "yes", "no"):
                 found.settings[key] = words[k + 1] in ("on", "yes")
+                first_setting = first_setting or key
                 k += 2
             else:
                 self.issue(number, "info", f"{source}: keyword {key!r} not interpreted")

@@ -177,3 +177,14 @@ def test_zero_or_negative_spring_is_refused_at_the_reader(tmp_path, old, new):
     assert any("outside the sane range" in m for m in issues_at(deck, line))
     report = check_deck(path, run_liggghts=False)
     assert all(any("not evaluated" in w for w in r.warnings) for r in report.contacts)
+
+
+def test_wall_keywords_after_model_settings_are_named(tmp_path):
+    # measured with Debian's LIGGGHTS 3.8.0: "Unknown argument or wrong keyword order: 'store_force'"
+    path = tmp_path / "order.in"
+    path.write_text("units si\nfix w all wall/gran model hooke/stiffness tangential no_history primitive type 2 "
+                    "zplane 0 absolute_damping on store_force yes\n")
+    deck = read_deck(path)
+    assert any("'store_force' comes after the model setting 'absolute_damping'" in m for m in issues_at(deck, 2))
+    assert deck.walls[0].absolute_damping  # still read as meant
+    assert not any("comes after" in m for m in issues_at(read_deck(DECKS / "read_data.in"), 26))
