@@ -36,7 +36,11 @@ DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the contact is suspect
 DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
 EQ11_PI_RANGE = (0.0, 1.0)  # eq 11 was fitted on 0 <= Pi <= 1 (collapsed Pi for other laws)
-_AXIS = {"xplane": 0, "yplane": 1, "zplane": 2}
+MAX_IMPACT_SPEED_M_PER_S = 1e4  # faster is not a granular impact (and an RK4 reference would not end)
+
+
+class CheckInputError(ValueError):
+    """An option of ``check`` that cannot be used (e.g. the impact speed); the message names it."""
 
 
 @dataclass
@@ -165,15 +169,8 @@ def deck_lookup(deck, model, i_type, j_type):
 
 
 def _gravity_normal(deck, wall):
-    g = deck.gravity_m_per_s2
-    if not g:
-        return 0.0
-    vec = np.asarray(deck.gravity_vector, dtype=float)
-    norm = float(np.linalg.norm(vec))
-    if not (math.isfinite(g) and math.isfinite(norm) and norm > 0):
-        return 0.0
-    axis = _AXIS.get(wall.wall_style, 2)
-    return float(g * abs(vec[axis]) / norm)
+    """Gravity into the wall: planes, cylinders (across the axis) and meshes (their face normal)."""
+    return wall.gravity_normal_m_per_s2(deck.gravity_m_per_s2, deck.gravity_vector) or 0.0
 
 
 def _contacts(deck):
@@ -325,10 +322,12 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
     The impact speed is ``impact_speed_m_per_s`` if given, else the deck's
     ``characteristicVelocity``, else ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``).
     """
-    if impact_speed_m_per_s is not None and not (math.isfinite(impact_speed_m_per_s) and impact_speed_m_per_s > 0):
-        raise ValueError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a finite speed > 0 m/s")
+    if impact_speed_m_per_s is not None and not (
+            math.isfinite(impact_speed_m_per_s) and 0 < impact_speed_m_per_s <= MAX_IMPACT_SPEED_M_PER_S):
+        raise CheckInputError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a speed in (0, "
+                              f"{MAX_IMPACT_SPEED_M_PER_S:g}] m/s")
     if not (math.isfinite(error_target) and error_target > 0):
-        raise ValueError(f"--error-target = {error_target!r}: must be a finite number > 0")
+        raise CheckInputError(f"--error-target = {error_target!r}: must be a finite number > 0")
     deck = read_deck(path)
     notes = []
     cv = deck.properties.get("characteristicVelocity")

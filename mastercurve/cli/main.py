@@ -20,7 +20,7 @@ from ..models import DEFAULT_LAW, LAWS, OLD_SPELLINGS, LawInputError
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
 from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
-from .check import DEFAULT_ERROR_TARGET, check_deck
+from .check import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
 from .tables import format_number as _g
 from .tables import table as _table
 
@@ -293,7 +293,7 @@ def run_check(args, out):
     try:
         report = check_deck(args.deck, args.impact_velocity, args.error_target, run_liggghts=not args.no_liggghts,
                             binary=args.liggghts, workdir=args.workdir)
-    except (DeckReadError, ValueError) as err:
+    except (DeckReadError, CheckInputError) as err:
         raise InputError(str(err)) from None
     if args.json:
         json.dump(_nan_to_null(report.as_dict() | {"n_warnings": report.n_warnings()}), out, indent=2, allow_nan=False,
