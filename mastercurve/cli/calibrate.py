@@ -243,10 +243,11 @@ def _verify(results, law, g, binary, workdir):
         mat = res.material
         keys = dict(mat["keys"], **{law.calibrated_key: res.value})
         cases.append(SceneCase(model=law.name, keys=keys, rho_kg_per_m3=mat["rho_kg_per_m3"],
-                               diameter_m=mat["diameter_m"], h0_m=res.h0_m, steps_per_contact=res.steps_per_contact,
+                               diameter_m=mat["diameter_m"], impact_speed_m_per_s=mat["impact_speed_m_per_s"],
+                               gravity_m_per_s2=g, steps_per_contact=res.steps_per_contact,
                                limit_force=mat["limit_force"]))
         where.append(k)
-    for k, meas in zip(where, measure_restitution(cases, g, binary=binary, workdir=workdir)):
+    for k, meas in zip(where, measure_restitution(cases, binary=binary, workdir=workdir)):
         res = results[k]
         res.e_liggghts, res.liggghts_status, res.liggghts_reason = meas.e, meas.status, meas.reason
         res.liggghts_n_steps = meas.n_steps

@@ -287,7 +287,14 @@ def _evaluate(law, rows, g, dt, reports, error_target):
 
 
 def measure_walls(deck, reports, binary=None, workdir=None):
-    """LIGGGHTS' e on the single-sphere scene for every evaluated particle-wall contact (in place)."""
+    """LIGGGHTS' e on the single-sphere scene for every evaluated particle-wall contact, in one process (in place).
+
+    Each contact runs at the deck's dt and impact speed with the gravity it
+    feels into its wall (none: started at the impact speed, e = vz / v0).  A
+    mesh face and a cylinder use the particle's radius and no wall curvature
+    in LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene is the same
+    contact; edge and corner contacts of a mesh are not covered.
+    """
     items = []
     for k, rep in enumerate(reports):
         if rep.kind != "wall":
@@ -295,24 +302,17 @@ def measure_walls(deck, reports, binary=None, workdir=None):
         if not rep.keys or deck.timestep_s is None:
             rep.liggghts_status, rep.liggghts_reason = "not measured", "contact or timestep not known"
             continue
-        if rep.gravity_normal_m_per_s2 <= 0.0:
-            rep.liggghts_status = "not measured"
-            rep.liggghts_reason = "the deck has no gravity towards this wall; the scene sets the impact speed by a drop"
-            continue
         if rep.overlap_max_over_radius > 1.0:
             rep.liggghts_status = "not measured"
             rep.liggghts_reason = "peak overlap > radius: LIGGGHTS' plane wall pushes the sphere through"
             continue
-        g = rep.gravity_normal_m_per_s2
-        items.append((k, g, SceneCase(model=rep.model, keys=rep.keys, rho_kg_per_m3=rep.density_kg_per_m3[0],
-                                      diameter_m=2.0 * rep.radius_m[0], h0_m=rep.impact_speed_m_per_s ** 2 / (2.0 * g),
-                                      dt_s=deck.timestep_s, limit_force=rep.limit_force)))
-    for n, g in enumerate(sorted({g for _, g, _ in items})):
-        group = [(k, case) for k, gk, case in items if gk == g]
-        sub = None if workdir is None else f"{workdir}/g{n}"
-        for (k, _), meas in zip(group, measure_restitution([c for _, c in group], g, binary=binary, workdir=sub)):
-            reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
-            reports[k].liggghts_reason = meas.reason
+        items.append((k, SceneCase(model=rep.model, keys=rep.keys, rho_kg_per_m3=rep.density_kg_per_m3[0],
+                                   diameter_m=2.0 * rep.radius_m[0], impact_speed_m_per_s=rep.impact_speed_m_per_s,
+                                   gravity_m_per_s2=rep.gravity_normal_m_per_s2, dt_s=deck.timestep_s,
+                                   limit_force=rep.limit_force)))
+    for (k, _), meas in zip(items, measure_restitution([c for _, c in items], binary=binary, workdir=workdir)):
+        reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
+        reports[k].liggghts_reason = meas.reason
 
 
 def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGET, run_liggghts=True, binary=None,

@@ -39,7 +39,8 @@ class SceneCase:
     keys: dict
     rho_kg_per_m3: float
     diameter_m: float
-    h0_m: float
+    impact_speed_m_per_s: float
+    gravity_m_per_s2: float = STANDARD_GRAVITY_M_PER_S2
     dt_s: float | None = None
     steps_per_contact: float | None = None
     limit_force: bool = False
@@ -62,12 +63,13 @@ def _group(case, index):
     timestep = {"dt_s": float(case.dt_s)} if case.dt_s is not None else {
         "steps_per_contact": float(case.steps_per_contact)}
     return {"name": f"contact{index}", "model": case.model, "rho": float(case.rho_kg_per_m3),
-            "diameter": float(case.diameter_m), "h0": float(case.h0_m), "timestep": timestep,
+            "diameter": float(case.diameter_m), "impact_speed": float(case.impact_speed_m_per_s),
+            "gravity": float(case.gravity_m_per_s2), "timestep": timestep,
             "limit_force": bool(case.limit_force)} | {k: float(v) for k, v in case.keys.items()}
 
 
-def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binary=None, workdir=None):
-    """Run LIGGGHTS once on all ``cases`` and return one :class:`Measurement` per case.
+def measure_restitution(cases, binary=None, workdir=None):
+    """Run LIGGGHTS once on all ``cases`` (each with its own gravity) and return one :class:`Measurement` per case.
 
     Each case is first planned alone, so a case the planner refuses (too few
     steps per contact, unstable dt, a value out of range) is reported with the
@@ -82,8 +84,7 @@ def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binar
     results = [None] * len(cases)
     groups, index_of_group = [], []
     for k, case in enumerate(cases):
-        config = {"gravity": gravity_m_per_s2, "groups": [_group(case, k)], "batch_size": ONE_BATCH,
-                  "min_batches": 1}
+        config = {"groups": [_group(case, k)], "batch_size": ONE_BATCH, "min_batches": 1}
         try:
             plan_cases(config)
         except (ConfigError, ValueError) as err:
@@ -93,7 +94,7 @@ def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binar
         index_of_group.append(k)
     if not groups:
         return results
-    plan = plan_cases({"gravity": gravity_m_per_s2, "groups": groups, "batch_size": ONE_BATCH, "min_batches": 1})
+    plan = plan_cases({"groups": groups, "batch_size": ONE_BATCH, "min_batches": 1})
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix="mastercurve-") as tmp:
             states = simulate_batch(plan, tmp, binary=binary, label="mastercurve measure")
@@ -101,8 +102,8 @@ def measure_restitution(cases, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, binar
         states = simulate_batch(plan, workdir, binary=binary, label="mastercurve measure")
     merged = plan.merge(states, on="case_id", validate="one_to_one").sort_values("case_id")
     for (scene, rows) in merged.groupby("scene", sort=False):
-        e, in_contact = SCENES[scene].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows["radius"].to_numpy(),
-                                              rows["h0"].to_numpy(), gravity_m_per_s2)
+        e, in_contact = SCENES[scene].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows,
+                                              rows["gravity"].to_numpy())
         for row, e_k, stuck in zip(rows.itertuples(), e, in_contact):
             k = index_of_group[int(row.case_id)]
             status = "stuck" if stuck else "ok"

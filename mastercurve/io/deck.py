@@ -79,7 +79,7 @@ def read_template(name, template_dir=TEMPLATE_DIR):
     return (Path(template_dir) / name).read_text()
 
 
-_NUMERIC_COLUMNS = ("rho", "diameter", "h0", "gravity", "dt", "z0", "vz0", "n_steps")
+_NUMERIC_COLUMNS = ("rho", "diameter", "impact_speed", "gravity", "dt", "z0", "vz0", "n_steps")
 
 
 def _flag(name, value):
@@ -101,7 +101,7 @@ def segment_values(segment_cases, dump_file, contact_deck):
     n = len(rows)
     if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
         raise DeckError(f"segment {first['segment']}: sphere numbers must be 1..{n}, got {rows['sphere'].tolist()}")
-    for column in ("dt", "n_steps", "vz0", "gravity", "h0", "limit_force"):
+    for column in ("dt", "n_steps", "vz0", "gravity", "impact_speed", "limit_force"):
         if rows[column].nunique(dropna=False) != 1:
             raise DeckError(f"segment {first['segment']}: spheres of a segment must share {column}")
     law = segment_law(rows)
@@ -121,7 +121,7 @@ def segment_values(segment_cases, dump_file, contact_deck):
     t_run = float(first["n_steps"]) * float(first["dt"])
     # furthest any sphere can travel: at most its impact speed (or the speed of a
     # fall from h0), and again as much for a sphere pushed through the wall
-    speed = abs(float(first["vz0"])) + math.sqrt(2.0 * float(first["gravity"]) * float(first["h0"]))
+    speed = abs(float(first["vz0"])) + float(first["impact_speed"])
     travel = speed * t_run
     common = {
         "n_spheres": n,

@@ -171,7 +171,7 @@ class Scene:
     template: str
     dump_columns: tuple
     start: Callable  # (cases, rebound, gravity) -> (z0, vz0, t_run)
-    observe: Callable  # (z, vz, radius, h0, gravity) -> (e, in_contact)
+    observe: Callable  # (z, vz, cases, gravity) -> (e, in_contact) from a final frame of the cases (plan rows)
     reduce: Callable  # (mass_i, radius_i, mass_j, radius_j, gravity_normal) -> (m*, R*, g)
     own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
     replay: bool = True  # the replica takes every step (bit for bit) or jumps the free flight

@@ -13,7 +13,8 @@ type; only the final frame is dumped (``id type z vz``, 17 digits).
   of its own (a shared segment could let an early bouncer fall back).
 
 The observable is the paper's ``e = sqrt(h / h0)`` with
-``h = z - r + vz^2 / (2 g)`` (:func:`~mastercurve.physics.integrator.restitution_from_frame`).
+``h = z - r + vz^2 / (2 g)`` (:func:`~mastercurve.physics.integrator.restitution_from_frame`);
+without gravity (a group's ``gravity: 0`` with its ``impact_speed``) it is ``vz / v0``.
 The reference problem is the sphere itself on the wall: ``m* = m``,
 ``R* = r``, gravity into the wall (``fix_wall_gran_base.h``).
 """
@@ -49,15 +50,29 @@ def start_full_drop(cases, rebound, gravity_m_per_s2):
     return column(cases, "radius") + h0, np.zeros(len(cases)), t_run
 
 
+def observe(z_m, vz_m_per_s, cases, gravity_m_per_s2):
+    """``(e, in_contact)`` from a final frame: the paper's ``sqrt(h / h0)``, or ``vz / v0`` without gravity."""
+    radius, h0, v0 = column(cases, "radius"), column(cases, "h0"), column(cases, "impact_speed")
+    g = np.broadcast_to(np.asarray(gravity_m_per_s2, dtype=float), radius.shape)
+    if (g > 0).all():  # every case of the shipped configs: the paper's observable, untouched
+        return restitution_from_frame(z_m, vz_m_per_s, radius, h0, g)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e, in_contact = restitution_from_frame(z_m, vz_m_per_s, radius, np.where(g > 0, h0, 1.0),
+                                               np.where(g > 0, g, 1.0))
+    # no gravity: the rebound speed is kept for ever, e = vz / v0 once off the wall
+    e_free = np.where(np.asarray(z_m) < 0.0, np.nan, np.where(in_contact, 0.0, np.asarray(vz_m_per_s) / v0))
+    return np.where(g > 0, e, e_free), in_contact
+
+
 def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):
     """The reference problem of a sphere on a wall: itself, with the gravity into the wall."""
     return mass_kg, radius_m, gravity_normal_m_per_s2
 
 
 CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impact speed", template=TEMPLATE,
-                dump_columns=DUMP_COLUMNS, start=start_contact, observe=restitution_from_frame,
+                dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
                 reduce=reduce_to_wall, replay=True)
 FULL_DROP = Scene(name="full_drop", summary="sphere falling from rest through h0, to the apex of the rebound",
-                  template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=restitution_from_frame,
+                  template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=observe,
                   reduce=reduce_to_wall, own_segment=True, replay=False)
 SCENES = (CONTACT, FULL_DROP)

@@ -75,8 +75,7 @@ def assemble_cases(plan, states, references):
     in_contact = np.zeros(len(cases), dtype=bool)
     for name, rows in cases.groupby("scene", sort=False):
         sel = (cases["scene"] == name).to_numpy()
-        e[sel], in_contact[sel] = SCENES[name].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(),
-                                                       rows["radius"].to_numpy(), rows["h0"].to_numpy(),
+        e[sel], in_contact[sel] = SCENES[name].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows,
                                                        rows["gravity"].to_numpy())
     cases["e_liggghts"] = e
     cases["z_liggghts"] = cases["z"]

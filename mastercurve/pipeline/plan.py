@@ -43,6 +43,7 @@ PLANNING_STEPS_PER_CONTACT = 400
 COST_PER_SPHERE_STEP_S = 1e-7
 COST_PER_SEGMENT_S = 2e-3
 SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": Bound(lambda a: a > 0, "> 0 m (the drop height)")}
+IMPACT_SPEED = Bound(lambda a: a > 0, "> 0 m/s")
 PLAN_COLUMNS = ["case_id", "group", "scene", "model", "rho", "diameter", "h0", "gravity", "limit_force", "mass",
                 "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0", "vz0", "t_run", "n_steps",
                 "segment", "sphere", "batch"]
@@ -85,6 +86,16 @@ def _group_rows(group, index, defaults):
     if law.one_of and len(given) != 1:
         raise ConfigError(f"{where}: give exactly one of {' or '.join(map(repr, law.one_of))}, got {given}")
     keys = dict(SPHERE_KEYS, **{k: b for k, b in law.keys.items() if k not in law.one_of or k in given})
+    gravity = float(group.get("gravity", defaults["gravity"]))
+    if "impact_speed" in group:  # the speed at first touch given directly (h0 = v^2 / (2 g) where g > 0)
+        if "h0" in group:
+            raise ConfigError(f"{where}: give the impact as h0 (m) or as impact_speed (m/s), not both")
+        del keys["h0"]
+        keys["impact_speed"] = IMPACT_SPEED
+    elif gravity == 0.0:
+        raise ConfigError(f"{where}: gravity = 0 m/s^2: give impact_speed (m/s), a drop height h0 needs gravity")
+    if gravity == 0.0 and group.get("full_drop", False):
+        raise ConfigError(f"{where}: full_drop needs gravity > 0 (the sphere falls through h0)")
     missing = [k for k in keys if k not in group and not (k == "h0" and "h0" in defaults)]
     if missing:
         raise ConfigError(f"{where}: model {law.name} needs {missing}")
@@ -97,10 +108,11 @@ def _group_rows(group, index, defaults):
     if given:
         values["damping"] = values.pop(given[0])
     timestep = group.get("timestep", defaults["timestep"])
-    base = dict(group=name, model=law.name, limit_force=bool(group.get("limit_force", defaults["limit_force"])),
+    base = dict(group=name, model=law.name, gravity=gravity,
+                limit_force=bool(group.get("limit_force", defaults["limit_force"])),
                 steps_per_contact_requested=timestep.get("steps_per_contact", np.nan),
                 dt_requested=timestep.get("dt_s", np.nan), where=where)
-    order = law.product_order
+    order = tuple("impact_speed" if k == "h0" and "h0" not in values else k for k in law.product_order)
     rows = []
     for combo in itertools.product(*(values[k] for k in order)):
         row = dict(base)
@@ -130,12 +142,20 @@ def _refuse_coarse_or_unstable(cases, law):
 
 
 def _derive(rows, law, gravity):
-    """The planned columns of one law's rows: its own, dt, the reference rebound, start state and run length."""
+    """The planned columns of one law's rows of one ``gravity``: its own, dt, the reference, start state, run length."""
     cases = rows.copy()
-    cases["gravity"] = gravity
     cases["mass"] = sphere_mass_kg(cases["rho"].to_numpy(dtype=float), cases["diameter"].to_numpy(dtype=float))
     cases["radius"] = 0.5 * cases["diameter"]
-    cases["impact_speed"] = impact_speed_m_per_s(cases["h0"].to_numpy(dtype=float), gravity)
+    if "impact_speed" not in cases:
+        cases["impact_speed"] = np.nan
+    if "h0" not in cases:
+        cases["h0"] = np.nan
+    by_speed = cases["impact_speed"].notna().to_numpy()
+    h0 = cases["h0"].to_numpy(dtype=float)
+    v0 = cases["impact_speed"].to_numpy(dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cases["h0"] = np.where(by_speed, v0 * v0 / (2.0 * gravity) if gravity > 0 else np.nan, h0)
+    cases["impact_speed"] = np.where(by_speed, v0, impact_speed_m_per_s(h0, gravity))
     cases = law.derive(cases)
     fixed_dt = cases["dt_requested"].notna()
     cases["dt"] = np.where(fixed_dt, cases["dt_requested"], cases["t_contact"] / cases["steps_per_contact_requested"])
@@ -163,14 +183,14 @@ def plan_cases(config):
         are too coarse or unstable), naming the key and the valid range.
     """
     gravity = float(config.get("gravity", 9.81))
-    defaults = dict(h0=config.get("h0", 1.0),
+    defaults = dict(h0=config.get("h0", 1.0), gravity=gravity,
                     timestep=config.get("timestep", {"steps_per_contact": DEFAULT_STEPS_PER_CONTACT}),
                     limit_force=config.get("limit_force", False))
     rows = [r for i, g in enumerate(config["groups"]) for r in _group_rows(g, i, defaults)]
     if not rows:
         raise ConfigError("groups: the config defines no cases")
     all_rows = pd.DataFrame(rows)
-    parts = [_derive(part, LAWS[name], gravity) for name, part in all_rows.groupby("model", sort=False)]
+    parts = [_derive(part, LAWS[name], g) for (name, g), part in all_rows.groupby(["model", "gravity"], sort=False)]
     cases = pd.concat(parts).sort_index(kind="stable").reset_index(drop=True)
     columns = PLAN_COLUMNS + [c for c in law_columns() if c not in PLAN_COLUMNS]
     for column in columns:
@@ -185,7 +205,7 @@ def plan_cases(config):
 
 
 def _segment_key(cases):
-    """What the spheres of a segment must share besides dt: scene, h0, criterion, the law and its shared columns.
+    """What the spheres of a segment share besides dt: scene, gravity, impact speed, criterion, the law's columns.
 
     A scene with ``own_segment`` (``full_drop``) gives each case a key of its own.
     """
@@ -196,13 +216,14 @@ def _segment_key(cases):
         sel = cases["model"] == name
         for c in law.segment_columns:
             shared[sel] = shared[sel] + "|" + cases.loc[sel, c].map(repr)
-    return [cases["scene"], cases["h0"], cases["limit_force"], solo, cases["model"] + shared]
+    return [cases["scene"], cases["gravity"], cases["impact_speed"], cases["limit_force"], solo,
+            cases["model"] + shared]
 
 
 def _segments(cases, dt_bin_ratio):
     """Group cases into segments; return ``(segment, sphere, dt, n_steps)`` per case.
 
-    A segment shares its scene, h0, contact law and its switches (:func:`_segment_key`),
+    A segment shares its scene, gravity, impact speed, contact law and its switches (:func:`_segment_key`),
     time step and run length; its spheres may differ in material and damping (each has its own
     atom type and its own diameter and density).  Within a scene, cases are
     binned by time step: a bin takes every case whose own ``dt`` lies within

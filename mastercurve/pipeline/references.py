@@ -30,18 +30,15 @@ def compute_references(plan):
     criterion of the case's ``limit_force``), its contact end and peak overlap
     over the radius, and the reference e without gravity.
     """
-    gravity = plan["gravity"].unique()
-    if gravity.size != 1:
-        raise ValueError(f"one gravity per plan, got {gravity.tolist()}")
-    g = float(gravity[0])
     parts = []
-    for (model, limit_force, scene_name), part in plan.groupby(["model", "limit_force", "scene"], sort=True):
-        law, scene = LAWS[model], SCENES[scene_name]
+    for (model, g, limit_force, scene_name), part in plan.groupby(["model", "gravity", "limit_force", "scene"],
+                                                                   sort=True):
+        law, scene, g = LAWS[model], SCENES[scene_name], float(g)
         p1, p2 = (part[c] for c in law.force_columns)
         final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
                                 part["n_steps"], gravity_m_per_s2=g, limit_force=bool(limit_force),
                                 replay=scene.replay, normal_force=law.liggghts_force)
-        e_numpy, _ = scene.observe(final.z_m, final.vz_m_per_s, part["radius"].to_numpy(), part["h0"].to_numpy(), g)
+        e_numpy, _ = scene.observe(final.z_m, final.vz_m_per_s, part, g)
         ref = law.reference(part, g)
         parts.append(pd.DataFrame({
             "case_id": part["case_id"].to_numpy(),

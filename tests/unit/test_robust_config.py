@@ -59,7 +59,8 @@ def test_every_problem_is_listed_once():
                                                                  "diameter": 0.001, "Pi": 0.5}]})
     lines = config_errors(config, SCHEMA)
     assert lines == ["config key batch_size: 0 is not >= 1 (valid: cases per LIGGGHTS process (Snakemake job), at most)",
-                     "config key gravity: -1 is not > 0 (valid: gravity along -z in m/s^2)",
+                     "config key gravity: -1 is not >= 0 (valid: gravity along -z in m/s^2 (0: no gravity; the "
+                     "groups then give impact_speed))",
                      "config key groups[0].kappa: -1 is not > 0 (valid: a number, a list of numbers, or a range "
                      "{start, stop, num, spacing})",
                      "config key groups[0].rho: 0 is not > 0 (valid: a number, a list of numbers, or a range "

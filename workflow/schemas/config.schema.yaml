@@ -64,7 +64,9 @@ $defs:
       dt_s: {$ref: "#/$defs/positive"}
 properties:
   h0: {$ref: "#/$defs/positive", description: "drop height in m (impact speed sqrt(2 g h0))"}
-  gravity: {$ref: "#/$defs/positive", description: "gravity along -z in m/s^2"}
+  gravity:
+    $ref: "#/$defs/nonnegative"
+    description: "gravity along -z in m/s^2 (0: no gravity; the groups then give impact_speed)"
   timestep: {$ref: "#/$defs/timestep"}
   limit_force: {type: boolean, description: "limitForce on: no attractive normal force"}
   batch_size: {type: integer, minimum: 1, description: "cases per LIGGGHTS process (Snakemake job), at most"}
@@ -118,6 +120,12 @@ properties:
         h0:
           $ref: "#/$defs/positive_values"
           description: "drop height(s) in m; a list gives several impact speeds"
+        impact_speed:
+          $ref: "#/$defs/positive_values"
+          description: "speed(s) at first touch in m/s, instead of h0 (needed where gravity is 0)"
+        gravity:
+          $ref: "#/$defs/nonnegative"
+          description: "this group's gravity along -z in m/s^2 (default: the config's)"
         timestep: {$ref: "#/$defs/timestep"}
         limit_force: {type: boolean}
         full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
