@@ -107,7 +107,7 @@ def test_clean_plan_renders_template_shaped_decks(tmp_path):
 
 
 # plan.csv columns that become deck values (through segment_values)
-DECK_COLUMNS = ["kappa", "rho", "diameter", "eta", "h0", "gravity", "limit_force", "dt", "z0", "vz0", "n_steps",
+DECK_COLUMNS = ["kappa", "rho", "diameter", "eta", "impact_speed", "gravity", "limit_force", "dt", "z0", "vz0", "n_steps",
                 "sphere"]
 
 
