@@ -36,19 +36,20 @@ rule hertz_pipeline:
         "../../scripts/hertz_pipeline.py"
 
 
-rule hertz_table:
+# the laws with a Pi group of their own (mastercurve.studies.collapse): per-case table and collapse constants
+rule collapse_table:
     input:
         cases=f"{HERTZ_DIR}/results/cases.csv",
     output:
         table="results/hertz.csv",
         summary="results/hertz.json",
     log:
-        "results/logs/hertz_table.log",
+        "results/logs/collapse_table.log",
     localrule: True
     conda:
         "../envs/mastercurve.yaml"
     script:
-        "../../scripts/hertz_table.py"
+        "../../scripts/collapse_table.py"
 
 
 rule plot_master_curve_hertz:
