@@ -42,7 +42,10 @@ A contact law (:class:`ContactLaw`) must
     (:class:`DeckLookup`), raising :class:`LawInputError` naming what is missing;
 11. ``calibrate(rows, e_target, gravity_m_per_s2)``: the value of its
     ``calibrated_key`` that gives the target rebound, and ``snippet(row)``:
-    LIGGGHTS lines to paste.
+    LIGGGHTS lines to paste;
+12. ``representative``: a config group (its keys, without ``name`` and
+    ``model``) of cases spanning the law's range, on which the studies measure
+    it (:mod:`mastercurve.studies.precision`: ``scheme_error_coefficient``).
 
 A scene (:class:`Scene`) must supply the start state and run length of its
 cases (``start``), its deck skeleton and dump columns, its observable
@@ -141,6 +144,7 @@ class ContactLaw:
     damping_label: str = "eta [N s/m]"
     settings_used: tuple = ("limitForce",)  # on/off settings of the deck line the law interprets
     settings_refused: tuple = ()  # settings that change the force beyond what the law models
+    representative: Mapping = field(default_factory=dict)  # config group the studies measure the law on (item 12)
 
     def column_of(self, key):
         """The plan column of config key ``key``."""

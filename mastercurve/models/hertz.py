@@ -113,5 +113,9 @@ LAW = ContactLaw(
                    "poisson_ratio_wall", "e"),
     segment_columns=("youngs_modulus_wall", "poisson_ratio_wall"),
     settings_refused=("viscous",),
+    # the 96 cases of SCHEME_ERROR_COEFFICIENT: e, speed, size, material
+    representative=dict(youngs_modulus=[5.0e6, 5.0e8], poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
+                        poisson_ratio_wall=0.3, rho=[1000.0, 5000.0], diameter=[1.0e-3, 1.0e-2],
+                        e=[0.1, 0.3, 0.5, 0.7, 0.9, 1.0], h0=[0.05, 1.0]),
     **COMMON,
 )

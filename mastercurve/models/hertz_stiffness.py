@@ -108,5 +108,7 @@ LAW = ContactLaw(
     calibrate=calibrate,
     snippet=snippet,
     product_order=("scene", "rho", "diameter", "h0", "kn", "gamman"),
+    # the 9 cases of SCHEME_ERROR_COEFFICIENT: three dampings at three impact speeds
+    representative=dict(kn=5.0e7, gamman=[2.0e8, 6.0e8, 1.2e9], rho=2500.0, diameter=1.0e-3, h0=[0.01, 1.0, 10.0]),
     **COMMON,
 )

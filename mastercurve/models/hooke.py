@@ -131,4 +131,8 @@ LAW = ContactLaw(
                    "poisson_ratio_wall", "e", "characteristic_velocity"),
     segment_columns=("youngs_modulus_wall", "poisson_ratio_wall", "characteristic_velocity"),
     settings_refused=("viscous",),
+    # soft/stiff spheres on a steel-like wall, light/heavy, small/large, low/mid/high e, two impact speeds
+    representative=dict(youngs_modulus=[5.0e6, 5.0e8], poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
+                        poisson_ratio_wall=0.3, rho=[1000.0, 5000.0], diameter=[1.0e-3, 1.0e-2], e=[0.1, 0.5, 0.9],
+                        characteristic_velocity=1.0, h0=[0.05, 1.0]),
 )

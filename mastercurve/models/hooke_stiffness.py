@@ -172,4 +172,6 @@ LAW = ContactLaw(
     settings_used=("absolute_damping", "limitForce"),
     settings_refused=(),
     product_order=("h0", "scene", "kappa", "rho", "diameter", "damping"),
+    # soft/stiff, light/heavy, small/large, low/mid/high damping (README "Speed against error")
+    representative=dict(kappa=[1.0e3, 1.0e5], rho=[500.0, 5000.0], diameter=[1.0e-4, 1.0e-2], Pi=[0.1, 0.5, 0.9]),
 )

@@ -36,12 +36,8 @@ def compute_references(plan):
     g = float(gravity[0])
     parts = []
     for (model, limit_force, scene_name), part in plan.groupby(["model", "limit_force", "scene"], sort=True):
-        law, scene = LAWS[model], SCENES[scene_name]
-        p1, p2 = (part[c] for c in law.force_columns)
-        final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
-                                part["n_steps"], gravity_m_per_s2=g, limit_force=bool(limit_force),
-                                replay=scene.replay, normal_force=law.liggghts_force)
-        e_numpy, _ = scene.observe(final.z_m, final.vz_m_per_s, part["radius"].to_numpy(), part["h0"].to_numpy(), g)
+        law = LAWS[model]
+        e_numpy, final = replica_rebound(part, g)
         ref = law.reference(part, g)
         parts.append(pd.DataFrame({
             "case_id": part["case_id"].to_numpy(),
@@ -56,3 +52,19 @@ def compute_references(plan):
         }))
     refs = pd.concat(parts, ignore_index=True).sort_values("case_id", ignore_index=True)
     return refs[REFERENCE_COLUMNS]
+
+
+def replica_rebound(part, gravity_m_per_s2):
+    """``(e, final frame)`` of LIGGGHTS' scheme, replayed by the NumPy replica, for plan rows of one law,
+    contact-end criterion and scene (the law's force, the scene's start state and observable)."""
+    models, criteria, scenes = (part[c].unique() for c in ("model", "limit_force", "scene"))
+    if len(models) != 1 or len(criteria) != 1 or len(scenes) != 1:
+        raise ValueError("replica_rebound takes the rows of one model, limit_force and scene")
+    law, scene = LAWS[models[0]], SCENES[scenes[0]]
+    p1, p2 = (part[c] for c in law.force_columns)
+    final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
+                            part["n_steps"], gravity_m_per_s2=gravity_m_per_s2, limit_force=bool(criteria[0]),
+                            replay=scene.replay, normal_force=law.liggghts_force)
+    e, _ = scene.observe(final.z_m, final.vz_m_per_s, part["radius"].to_numpy(), part["h0"].to_numpy(),
+                         gravity_m_per_s2)
+    return e, final

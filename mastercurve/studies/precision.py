@@ -11,6 +11,14 @@ Error is ``|e - e_exact|`` against the exact solution with gravity; cost is
 seconds per case: one warm-up, then the
 minimum of ``repeats`` timed runs (one run where a run takes longer than
 ``LONG_RUN_S``); the warm-up runs the method on the cheapest case.  A failed run is recorded with NaN, never dropped.
+
+Per contact law (:func:`law_work_precision`, ``results/hertz_precision.{csv,json}``):
+LIGGGHTS' scheme, through its NumPy replica (bit for bit LIGGGHTS,
+``e_liggghts == e_numpy`` in ``results/cases.csv``), on each law's
+``representative`` cases (:mod:`mastercurve.models.base`, item 12) at a ladder
+of steps per contact ``N = t_contact / dt``, against the law's reference
+(closed form, or the accurate RK4 at ``LAW_REFERENCE_STEPS``); the constant
+``C = max N |e - e_ref|`` and the steps for the error target follow.
 """
 
 from __future__ import annotations
@@ -26,13 +34,15 @@ from ..physics.accurate import accurate_rebound
 from ..physics.integrator import liggghts_verlet, restitution_from_frame
 from ..physics.laws import LinearSpringDashpot
 from ..physics.linear import exact_rebound
+from ..models import DEFAULT_LAW, LAWS
 from ..pipeline.plan import plan_cases
+from ..pipeline.references import replica_rebound
 
 LADDER = tuple(8 * 2 ** k for k in range(11))  # 8 .. 8192 steps per contact
 PAPER_DT_S = 1e-8  # the paper's time step
-# Representative cases: soft/stiff, light/heavy, small/large, low/mid/high damping.
-REPRESENTATIVE = {"name": "representative", "kappa": [1.0e3, 1.0e5], "rho": [500.0, 5000.0],
-                  "diameter": [1.0e-4, 1.0e-2], "Pi": [0.1, 0.5, 0.9]}
+# Representative cases of the paper's law (models/hooke_stiffness.py): soft/stiff, light/heavy, small/large,
+# low/mid/high damping
+REPRESENTATIVE = dict(LAWS[DEFAULT_LAW].representative, name="representative")
 LONG_RUN_S = 5.0  # a setting whose first timed run is longer than this is not repeated
 METHODS = ("liggghts", "numpy_replica", "numpy_rk4_event")
 RECORD_COLUMNS = ["method", "setting", "steps_per_contact", "dt_s", "n_cases", "err_max", "err_rms",
@@ -205,3 +215,80 @@ def overlap_shares(grid_config):
     ratio = exact.overlap_max_m / plan["radius"].to_numpy()
     return {"n_cases": int(ratio.size), "share_overlap_above_0.1_radius": float(np.mean(ratio > 0.1)),
             "share_overlap_above_radius": float(np.mean(ratio > 1.0))}
+
+
+# Work-precision of LIGGGHTS' scheme per contact law --------------------------------------------------------------
+LAW_LADDER = (256, 512, 1024, 2048, 4096, 8192)
+# RK4 steps per contact of the reference of a law without closed form: its error is ~0.018 / N for the Hertz
+# laws (tests/unit/test_laws.py), so < 1.5e-6 here; a closed form ignores it
+LAW_REFERENCE_STEPS = 16000
+LAW_RECORD_COLUMNS = ["model", "steps_per_contact", "n_cases", "err_max", "err_rms", "err_max_times_n",
+                      "seconds_per_case"]
+
+
+def law_representative_config(steps_per_contact, laws=None):
+    """A config of every law's ``representative`` group (``laws``: default the registry) at ``steps_per_contact``.
+
+    ``dt_bin_ratio`` 1: each case runs at exactly its own dt.
+    """
+    laws = list(LAWS.values()) if laws is None else list(laws)
+    return {"timestep": {"steps_per_contact": steps_per_contact}, "dt_bin_ratio": 1.0,
+            "groups": [dict(law.representative, name=law.name, model=law.name) for law in laws if law.representative]}
+
+
+def _law_reference(plan, gravity_m_per_s2):
+    """``(e_ref, valid)`` by ``case_id``: each law's reference, and whether it leaves with overlap below the radius."""
+    e_ref, valid = {}, {}
+    for model, part in plan.groupby("model", sort=False):
+        ref = LAWS[model].reference(part, gravity_m_per_s2, LAW_REFERENCE_STEPS)
+        ok = ref.leaves & (ref.overlap_max_m < part["radius"].to_numpy())
+        e_ref.update(zip(part["case_id"], ref.e))
+        valid.update(zip(part["case_id"], ok))
+    return e_ref, valid
+
+
+def law_work_precision(ladder=LAW_LADDER, laws=None, log=None):
+    """Records (DataFrame, ``LAW_RECORD_COLUMNS``) per law and rung of ``ladder``.
+
+    ``err_max`` and ``err_rms`` are ``|e_replica - e_ref|`` over the law's valid
+    representative cases (the reference leaves the wall and its peak overlap stays
+    below the radius); ``seconds_per_case`` the replica's wall time per case.
+    """
+    records = []
+    e_ref = valid = None
+    for n in ladder:
+        plan = plan_cases(law_representative_config(n, laws))
+        g = float(plan["gravity"].iloc[0])
+        if e_ref is None:  # the same cases at every rung: only dt and the run length change
+            e_ref, valid = _law_reference(plan, g)
+        for model, rows in plan.groupby("model", sort=False):
+            err, seconds = [], 0.0
+            for _, part in rows.groupby(["limit_force", "scene"], sort=True):
+                start = time.perf_counter()
+                e, _ = replica_rebound(part, g)
+                seconds += time.perf_counter() - start
+                keep = np.array([valid[c] for c in part["case_id"]], dtype=bool)
+                ref = np.array([e_ref[c] for c in part["case_id"]])
+                err.append(np.abs(e - ref)[keep])
+            err = np.concatenate(err)
+            records.append(dict(model=model, steps_per_contact=n, n_cases=int(err.size), err_max=float(err.max()),
+                                err_rms=float(np.sqrt(np.mean(err ** 2))), err_max_times_n=float(n * err.max()),
+                                seconds_per_case=seconds / len(rows)))
+            if log is not None:
+                print(f"{model:16s} N={n:5d} max err {err.max():.3e} ({err.size} cases)", file=log, flush=True)
+    return pd.DataFrame(records, columns=LAW_RECORD_COLUMNS)
+
+
+def law_steps_for_target(records, target=ERROR_TARGET):
+    """Per law: smallest rung with ``err_max <= target``, and ``N = C / target`` from the largest ``C = N err``.
+
+    ``scheme_error_coefficient`` is the ``C`` the law states (its ``expected_error``), beside the measured one.
+    """
+    out = {}
+    for model, rows in records.groupby("model"):
+        ok = rows[rows["err_max"] <= target]
+        constant = float(rows["err_max_times_n"].max())
+        out[model] = {"smallest_rung": int(ok["steps_per_contact"].min()) if len(ok) else None,
+                      "error_constant_C": constant, "steps_for_target": float(constant / target),
+                      "target": target, "scheme_error_coefficient": float(LAWS[model].scheme_error_coefficient)}
+    return out
