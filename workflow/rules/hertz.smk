@@ -72,16 +72,17 @@ rule plot_master_curve_hertz:
         "../../scripts/plot_master_curve_hertz.py"
 
 
-rule hertz_precision:
+# LIGGGHTS' scheme per contact law, on each law's representative cases (mastercurve.studies.precision)
+rule law_precision:
     output:
         records="results/hertz_precision.csv",
         summary="results/hertz_precision.json",
     log:
-        "results/logs/hertz_precision.log",
+        "results/logs/law_precision.log",
     resources:
         runtime=30,
         mem_mb=2000,
     conda:
         "../envs/mastercurve.yaml"
     script:
-        "../../scripts/hertz_precision.py"
+        "../../scripts/law_precision.py"
