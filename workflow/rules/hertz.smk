@@ -52,7 +52,7 @@ rule collapse_table:
         "../../scripts/collapse_table.py"
 
 
-rule plot_master_curve_hertz:
+rule plot_collapse:
     input:
         table="results/hertz.csv",
         summary="results/hertz.json",
@@ -64,12 +64,12 @@ rule plot_master_curve_hertz:
             category="Master curve",
         ),
     log:
-        "results/logs/plot_master_curve_hertz.log",
+        "results/logs/plot_collapse.log",
     localrule: True
     conda:
         "../envs/mastercurve.yaml"
     script:
-        "../../scripts/plot_master_curve_hertz.py"
+        "../../scripts/plot_collapse.py"
 
 
 # LIGGGHTS' scheme per contact law, on each law's representative cases (mastercurve.studies.precision)
