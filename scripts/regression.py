@@ -9,6 +9,7 @@ import json
 import os
 import sys
 
+from mastercurve.io.files import write_text
 from mastercurve.pipeline.cases import read_cases
 from mastercurve.studies.regression import (compare, format_comparison, format_paper_comparison, format_update,
                                     make_record, paper_comparison, read_yaml, write_json)
@@ -41,7 +42,6 @@ with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):
         passed = comparison.passed
     print(report)
     print(report, file=log)
-    with open(sm.params.report, "w") as out:
-        out.write(report + "\n")
+    write_text(report + "\n", sm.params.report)
     if not passed:
         sys.exit(1)

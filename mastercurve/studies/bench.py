@@ -36,6 +36,7 @@ import yaml
 
 from ..pipeline.config import coerce_numbers
 from ..io.batch import loop_seconds, simulate_batch
+from ..io.files import write_text
 from ..io.runner import liggghts_version, resolve_binary
 from ..physics.integrator import liggghts_verlet
 from ..physics.linear import exact_rebound
@@ -232,9 +233,7 @@ def run(out, repeats=2, log=sys.stdout):
         },
     }
     Path(out).parent.mkdir(parents=True, exist_ok=True)
-    with open(out, "w") as f:
-        json.dump(record, f, indent=2, sort_keys=True)
-        f.write("\n")
+    write_text(json.dumps(record, indent=2, sort_keys=True) + "\n", out)
     return record
 
 

@@ -26,6 +26,7 @@ from typing import NamedTuple
 import numpy as np
 import yaml
 
+from ..io.files import write_text
 from ..physics.fit import fit_cubic
 from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11
 from ..studies.master_curve import COEFFICIENT_NAMES, FIT_PI_RANGE, fit_points
@@ -369,7 +370,5 @@ def table(header, rows):
 
 
 def write_json(data, path):
-    """Write ``data`` as indented, key-sorted JSON with a final newline."""
-    with open(path, "w") as out:
-        json.dump(data, out, indent=2, sort_keys=True)
-        out.write("\n")
+    """Write ``data`` as indented, key-sorted JSON with a final newline, atomically."""
+    write_text(json.dumps(data, indent=2, sort_keys=True) + "\n", path)
