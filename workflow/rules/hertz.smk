@@ -1,4 +1,4 @@
-# The Hertzian master curve (docs/hertz.md): snakemake --cores 2 hertz
+# The laws with a Pi group of their own against the master curve (docs/hertz.md): snakemake --cores 2 hertz
 # config/hertz.yaml runs as its own pipeline, nested in results/hertz/ (its own results/,
 # .snakemake/ and logs, as the regression does), so results/cases.csv is never touched.
 HERTZ_CONFIG = "config/hertz.yaml"
@@ -14,6 +14,12 @@ rule hertz:
         "results/hertz_precision.json",
 
 
+# Why a nested snakemake and not one DAG: common.smk plans the one `config` at parse time, and the
+# batch wildcards come from that plan.  A second config in the same DAG needs a second plan and a
+# second set of the core rules under results/hertz/ (a Snakemake `module` of simulate.smk and
+# analyse.smk with a `prefix`), which means moving every core rule out of the Snakefile; until then
+# the nested run is the same rules on another config, and its figures reach `snakemake --report`
+# through the outer rules below (plot_collapse).
 rule hertz_pipeline:
     input:
         config=HERTZ_CONFIG,
@@ -32,8 +38,10 @@ rule hertz_pipeline:
         snakefile=workflow.main_snakefile,
         # results/hertz: the nested run's directory, above its results/cases.csv
         directory=lambda wildcards, output: os.path.dirname(os.path.dirname(output.cases)),
+        targets=["results/cases.csv"],
+        what="Hertz pipeline",
     script:
-        "../../scripts/hertz_pipeline.py"
+        "../../scripts/nested_pipeline.py"
 
 
 # the laws with a Pi group of their own (mastercurve.studies.collapse): per-case table and collapse constants

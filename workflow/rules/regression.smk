@@ -3,6 +3,9 @@
 #   snakemake --cores 2 regression_update   the same run, then rewrite the golden (shows old and new)
 # The regression config runs as its own pipeline, nested in results/regression/ (its own
 # results/, .snakemake/ and logs), so the default run's results/cases.csv is never touched.
+# Nested, not one DAG: the plan (and the batch wildcards) of the one `config` is made at parse time
+# (common.smk), so a second config needs its own snakemake (see hertz.smk); here `--forceall` also
+# re-runs every job of the regression, which a rule of this DAG could not ask for its inputs.
 # Paths are relative to the working directory (the repository root), as results/ is.
 # LIGGGHTS: the config's `liggghts` key, or $MASTERCURVE_LIGGGHTS (wins).
 from mastercurve.io.runner import liggghts_version
