@@ -1,4 +1,7 @@
-"""Hertz contact physics: LIGGGHTS' parameters, scaling, contact time and the RK4 reference."""
+"""Hertz contact physics (mastercurve.physics.hertz): LIGGGHTS' parameters, scaling, contact time, RK4.
+
+What every law must satisfy (replica force, reference, collapse, scheme error, deck) is in test_laws.py.
+"""
 
 import math
 
@@ -6,14 +9,13 @@ import numpy as np
 import pytest
 
 from mastercurve.physics.accurate import accurate_rebound
-from mastercurve.physics.hertz import (HERTZ_CONTACT_CONSTANT, REFERENCE_STEPS_PER_CONTACT, beta_from_restitution,
+from mastercurve.physics.hertz import (HERTZ_CONTACT_CONSTANT, beta_from_restitution,
                                        damping_group, effective_youngs_modulus_Pa, hertz_contact_time_s,
                                        hertz_parameters_from_material, hertz_stiffness_parameters,
                                        hertz_stiffness_wall_force, hertz_wall_force, overlap_scale_m, pi_hertz,
                                        restitution_hertz, restitution_model_hertz)
-from mastercurve.physics.integrator import liggghts_verlet, restitution_from_frame
 from mastercurve.physics.laws import HertzDamped
-from mastercurve.physics.linear import impact_speed_m_per_s, sphere_mass_kg
+from mastercurve.physics.linear import sphere_mass_kg
 
 RHO, D = 2500.0, 1.0e-3
 M, R = sphere_mass_kg(RHO, D), 0.5 * D
@@ -132,20 +134,3 @@ def test_limit_force_raises_e():
     e_lf = restitution_model_hertz(np.array([0.1, 0.5, 0.9]), limit_force=True, steps_per_contact=2000)
     assert np.all(e_lf > np.array([0.1, 0.5, 0.9]))
 
-
-def test_replica_converges_to_reference_first_order():
-    """LIGGGHTS' Verlet with the Hertz force: |e - e_ref| <= C / N, C = 0.22 measured (0.3 allowed), order ~1."""
-    p = hertz_parameters_from_material(Y, NU, Y_WALL, NU_WALL, np.array([0.3, 0.7]), M, R)
-    v0 = impact_speed_m_per_s(1.0)
-    tc = float(hertz_contact_time_s(M, p.k_N_per_m1_5, v0))
-    ref = accurate_rebound(np.full(2, M), HertzDamped.of(p.k_N_per_m1_5, p.c, 0.25, 2), v0,
-                           tc / REFERENCE_STEPS_PER_CONTACT, contact_time_s=tc)
-    errors = []
-    for n in (256, 1024):
-        f = liggghts_verlet(M, R, p.youngs_effective_Pa, p.beta, R, -v0, tc / n, int(2 * n), replay=True,
-                            normal_force=hertz_wall_force)
-        e, _ = restitution_from_frame(f.z_m, f.vz_m_per_s, R, 1.0)
-        errors.append(np.abs(e - ref.e).max())
-        assert errors[-1] <= 0.3 / n
-    order = math.log(errors[0] / errors[1]) / math.log(4.0)
-    assert order == pytest.approx(1.0, abs=0.25)
