@@ -66,7 +66,7 @@ VISCOELASTIC_EXPONENT = 0.5  # model hertz/stiffness: gamman ~ delta^(1/2)
 _HALF_CONTACT_INTEGRAL = 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)
 HERTZ_CONTACT_CONSTANT = 2.0 * _HALF_CONTACT_INTEGRAL * (15.0 / 16.0) ** 0.4  # 2.8683..., eq (t_c) below
 # RK4 steps per Hertz contact time for the reference e: the x^(1/4) dashpot makes RK4 first order here,
-# |e - e_exact| ~ 0.018 / N (tests/unit/test_hertz.py), so 8000 steps give < 3e-6
+# |e - e_exact| ~ 0.018 / N (tests/unit/test_hertz_physics.py, test_laws.py), so 8000 steps give < 3e-6
 REFERENCE_STEPS_PER_CONTACT = 8000
 
 
