@@ -26,7 +26,7 @@ def _series(table):
     """``(law, limit_force, ok rows, style)`` of every law and criterion in ``table``, in registry order."""
     ok = table[table["status"] == "ok"]
     out = []
-    for k, law in enumerate(law for law in own_group_laws() if (table["model"] == law.name).any()):
+    for law in (law for law in own_group_laws() if (table["model"] == law.name).any()):
         rows = ok[ok["model"] == law.name]
         for lf in (False, True):
             part = rows[rows["limit_force"].astype(bool) == lf]
