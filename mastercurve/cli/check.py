@@ -30,6 +30,7 @@ from ..models import LAWS, LawInputError
 from ..models.base import ERROR_TARGET, DeckLookup
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
+from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s, youngs_modulus_eff_Pa
 from .measure import SceneCase, measure_restitution
 
 DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
@@ -70,7 +71,7 @@ class ContactReport:
     kind: str  # "wall" or "pair"
     contact: str
     types: tuple
-    source: str
+    source: str  # the deck lines it stands for: "pair_style gran", or the wall fixes' ids ("zwalls1, zwalls2")
     source_line: int
     model: str
     settings: dict
@@ -97,7 +98,10 @@ class ContactReport:
     steps_per_contact: float = math.nan
     expected_error: float = math.nan
     dt_stability_limit_s: float = math.nan
+    dt_fraction_rayleigh: float = math.nan  # dt / t_R, as fix check/timestep/gran computes it (needs youngsModulus)
+    dt_fraction_hertz: float = math.nan  # dt / t_H at a relative speed of twice the impact speed, as that fix
     overlap_max_over_radius: float = math.nan
+    walls: list = field(default_factory=list)  # wall contacts: the wall/gran fixes (and meshes) of this row
     warnings: list = field(default_factory=list)
 
 
@@ -173,21 +177,44 @@ def _gravity_normal(deck, wall):
     return wall.gravity_normal_m_per_s2(deck.gravity_m_per_s2, deck.gravity_vector) or 0.0
 
 
-def _contacts(deck):
-    """``(kind, contact model, particle p, particle q or None)`` of every contact the deck can make."""
-    particles = particles_of(deck)
+def _wall_name(wall):
+    name = wall.fix_id or wall.source
+    return f"{name} (mesh {wall.mesh_id})" if wall.mesh_id else name
+
+
+def distinct_walls(deck):
+    """The deck's walls grouped into distinct contacts: same law, settings, wall material and gravity into it.
+
+    Returns ``[(representative wall, [walls])]`` in deck order; six plane walls of
+    one material under the same gravity are one contact, named by all six fixes.
+    """
+    groups = {}
     for wall in deck.walls:
+        key = (wall.model, tuple(sorted(wall.settings.items())), wall.wall_type, _gravity_normal(deck, wall))
+        groups.setdefault(key, []).append(wall)
+    return [(walls[0], walls) for walls in groups.values()]
+
+
+def _contacts(deck):
+    """``(kind, contact model, walls, particle p, particle q or None)`` of every distinct contact of the deck.
+
+    Particle-wall: every particle size (both ends of a radius range) against every
+    distinct wall contact; particle-particle: every pair of particle sizes.
+    """
+    particles = particles_of(deck)
+    for wall, walls in distinct_walls(deck):
         for p in particles:
-            yield "wall", wall, p, None
+            yield "wall", wall, walls, p, None
     if deck.pair is not None:
         for a in range(len(particles)):
             for b in range(a, len(particles)):
-                yield "pair", deck.pair, particles[a], particles[b]
+                yield "pair", deck.pair, [], particles[a], particles[b]
 
 
-def _report(kind, model, p, q, deck, v):
+def _report(kind, model, walls, p, q, deck, v):
     if kind == "wall":
-        label = f"{p.label} (type {p.atom_type}) / wall (type {model.wall_type})"
+        names = ", ".join(_wall_name(w) for w in walls)
+        label = f"{p.label} (type {p.atom_type}) / wall type {model.wall_type}: {names}"
         types, radii, dens = (p.atom_type, model.wall_type), (p.radius_m,), (p.density_kg_per_m3,)
         m_eff, r_eff, g = p.mass_kg, p.radius_m, _gravity_normal(deck, model)
     else:
@@ -198,20 +225,48 @@ def _report(kind, model, p, q, deck, v):
         r_eff, g = float(effective_radius_m(p.radius_m, q.radius_m)), 0.0
     law = LAWS[model.model]
     settings = {k: bool(model.settings[k]) for k in law.settings_used if k in model.settings}
-    return ContactReport(kind=kind, contact=label, types=types, source=model.source, source_line=model.line,
+    source = ", ".join(_wall_name(w) for w in walls) if kind == "wall" else model.source
+    return ContactReport(kind=kind, contact=label, types=types, source=source, source_line=model.line,
                          model=model.model, settings=settings, limit_force=model.limit_force, radius_m=radii,
                          density_kg_per_m3=dens, mass_eff_kg=m_eff, radius_eff_m=r_eff, impact_speed_m_per_s=v,
                          gravity_normal_m_per_s2=g, stiffness_label=law.stiffness_label,
-                         damping_label=law.damping_label)
+                         damping_label=law.damping_label,
+                         walls=[{"fix": w.fix_id, "mesh": w.mesh_id, "style": w.wall_style, "line": w.line}
+                                for w in walls])
+
+
+def _timestep_fractions(deck, rep, particles):
+    """``dt / t_R`` and ``dt / t_H`` of the contact's particles as ``fix check/timestep/gran`` computes them.
+
+    Needs the deck's ``youngsModulus`` and ``poissonsRatio`` tables (peratomtype);
+    for a pair the smaller time of its two particles; ``t_H`` at the relative
+    speed the fix would see with the impact speed as the largest particle speed.
+    """
+    y, nu = deck.properties.get("youngsModulus"), deck.properties.get("poissonsRatio")
+    dt = deck.timestep_s
+    if dt is None or y is None or nu is None or y.style != "peratomtype" or nu.style != "peratomtype":
+        return
+    try:
+        t_r, t_h = [], []
+        for p in particles:
+            y_t, nu_t = float(y.per_type(p.atom_type)), float(nu.per_type(p.atom_type))
+            t_r.append(float(rayleigh_time_s(p.radius_m, p.density_kg_per_m3, y_t, nu_t)))
+            v_rel = relative_speed_max_m_per_s(rep.impact_speed_m_per_s)
+            t_h.append(float(hertz_time_s(p.radius_m, p.density_kg_per_m3, youngs_modulus_eff_Pa(y_t, nu_t, y_t, nu_t),
+                                          v_rel)))
+    except (IndexError, ValueError, ZeroDivisionError):
+        return
+    rep.dt_fraction_rayleigh, rep.dt_fraction_hertz = dt / min(t_r), dt / min(t_h)
 
 
 def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARGET):
     """All :class:`ContactReport` of a :class:`~mastercurve.io.deckread.DeckModel` (no LIGGGHTS)."""
     v = float(impact_speed_m_per_s)
     reports, rows = [], []
-    for kind, model, p, q in _contacts(deck):
-        rep = _report(kind, model, p, q, deck, v)
+    for kind, model, walls, p, q in _contacts(deck):
+        rep = _report(kind, model, walls, p, q, deck, v)
         reports.append(rep)
+        _timestep_fractions(deck, rep, [p] if q is None else [p, q])
         law = LAWS[model.model]
         try:
             lookup = deck_lookup(deck, model, *rep.types)

@@ -270,9 +270,10 @@ def print_check(report, out):
             switches = "".join(f" {s}" for s, on in c.settings.items() if on)
             rows.append([str(k), c.contact, f"{c.model}{switches}", _g(c.stiffness, 5), _g(c.damping, 5),
                          _g(c.pi, 4), _g(c.e_requested, 4), _g(c.e_exact, 6), _g(c.e_liggghts, 6),
-                         _g(c.steps_per_contact, 4), _g(c.overlap_max_over_radius, 3), str(len(c.warnings))])
+                         _g(c.steps_per_contact, 4), _g(100.0 * c.dt_fraction_rayleigh, 3),
+                         _g(c.expected_error, 2), _g(c.overlap_max_over_radius, 3), str(len(c.warnings))])
         print(_table(["#", "contact", "model", "stiffness", "damping", "Pi", "e asked", "e ref", "e LIGGGHTS",
-                      "steps/contact", "overlap/r", "warnings"], rows), file=out)
+                      "steps/contact", "dt % Rayleigh", "error C/N", "overlap/r", "warnings"], rows), file=out)
         for k, c in enumerate(report.contacts, start=1):
             for w in c.warnings:
                 print(f"  [{k}] WARNING: {w}", file=out)

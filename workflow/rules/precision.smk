@@ -43,3 +43,16 @@ rule plot_work_precision:
         "../envs/mastercurve.yaml"
     script:
         "../../scripts/plot_work_precision.py"
+
+
+# What error in e do 10 %, 20 % and 40 % of the Rayleigh time give (README "Time step in Rayleigh units")
+rule rayleigh:
+    output:
+        records="results/rayleigh.csv",
+        summary="results/rayleigh.json",
+    log:
+        "results/logs/rayleigh.log",
+    conda:
+        "../envs/mastercurve.yaml"
+    script:
+        "../../scripts/rayleigh.py"
