@@ -9,6 +9,7 @@
   bytes as the uninterrupted run.
 """
 
+import base64
 import os
 import shutil
 import signal
@@ -58,6 +59,12 @@ def liggghts_running(pgid):
     return False
 
 
+def incomplete_marker(workdir, output):
+    """Snakemake's marker of an output whose job has not been recorded as finished (``.snakemake/incomplete``)."""
+    name = base64.b64encode(str(output.relative_to(workdir)).encode()).decode()
+    return workdir / ".snakemake" / "incomplete" / name
+
+
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
     if shutil.which("liggghts") is None:
@@ -83,7 +90,9 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     try:
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
-            done = sorted(batches.glob("*/states.csv"))
+            # a batch Snakemake has recorded as finished (its output no longer marked incomplete), and
+            # LIGGGHTS running another: a kill inside a batch, not inside Snakemake's bookkeeping of one
+            done = [p for p in batches.glob("*/states.csv") if not incomplete_marker(tmp_path, p).exists()]
             if done and liggghts_running(proc.pid):
                 break
             assert proc.poll() is None, "the run ended before it could be killed mid-batch"
