@@ -1,30 +1,45 @@
 # Two commands (README):  make run   - install what is missing, run the default config
 #                         make test  - install what is missing, run the tests
 # make regression (in make test): the coefficient regression against tests/golden/ (docs/regression.md)
-# CI (.ci/run) also runs `make slurm`: Debian's munge and slurm-wlm for the Slurm test.
+# CI (.ci/run) also runs `make slurm`: Debian's munge and slurm-wlm, and .venv-slurm, for the Slurm test.
 VENV ?= .venv
+# The Slurm route's own environment (docs/cluster.md): the Slurm executor plugin stays out of
+# $(VENV), because it calls `scontrol` when Snakemake imports it and that waits about 9 s
+# wherever Slurm's client is installed and no controller answers.
+SLURM_VENV ?= .venv-slurm
 PYTHON ?= python3
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 SNAKEMAKE = $(VENV)/bin/snakemake
 
-.PHONY: install liggghts slurm run test lint paper bench precision regression regression-update clean
+.PHONY: install liggghts slurm slurm-packages run test lint paper bench precision regression regression-update clean
 
 install: liggghts $(VENV)/.installed
 
 liggghts:
 	@command -v liggghts >/dev/null 2>&1 || { $(SUDO) apt-get update && $(SUDO) apt-get install -y liggghts; }
 
-# The Slurm test (tests/e2e/test_slurm.py) starts its own throwaway cluster from these
-# packages; without them it is skipped.  Daemons live in /usr/sbin.
+# make slurm: what the Slurm route and its test need.  The Slurm test (tests/e2e/test_slurm.py)
+# starts its own throwaway cluster from these packages and runs $(SLURM_VENV)/bin/snakemake;
+# without them it is skipped.  Daemons live in /usr/sbin.
 SLURM_BINARIES = munged slurmctld slurmd sbatch squeue
-slurm:
+slurm: slurm-packages $(SLURM_VENV)/.installed
+
+slurm-packages:
 	@missing=0; for b in $(SLURM_BINARIES); do PATH="$$PATH:/usr/sbin" command -v $$b >/dev/null 2>&1 || missing=1; done; \
 	if [ $$missing -eq 1 ]; then $(SUDO) apt-get update && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y munge slurm-wlm; fi
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --quiet --upgrade pip
+# (a .venv built before the Slurm route had its own environment still holds the plugin)
 	$(VENV)/bin/pip install --quiet -e '.[test]'
+	$(VENV)/bin/pip uninstall --quiet --yes snakemake-executor-plugin-slurm snakemake-executor-plugin-slurm-jobstep
+	touch $@
+
+$(SLURM_VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(SLURM_VENV)
+	$(SLURM_VENV)/bin/pip install --quiet --upgrade pip
+	$(SLURM_VENV)/bin/pip install --quiet -e '.[slurm]'
 	touch $@
 
 run: install

@@ -3,7 +3,10 @@
 A throwaway single-node Slurm (tests/slurm/cluster.py: munged, slurmctld, slurmd
 from Debian's packages) runs the workflow with the committed profile
 workflow/profiles/slurm; a local ``--cores 2`` run of the same config is the
-reference.  Skipped, with the reason, where Slurm cannot be started; set
+reference.  The Slurm run uses the Slurm route's own environment, ``.venv-slurm``
+(``make slurm``; ``$MASTERCURVE_SLURM_VENV`` overrides it), the only one holding the
+Slurm executor plugin; the local run uses the test's own environment.  Skipped, with
+the reason, where Slurm cannot be started or ``.venv-slurm`` is missing; set
 MASTERCURVE_REQUIRE_SLURM=1 (CI as root does) to fail instead.
 """
 
@@ -22,6 +25,7 @@ from mastercurve.plan import batch_names
 from slurm.cluster import SlurmCluster, SlurmUnavailable
 
 REPO = Path(__file__).resolve().parents[2]
+SLURM_VENV = Path(os.environ.get("MASTERCURVE_SLURM_VENV", REPO / ".venv-slurm"))
 CONFIG = REPO / "config" / "config.yaml"
 PROFILE = REPO / "workflow" / "profiles" / "slurm"
 # This cluster keeps no accounts (sacct and sacctmgr fail): status through squeue,
@@ -32,8 +36,15 @@ SLURM_TEST_ARGS = ["--slurm-status-command", "squeue", "--slurm-no-account",
 pytestmark = [pytest.mark.liggghts, pytest.mark.slurm]
 
 
-def snakemake(workdir, *args, env=None):
-    exe = Path(sys.executable).with_name("snakemake")
+def unavailable(reason):
+    """Skip, or fail where the Slurm test must run (MASTERCURVE_REQUIRE_SLURM=1)."""
+    if os.environ.get("MASTERCURVE_REQUIRE_SLURM") == "1":
+        pytest.fail(reason)
+    pytest.skip(reason)
+
+
+def snakemake(workdir, *args, env=None, exe=None):
+    exe = exe or Path(sys.executable).with_name("snakemake")
     cmd = [str(exe), "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir),
            "--configfile", str(CONFIG), *args]
     start = time.perf_counter()
@@ -42,23 +53,32 @@ def snakemake(workdir, *args, env=None):
     return time.perf_counter() - start
 
 
-def profile_partition():
-    """The partition the committed profile asks for: the test cluster is given that name."""
-    profile = yaml.safe_load((PROFILE / "config.yaml").read_text())
-    return profile["default-resources"]["slurm_partition"]
+# The test cluster's only (default) partition: a name no profile carries, so a job lands
+# there only because the profile leaves the partition to the cluster's default.
+DEFAULT_PARTITION = "mc-site-default"
+
+
+def profile_resources():
+    return yaml.safe_load((PROFILE / "config.yaml").read_text())["default-resources"]
 
 
 @pytest.fixture(scope="module")
-def cluster():
+def slurm_snakemake():
+    exe = SLURM_VENV / "bin" / "snakemake"
+    if not exe.exists():
+        unavailable(f"{exe} is missing: `make slurm` builds the Slurm route's environment")
+    return exe
+
+
+@pytest.fixture(scope="module")
+def cluster(slurm_snakemake):
     if shutil.which("liggghts") is None:
         pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
-    cluster = SlurmCluster(partition=profile_partition())
+    cluster = SlurmCluster(partition=DEFAULT_PARTITION)
     try:
         cluster.start()
     except SlurmUnavailable as err:
-        if os.environ.get("MASTERCURVE_REQUIRE_SLURM") == "1":
-            pytest.fail(f"Slurm cannot be started here: {err}")
-        pytest.skip(f"Slurm cannot be started here: {err}")
+        unavailable(f"Slurm cannot be started here: {err}")
     try:
         yield cluster
     finally:
@@ -66,13 +86,13 @@ def cluster():
 
 
 @pytest.fixture(scope="module")
-def runs(cluster, tmp_path_factory):
+def runs(cluster, slurm_snakemake, tmp_path_factory):
     """The default config once locally and once through Slurm: (local dir, slurm dir)."""
     local = tmp_path_factory.mktemp("local")
     seconds_local = snakemake(local, "--cores", "2")
     remote = tmp_path_factory.mktemp("slurm")
     seconds_slurm = snakemake(remote, "--executor", "slurm", "--workflow-profile", str(PROFILE), *SLURM_TEST_ARGS,
-                              env=cluster.env)
+                              env=cluster.env, exe=slurm_snakemake)
     print(f"default config: local {seconds_local:.1f} s, slurm {seconds_slurm:.1f} s")
     return local, remote
 
@@ -88,6 +108,7 @@ def test_batches_ran_as_slurm_jobs(cluster, runs):
     for job in jobs:
         assert job["state"] == "COMPLETED", job
         assert job["nodes"] == cluster.host, job
+        assert job["partition"] == DEFAULT_PARTITION, job  # the cluster's default partition
         batch = job["comment"].rsplit("_", 1)[1]
         # the job's own output: Snakemake's job step ran the batch inside the Slurm job
         log = (remote / ".snakemake" / "slurm_logs" / "rule_simulate_batch" / batch / f"{job['id']}.log").read_text()
@@ -99,3 +120,8 @@ def test_batches_ran_as_slurm_jobs(cluster, runs):
 def test_cases_identical_to_local_run(runs):
     local, remote = runs
     assert (remote / "results" / "cases.csv").read_bytes() == (local / "results" / "cases.csv").read_bytes()
+
+
+def test_profile_leaves_partition_to_cluster():
+    # a profile naming a partition the site lacks has every job refused (invalid partition)
+    assert "slurm_partition" not in profile_resources()

@@ -265,11 +265,11 @@ class SlurmCluster:
         Returns
         -------
         list of dict
-            ``id``, ``name``, ``state``, ``comment``, ``nodes``, one per job, by id.
+            ``id``, ``name``, ``state``, ``comment``, ``nodes``, ``partition``, one per job, by id.
         """
-        out = subprocess.run(["squeue", "--states=all", "--noheader", "--format=%i|%j|%T|%k|%N"],
+        out = subprocess.run(["squeue", "--states=all", "--noheader", "--format=%i|%j|%T|%k|%N|%P"],
                              capture_output=True, text=True, env=self.env, timeout=30, check=True)
-        keys = ("id", "name", "state", "comment", "nodes")
+        keys = ("id", "name", "state", "comment", "nodes", "partition")
         rows = [dict(zip(keys, line.split("|"))) for line in out.stdout.splitlines() if line.strip()]
         return sorted(rows, key=lambda row: int(row["id"]))
 

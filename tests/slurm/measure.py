@@ -6,8 +6,10 @@ workflow/profiles/slurm and the flags of the Slurm test; the number of Slurm job
 of a run is counted from slurmctld (its Snakemake run uuid is the job name).
 Every run's results/cases.csv must be byte-identical to the first local run's.
 
-    python tests/slurm/measure.py --configfile config/config.yaml --repeats 3
-    python tests/slurm/measure.py --configfile config/paper.yaml --repeats 1 --init-seconds 2 40
+Run it with the Slurm route's environment (``make slurm``), whose snakemake has the plugin::
+
+    .venv-slurm/bin/python tests/slurm/measure.py --configfile config/config.yaml --repeats 3
+    .venv-slurm/bin/python tests/slurm/measure.py --configfile config/paper.yaml --repeats 1 --init-seconds 2 40
 """
 import argparse
 import re

@@ -1,8 +1,10 @@
 # Workflow profile for a Slurm cluster: Snakemake's own Slurm executor
 # (snakemake-executor-plugin-slurm), one Slurm job per LIGGGHTS batch.
-#   snakemake --workflow-profile workflow/profiles/slurm [--configfile config/paper.yaml]
-# Site-specific values live here, not in the rules: set slurm_partition (and
-# slurm_account, or pass --slurm-no-account) for your cluster; see docs/cluster.md.
+#   .venv-slurm/bin/snakemake --workflow-profile workflow/profiles/slurm [--configfile config/paper.yaml]
+# Site-specific values live here, not in the rules.  Jobs go to the cluster's default
+# partition (the one `sinfo` marks with *) unless slurm_partition is set below (or
+# `--default-resources slurm_partition=NAME` on the command line); set slurm_account, or
+# pass --slurm-no-account, for your cluster; see docs/cluster.md.
 # The small rules (plan, references, cases, fit, plots) are `localrule`s and run
 # on the submitting host; only `simulate_batch` is submitted.
 executor: slurm
@@ -12,7 +14,7 @@ latency-wait: 60       # seconds to wait for outputs to appear on a shared file 
 rerun-incomplete: true
 
 default-resources:
-  slurm_partition: "compute"
+  # slurm_partition: "my_partition"
   # slurm_account: "my_project"
   runtime: 15          # minutes
   mem_mb: 1000
