@@ -29,3 +29,4 @@ rule all:
         "results/fit.json",
         "results/master_curve.png",
         "results/sweeps.png",
+        "results/parity.png",

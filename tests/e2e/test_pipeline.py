@@ -39,7 +39,7 @@ def run(tmp_path_factory):
 
 
 def test_outputs_exist(run):
-    for name in ("cases.csv", "fit.json", "master_curve.png", "sweeps.png", "plan.csv"):
+    for name in ("cases.csv", "fit.json", "master_curve.png", "sweeps.png", "plan.csv", "parity.png", "parity.json"):
         assert (run / "results" / name).stat().st_size > 0, name
 
 
@@ -87,6 +87,18 @@ def test_fit_json(run):
     assert fit["fit"]["pi_range"] == [0.0, 1.0]
     assert set(fit["fit"]["coefficients"]) == {"a3", "a2", "a1", "a0"}
     assert fit["fit"]["coefficients"]["a0"] == pytest.approx(1.0, abs=0.02)  # e(0) = 1
+
+
+def test_parity_json(run):
+    # the paper's Fig. 3 in numbers: every fitted case in one of the two ranges of e
+    parity = json.loads((run / "results" / "parity.json").read_text())
+    fit = json.loads((run / "results" / "fit.json").read_text())
+    ranges = parity["ranges"]
+    assert sum(r["n_cases"] for r in ranges.values()) == fit["fit"]["n_points"]
+    assert ranges["0-0.2"]["n_cases"] > 0  # tiny.yaml's Pi = 0.9 rebounds with e about 0.1
+    for r in ranges.values():
+        # the exact solution predicts LIGGGHTS within the scheme's error (1/N, as above)
+        assert r["e_exact"]["max_abs"] <= TOLERANCE_EXACT
 
 
 def test_rerun_does_nothing(run):

@@ -84,3 +84,23 @@ rule plot_sweeps:
         groups=config.get("sweep_groups", []),
     script:
         "../../scripts/plot_sweeps.py"
+
+
+rule plot_parity:
+    input:
+        cases="results/cases.csv",
+        fit="results/fit.json",
+    output:
+        figure=report(
+            "results/parity.png",
+            caption="../report/parity.rst",
+            category="Master curve",
+        ),
+        summary="results/parity.json",
+    log:
+        "results/logs/plot_parity.log",
+    localrule: True
+    conda:
+        "../envs/mastercurve.yaml"
+    script:
+        "../../scripts/plot_parity.py"
