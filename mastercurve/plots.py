@@ -12,6 +12,7 @@ from .io.files import atomic_path  # noqa: E402
 from .physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
                              restitution_of_damping_ratio)
 from .physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
+from .precision import COST_SLOPE_MIN_STEPS, cost_slope  # noqa: E402
 
 PI_AXIS_MAX = 1.6  # past critical damping (1.447); beyond it every case is stuck at e = 0
 SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diameter": ("D", "m")}
@@ -101,32 +102,48 @@ METHOD_STYLE = {"liggghts": ("C0", "o", "LIGGGHTS (velocity Verlet)"),
 
 
 def work_precision_figure(records, path):
-    """Error against cost (left) and against steps per contact (right), one line per method, log-log."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5), constrained_layout=True)
+    """Error against cost (left), against steps per contact (middle); cost against steps per contact (right).
+
+    LIGGGHTS' cost is its own loop time (time stepping net of start-up, from its
+    log), the NumPy methods' the wall time of the call; LIGGGHTS' wall time per
+    case, start-up included, is drawn dashed in the right panel where the records have it.
+    """
+    fig, axes = plt.subplots(1, 3, figsize=(18, 5.2), constrained_layout=True)
     for method, (color, marker, label) in METHOD_STYLE.items():
         rows = records[records["method"] == method]
         ladder = rows[rows["steps_per_contact"].notna()].sort_values("steps_per_contact")
         paper = rows[rows["dt_s"].notna()]
         axes[0].loglog(ladder["seconds_per_case"], ladder["err_max"], marker=marker, color=color, mfc="none",
                        label=label)
+        axes[2].loglog(ladder["steps_per_contact"], ladder["seconds_per_case"], marker=marker, color=color,
+                       mfc="none", label=f"{label}: slope {cost_slope(records, method):.2f}")
+        if method == "liggghts" and "seconds_per_case_wall" in ladder:
+            axes[2].loglog(ladder["steps_per_contact"], ladder["seconds_per_case_wall"], "--", color=color, lw=1,
+                           label="LIGGGHTS wall time per case, start-up included")
         axes[1].loglog(ladder["steps_per_contact"], ladder["err_max"], marker=marker, color=color, mfc="none",
                        label=label)
         if len(paper):
             axes[0].loglog(paper["seconds_per_case"], paper["err_max"], "*", color=color, ms=14, mec="k",
-                           label=f"{label} at the paper's dt = 1e-8 s")
+                           label=f"{label.split(' (')[0].split(' of ')[0]} at the paper's dt = 1e-8 s")
     n = np.array([8.0, 8192.0])
     axes[1].loglog(n, 0.6 / n, "k:", lw=1, label=r"$0.6\,N^{-1}$")
     axes[1].loglog(n, 0.5 * (8.0 / n) ** 4 * 1e-3, "k--", lw=1, label=r"$\propto N^{-4}$")
     axes[1].axhline(1e-4, color="0.5", lw=0.8)
     axes[0].axhline(1e-4, color="0.5", lw=0.8)
-    axes[0].set_xlabel("cost: seconds per case (minimum of repeats)")
+    cost_label = ("seconds per case of time stepping (LIGGGHTS: its log's loop time,\n"
+                  "net of start-up; NumPy: wall time); minimum of repeats")
+    axes[0].set_xlabel(f"cost: {cost_label}")
     axes[1].set_xlabel(r"steps per contact $N = t_c / \Delta t$")
-    for ax in axes:
-        ax.set_ylabel(r"max $|e - e_{exact}|$ over the representative cases")
+    axes[2].set_xlabel(r"steps per contact $N = t_c / \Delta t$")
+    axes[2].set_ylabel("cost: seconds per case (as in the left panel)")
+    for ax, where in zip(axes, ("lower left", "best", "best")):
         ax.grid(True, which="major", alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc=where)
+    for ax in axes[:2]:
+        ax.set_ylabel(r"max $|e - e_{exact}|$ over the representative cases")
     axes[0].set_title("Work-precision (grey line: error target 1e-4)")
     axes[1].set_title("Convergence in the time step")
+    axes[2].set_title(f"Cost of the time step (slopes: log-log fit for N >= {COST_SLOPE_MIN_STEPS})")
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=130)
     plt.close(fig)

@@ -11,6 +11,11 @@ Error is ``|e - e_exact|`` against the exact solution with gravity; cost is
 seconds per case: one warm-up, then the
 minimum of ``repeats`` timed runs (one run where a run takes longer than
 ``LONG_RUN_S``); the warm-up runs the method on the cheapest case.  A failed run is recorded with NaN, never dropped.
+What is timed is ``COST_BASIS``: for LIGGGHTS its own loop time (the ``Loop time
+of ... for N steps`` lines of its log, `mastercurve.io.liggghts_log`), the time
+stepping net of the process start-up, deck reading and run set-up, which one
+process of 23 cases shares and which would otherwise be the whole cost; the wall
+time of the process is kept beside it (``seconds_per_case_wall``).
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from .io.batch import simulate_batch
+from .io.liggghts_log import stepping_seconds
 from .physics.accurate import accurate_rebound
 from .physics.integrator import liggghts_verlet, restitution_from_frame
 from .physics.laws import LinearSpringDashpot
@@ -36,7 +42,14 @@ REPRESENTATIVE = {"name": "representative", "kappa": [1.0e3, 1.0e5], "rho": [500
 LONG_RUN_S = 5.0  # a setting whose first timed run is longer than this is not repeated
 METHODS = ("liggghts", "numpy_replica", "numpy_rk4_event")
 RECORD_COLUMNS = ["method", "setting", "steps_per_contact", "dt_s", "n_cases", "err_max", "err_rms",
-                  "time_steps", "seconds_per_case", "failed"]
+                  "time_steps", "seconds_per_case", "failed", "seconds_per_case_wall", "cost_basis"]
+# What seconds_per_case measures, per method.
+COST_BASIS = {"liggghts": "LIGGGHTS loop time (its log's 'Loop time of ... for N steps'): stepping net of start-up",
+              "numpy_replica": "wall time of the NumPy call",
+              "numpy_rk4_event": "wall time of the NumPy call"}
+# Rungs of the ladder the cost slope is fitted on: from here up the stepping dominates
+# LIGGGHTS' per-run loop overhead (measured: see README, "Speed against error").
+COST_SLOPE_MIN_STEPS = 256
 # Candidate defaults: powers of two and 1.5 times powers of two.
 DEFAULT_CANDIDATES = (1024, 1536, 2048, 3072, 4096, 5120, 6144, 8192)
 ERROR_TARGET = 1e-4
@@ -48,17 +61,23 @@ def representative_plan(timestep, group=REPRESENTATIVE):
                        "min_batches": 1, "batch_size": 10 ** 9})
 
 
-def _timed(run, warm_up, repeats):
-    """``(result, seconds)``: warm up, then the minimum of ``repeats`` runs (one if a run is long)."""
+def _timed(run, warm_up, repeats, seconds_of=None):
+    """``(result, cost, wall)``: warm up, then the minimum of ``repeats`` runs (one if a run is long).
+
+    ``cost`` is the minimum of ``seconds_of(result)`` (default: the wall time of
+    the run) and ``wall`` the minimum wall time, both over the repeats.
+    """
     warm_up()
-    best, result = np.inf, None
+    best, best_wall, result = np.inf, np.inf, None
     for k in range(repeats):
         start = time.perf_counter()
         result = run()
-        best = min(best, time.perf_counter() - start)
-        if best > LONG_RUN_S:
+        wall = time.perf_counter() - start
+        best_wall = min(best_wall, wall)
+        best = min(best, wall if seconds_of is None else seconds_of(result))
+        if best_wall > LONG_RUN_S:
             break
-    return result, best
+    return result, best, best_wall
 
 
 def _valid(plan):
@@ -73,16 +92,22 @@ def _cheapest(plan):
     return plan.loc[[plan["n_steps"].idxmin()]]
 
 
-def run_method(method, plan, workdir, repeats=3):
-    """``(e per case, seconds per case, time steps in total)`` of one method on ``plan``."""
+def run_method(method, plan, workdir, repeats=3, wall=None):
+    """``(e per case, seconds per case, time steps in total)`` of one method on ``plan``.
+
+    Seconds per case are measured as ``COST_BASIS[method]`` says; if ``wall`` is
+    a dict, ``wall["seconds_per_case"]`` receives the wall time per case.
+    """
     g = float(plan["gravity"].iloc[0])
+    seconds_of = None
     if method == "liggghts":
         def run(rows=plan):
             states = simulate_batch(rows, Path(workdir) / method)
             e, _ = restitution_from_frame(states["z"], states["vz"], rows["radius"].to_numpy(),
                                           rows["h0"].to_numpy(), g)
-            return e, int(rows["n_steps"].sum())
+            return e, int(rows["n_steps"].sum()), stepping_seconds(Path(workdir) / method / "liggghts.log")
         warm = lambda: run(_cheapest(plan).assign(sphere=1))  # noqa: E731
+        seconds_of = lambda result: result[2]  # noqa: E731
     elif method == "numpy_replica":
         def run(rows=plan):
             f = liggghts_verlet(rows["mass"], rows["radius"], rows["kappa"], rows["eta"], rows["z0"], rows["vz0"],
@@ -100,8 +125,10 @@ def run_method(method, plan, workdir, repeats=3):
         warm = lambda: run(_cheapest(plan))  # noqa: E731
     else:
         raise ValueError(f"method {method!r}: valid are {METHODS}")
-    (e, steps), seconds = _timed(run, warm, repeats)
-    return e, seconds / len(plan), steps
+    result, seconds, wall_seconds = _timed(run, warm, repeats, seconds_of)
+    if wall is not None:
+        wall["seconds_per_case"] = wall_seconds / len(plan)
+    return result[0], seconds / len(plan), result[1]
 
 
 def work_precision(workdir, repeats=3, ladder=LADDER, paper_dt_s=PAPER_DT_S, log=None):
@@ -115,9 +142,10 @@ def work_precision(workdir, repeats=3, ladder=LADDER, paper_dt_s=PAPER_DT_S, log
             if method == "numpy_rk4_event" and "dt_s" in timestep:
                 continue  # a fourth-order scheme at 1e-8 s is pointless: it is exact to round-off by N = 512
             start = time.perf_counter()
+            wall = {"seconds_per_case": np.nan}
             try:
                 e, seconds, steps = run_method(method, plan, Path(workdir) / label.replace("=", "").replace(" ", "_"),
-                                               repeats)
+                                               repeats, wall)
                 err = np.abs(np.asarray(e) - exact.e)[valid]
                 err_max, err_rms, failed = float(err.max()), float(np.sqrt(np.mean(err ** 2))), ""
             except Exception as exc:  # recorded as NaN, never dropped
@@ -125,7 +153,8 @@ def work_precision(workdir, repeats=3, ladder=LADDER, paper_dt_s=PAPER_DT_S, log
                 steps, failed = 0, f"{type(exc).__name__}: {exc}"
             records.append(dict(method=method, setting=label, steps_per_contact=timestep.get("steps_per_contact", np.nan),
                                 dt_s=timestep.get("dt_s", np.nan), n_cases=int(valid.sum()), err_max=err_max,
-                                err_rms=err_rms, time_steps=steps, seconds_per_case=seconds, failed=failed))
+                                err_rms=err_rms, time_steps=steps, seconds_per_case=seconds, failed=failed,
+                                seconds_per_case_wall=wall["seconds_per_case"], cost_basis=COST_BASIS[method]))
             if log is not None:
                 print(f"{method:16s} {label:10s} max err {err_max:.3e}  {seconds:.3e} s/case  "
                       f"({time.perf_counter() - start:.1f} s)", file=log, flush=True)
@@ -143,6 +172,19 @@ def convergence_order(records, method, floor=1e-12):
         return float("nan")
     slope = np.polyfit(np.log(rows["steps_per_contact"]), np.log(rows["err_max"]), 1)[0]
     return float(-slope)
+
+
+def cost_slope(records, method, min_steps=COST_SLOPE_MIN_STEPS):
+    """Slope ``q`` of ``seconds_per_case ~ N^q`` on the ladder from ``min_steps`` up (log-log least squares).
+
+    Time stepping costs in proportion to the steps, so ``q`` is near 1 once the
+    per-run overhead inside the loop is small; NaN with fewer than 2 rungs.
+    """
+    rows = records[(records["method"] == method) & (records["steps_per_contact"] >= min_steps)
+                   & (records["seconds_per_case"] > 0.0)]
+    if len(rows) < 2:
+        return float("nan")
+    return float(np.polyfit(np.log(rows["steps_per_contact"]), np.log(rows["seconds_per_case"]), 1)[0])
 
 
 def replica_errors_over_grid(plan):

@@ -8,8 +8,8 @@ import yaml
 from mastercurve.config import coerce_numbers
 from mastercurve.io.files import write_csv, write_text
 from mastercurve.plan import DEFAULT_STEPS_PER_CONTACT
-from mastercurve.precision import (METHODS, choose_default, convergence_order, overlap_shares, paper_dt_over_grid,
-                                   work_precision)
+from mastercurve.precision import (COST_BASIS, COST_SLOPE_MIN_STEPS, METHODS, choose_default, convergence_order,
+                                   cost_slope, overlap_shares, paper_dt_over_grid, work_precision)
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 with open(sm.log[0], "w") as log:
@@ -23,6 +23,9 @@ with open(sm.log[0], "w") as log:
     chosen, scan = choose_default(grid, log=log)
     summary = {
         "convergence_order": {m: convergence_order(records, m) for m in METHODS},
+        "cost_basis": COST_BASIS,
+        "cost_slope": {"min_steps_per_contact": COST_SLOPE_MIN_STEPS,
+                       **{m: cost_slope(records, m) for m in METHODS}},
         "default_steps_per_contact": {"chosen": chosen, "in_use": DEFAULT_STEPS_PER_CONTACT,
                                       "target_max_error": 1e-4, "scan_over_paper_grid": scan},
         "paper_dt_over_grid": paper_dt_over_grid(grid, DEFAULT_STEPS_PER_CONTACT),

@@ -11,6 +11,7 @@ import pandas as pd
 from .deck import TEMPLATE_DIR, render_batch
 from .dump import DumpError, read_last_frame
 from .files import write_csv
+from .liggghts_log import stepping_seconds
 from .runner import run_liggghts
 
 STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
@@ -64,12 +65,7 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
 
 def loop_seconds(log_path):
     """Sum of LIGGGHTS' ``Loop time of X`` lines in a log: the seconds spent time stepping."""
-    total = 0.0
-    with open(log_path, errors="replace") as log:
-        for line in log:
-            if line.startswith("Loop time of "):
-                total += float(line.split()[3])
-    return total
+    return stepping_seconds(log_path)
 
 
 def simulate_batch_logged(batch_cases, workdir, log, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
