@@ -11,7 +11,7 @@ PYTHON ?= python3
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 SNAKEMAKE = $(VENV)/bin/snakemake
 
-.PHONY: install liggghts slurm slurm-packages run test lint paper bench precision regression regression-update clean
+.PHONY: install liggghts slurm slurm-packages run test lint paper bench precision regression regression-update report clean
 
 install: liggghts $(VENV)/.installed
 
@@ -61,6 +61,11 @@ precision: install
 
 regression: install
 	$(SNAKEMAKE) --cores 2 regression
+
+# every figure of the pipeline and the studies (rule figures: all, precision, hertz), then the report
+report: install
+	$(SNAKEMAKE) --cores 2 figures
+	$(SNAKEMAKE) --report results/report.html figures
 
 regression-update: install
 	$(SNAKEMAKE) --cores 2 regression_update

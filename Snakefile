@@ -3,6 +3,7 @@
 #   snakemake --cores 2 --configfile config/paper.yaml   the paper's grid
 #   snakemake --cores 2 regression                    CI regression of the coefficients (docs/regression.md)
 #   snakemake --cores 2 hertz                         the Hertzian master curve (docs/hertz.md)
+#   snakemake --cores 2 figures                       every figure, for --report (make report)
 # Rules live in workflow/rules/; the config is validated in common.smk.
 
 import os
@@ -30,3 +31,6 @@ rule all:
         "results/master_curve.png",
         "results/sweeps.png",
         "results/parity.png",
+
+
+include: "workflow/rules/report.smk"
