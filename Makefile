@@ -48,9 +48,11 @@ run: install
 paper: install
 	$(SNAKEMAKE) --cores 2 --configfile config/paper.yaml
 
+# snakefmt: the Snakemake community's formatter (fix with `.venv/bin/snakefmt Snakefile workflow/`)
 test: install
 	$(VENV)/bin/python -m pytest -q -rs
 	$(SNAKEMAKE) --lint
+	$(VENV)/bin/snakefmt --check Snakefile workflow/
 	$(SNAKEMAKE) --cores 2 regression
 
 bench: install
