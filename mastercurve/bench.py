@@ -10,7 +10,13 @@
 3. one LIGGGHTS process per case with our short scene (what batching buys);
 4. the NumPy replica of LIGGGHTS' scheme and the exact closed form over the grid;
 5. LIGGGHTS' stepping floor: seconds per sphere-step in one large segment,
-   and what the grid's sphere-steps would cost at that floor on 2 cores.
+   and what the grid's sphere-steps would cost at that floor on 2 cores;
+6. where the pipeline's wall time goes (``wall_breakdown``): Snakemake's start-up,
+   parse and DAG with the plan computed at parse time (``snakemake -n``), the plan
+   alone, the Python start-up of one job, and the run's timeline from its output
+   files' modification times (plan written, batches and references done, tail);
+7. scaling: the grid at 1x, 2x and 4x its cases (``SCALES``: the grid's Pi values
+   multiplied), wall time and peak memory of each run.
 
 Timing: one warm-up, then the minimum of ``--repeats`` runs (a run of the
 paper's method is measured once, on its first ``PAPER_METHOD_STEPS`` steps).
@@ -23,7 +29,6 @@ import argparse
 import json
 import os
 import platform
-import resource
 import shutil
 import subprocess
 import sys
@@ -50,11 +55,15 @@ ONE_PROCESS_SAMPLE = 16  # cases run one LIGGGHTS process each with our scene
 FLOOR_SPHERES = 512
 FLOOR_STEPS = 20_000
 SEED = 20080101
-
-
-def _children_rusage():
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime, r.ru_maxrss
+SCALES = (1, 2, 4)  # the grid's number of Pi values multiplied by these for the scaling table
+# Runs a command and prints its children's CPU seconds and peak RSS (KiB) as JSON, so each
+# pipeline run is measured on its own (RUSAGE_CHILDREN of this process would keep the maximum).
+_MEASURE = ("import json, resource, subprocess, sys\n"
+            "code = subprocess.run(sys.argv[1:], capture_output=True).returncode\n"
+            "r = resource.getrusage(resource.RUSAGE_CHILDREN)\n"
+            "print(json.dumps({'code': code, 'cpu_s': r.ru_utime + r.ru_stime, 'maxrss_kb': r.ru_maxrss}))")
+# What one Snakemake script job imports before its own work (snakemake's script wrapper, the package).
+_JOB_IMPORTS = "import snakemake.script, mastercurve.analysis, mastercurve.io.batch"
 
 
 def _grid_config():
@@ -62,30 +71,111 @@ def _grid_config():
         return coerce_numbers(yaml.safe_load(f))
 
 
-def pipeline(workdir, repeats, log):
-    """Wall, CPU and peak RSS of ``snakemake --cores 2`` on the paper config, from an empty directory."""
+def _pipeline_cmd(configfile):
     exe = Path(sys.executable).with_name("snakemake")
-    cmd = [str(exe), "--cores", "2", "--snakefile", str(REPO / "Snakefile"), "--configfile", str(PAPER_CONFIG),
-           "--quiet", "all"]
+    return [str(exe), "--cores", "2", "--snakefile", str(REPO / "Snakefile"), "--configfile", str(configfile),
+            "--quiet", "all"]
+
+
+def _measured_run(cmd):
+    """``(wall s, CPU s, peak RSS MB of the largest process)`` of ``cmd``, run on its own."""
+    epoch = time.time()
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", _MEASURE, *cmd], capture_output=True, text=True, check=True)
+    wall = time.perf_counter() - start
+    usage = json.loads(proc.stdout.strip().splitlines()[-1])
+    if usage["code"] != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed with exit code {usage['code']}")
+    return wall, usage["cpu_s"], usage["maxrss_kb"] / 1024.0, epoch
+
+
+def pipeline(workdir, repeats, log, configfile=PAPER_CONFIG, timeline=True):
+    """Wall, CPU and peak RSS of ``snakemake --cores 2`` on ``configfile``, from an empty directory."""
+    cmd = _pipeline_cmd(configfile)
     subprocess.run(cmd + ["--directory", str(workdir / "warmup"), "--dry-run"], check=True, capture_output=True)
     best = None
     for k in range(repeats):
         run_dir = workdir / f"pipeline{k}"
         shutil.rmtree(run_dir, ignore_errors=True)
-        cpu0, _ = _children_rusage()
-        start = time.perf_counter()
-        subprocess.run(cmd + ["--directory", str(run_dir)], check=True, capture_output=True)
-        wall = time.perf_counter() - start
-        cpu1, maxrss_kb = _children_rusage()
-        print(f"pipeline run {k}: {wall:.1f} s wall, {cpu1 - cpu0:.1f} s CPU", file=log, flush=True)
+        wall, cpu, maxrss_mb, epoch = _measured_run(cmd + ["--directory", str(run_dir)])
+        print(f"pipeline run {k} ({Path(configfile).name}): {wall:.1f} s wall, {cpu:.1f} s CPU, "
+              f"peak RSS {maxrss_mb:.0f} MB", file=log, flush=True)
         if best is None or wall < best["wall_s"]:
-            best = {"wall_s": wall, "cpu_s": cpu1 - cpu0, "peak_rss_mb_largest_process": maxrss_kb / 1024.0,
-                    "dir": run_dir}
-    best.update(_breakdown(best.pop("dir")))
+            best = {"wall_s": wall, "cpu_s": cpu, "peak_rss_mb_largest_process": maxrss_mb, "dir": run_dir,
+                    "epoch": epoch}
+    run_dir, epoch = best.pop("dir"), best.pop("epoch")
+    best.update(_breakdown(run_dir, configfile))
+    if timeline:
+        best["timeline_s"] = _timeline(run_dir, epoch, best["wall_s"])
     return best
 
 
-def _breakdown(run_dir):
+def _timeline(run_dir, epoch, wall_s):
+    """Seconds from the start of a pipeline run until each stage's last output was written (file mtimes)."""
+    results = run_dir / "results"
+
+    def at(paths):
+        return max(p.stat().st_mtime for p in paths) - epoch
+
+    batches = sorted(results.glob("batches/*/states.csv"))
+    plan_done, refs_done, batches_done = at([results / "plan.csv"]), at([results / "references.csv"]), at(batches)
+    return {"plan_written": plan_done, "references_written": refs_done,
+            "first_batch_done": min(p.stat().st_mtime for p in batches) - epoch, "last_batch_done": batches_done,
+            "cases_written": at([results / "cases.csv"]), "fit_written": at([results / "fit.json"]),
+            "figures_written": at(results.glob("*.png")), "end": wall_s,
+            "tail_after_batches_and_references": wall_s - max(batches_done, refs_done)}
+
+
+def start_up(workdir, repeats):
+    """Fixed costs: Snakemake's dry run of the paper grid (start-up, parse with the plan, DAG), the plan
+    alone (what parsing computes), and the Python start-up of one script job (minimum of repeats)."""
+    from .config import load_schema, validated_config
+
+    cmd = _pipeline_cmd(PAPER_CONFIG) + ["--directory", str(workdir / "dry"), "--dry-run"]
+    subprocess.run(cmd, check=True, capture_output=True)  # warm-up
+    dry = plan = job = np.inf
+    schema = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
+    with open(REPO / "config" / "config.yaml") as f:
+        default = coerce_numbers(yaml.safe_load(f))
+    for _ in range(repeats):
+        start = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True)
+        dry = min(dry, time.perf_counter() - start)
+        start = time.perf_counter()
+        plan_cases(validated_config(dict(default, **_grid_config()), schema))
+        plan = min(plan, time.perf_counter() - start)
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-c", _JOB_IMPORTS], check=True, capture_output=True)
+        job = min(job, time.perf_counter() - start)
+    return {"snakemake_dry_run_s": dry, "plan_s": plan, "python_job_startup_s": job,
+            "job_imports": _JOB_IMPORTS}
+
+
+def scaled_config(factor, directory):
+    """The paper config with ``factor`` times the grid's Pi values (the sweeps as they are), as a file."""
+    config = _grid_config()
+    config["groups"] = [dict(g, Pi=dict(g["Pi"], num=g["Pi"]["num"] * factor)) if g["name"] == "grid" else g
+                        for g in config["groups"]]
+    path = Path(directory) / f"paper_x{factor}.yaml"
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    return path
+
+
+def scaling(workdir, first, log, scales=SCALES):
+    """Wall time and peak memory of the pipeline at each of ``scales`` (``first``: the 1x run, reused)."""
+    rows = []
+    for factor in scales:
+        if factor == 1:
+            run = first
+        else:
+            run = pipeline(workdir / f"x{factor}", 1, log, scaled_config(factor, workdir), timeline=False)
+        rows.append({"scale": factor, "cases": run["cases"], "batches": run["batches"],
+                     "sphere_steps": run["sphere_steps"], "wall_s": run["wall_s"], "cpu_s": run["cpu_s"],
+                     "peak_rss_mb_largest_process": run["peak_rss_mb_largest_process"]})
+    return rows
+
+
+def _breakdown(run_dir, configfile=PAPER_CONFIG):
     """Where the pipeline's CPU time went, from its logs (seconds, summed over jobs)."""
     results = run_dir / "results"
     cases = int(sum(1 for _ in open(results / "cases.csv")) - 1)
@@ -100,8 +190,10 @@ def _breakdown(run_dir):
                 stepping += float(parts[parts.index("stepping") + 1])
                 parse += float(parts[parts.index("parse") + 1])
     references = float(open(results / "logs" / "references.log").read().split(" in ")[1].split(" s")[0])
-    plan = plan_cases(_grid_config())
-    return {"cases": cases, "batches": len(batch_logs), "sphere_steps": int(plan["n_steps"].sum()),
+    with open(configfile) as f:
+        plan = plan_cases(coerce_numbers(yaml.safe_load(f)))
+    jobs = len(list((results / "logs").rglob("*.log")))  # every job but the target rule writes one
+    return {"cases": cases, "batches": len(batch_logs), "sphere_steps": int(plan["n_steps"].sum()), "jobs": jobs,
             "breakdown_s": {"render_decks": render, "liggghts_process": liggghts, "liggghts_stepping": stepping,
                             "liggghts_startup_setup_and_dump": liggghts - stepping, "parse_dumps": parse,
                             "references_numpy_and_exact": references}}
@@ -200,25 +292,49 @@ def stepping_floor(workdir, repeats):
 def run(out, repeats=2, log=sys.stdout):
     """Run every measurement and write ``out`` (JSON); return the record."""
     workdir = Path(tempfile.mkdtemp(prefix="mastercurve-bench-"))
+    load_before = os.getloadavg()
     try:
         startup = liggghts_startup(workdir, repeats)
         print(f"LIGGGHTS start-up: {startup:.3f} s", file=log, flush=True)
         floor = stepping_floor(workdir, repeats)
         print(f"stepping floor: {floor * 1e9:.1f} ns per sphere-step", file=log, flush=True)
         refs = references(repeats)
+        fixed = start_up(workdir, repeats)
+        print(f"snakemake -n on the paper grid: {fixed['snakemake_dry_run_s']:.2f} s; plan {fixed['plan_s']:.2f} s; "
+              f"one job's Python start-up {fixed['python_job_startup_s']:.2f} s", file=log, flush=True)
         pipe = pipeline(workdir, repeats, log)
+        scale_rows = scaling(workdir, pipe, log)
         paper = paper_method(workdir, startup, log)
         single = one_process_per_case(workdir, log)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     floor_grid = pipe["sphere_steps"] * floor
+    tl = pipe["timeline_s"]
+    wall_breakdown = {
+        "what": "seconds of the pipeline's wall time (the best run); stages overlap, so they do not add up",
+        "snakemake_start_parse_dag_and_plan_dry_run": fixed["snakemake_dry_run_s"],
+        "of_which_plan_at_parse": fixed["plan_s"],
+        "until_plan_written": tl["plan_written"],
+        "batches_and_references_after_plan": max(tl["last_batch_done"], tl["references_written"]) - tl["plan_written"],
+        "tail_cases_fit_figures": tl["tail_after_batches_and_references"],
+        "references_job": pipe["breakdown_s"]["references_numpy_and_exact"],
+        "python_job_startup_one_job": fixed["python_job_startup_s"],
+        "python_job_startup_all_jobs_cpu": fixed["python_job_startup_s"] * pipe["jobs"],
+        "liggghts_stepping_on_2_cores": pipe["breakdown_s"]["liggghts_stepping"] / 2.0,
+        "stepping_floor_on_2_cores": floor_grid / 2.0,
+    }
     record = {
         "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-                    "cpus": os.cpu_count(), "liggghts": liggghts_version(resolve_binary())},
+                    "cpus": os.cpu_count(), "liggghts": liggghts_version(resolve_binary()),
+                    # 1, 5 and 15 minute load averages: other work on the machine inflates every wall time
+                    "load_average_before": list(load_before), "load_average_after": list(os.getloadavg())},
         "timing": f"one warm-up, then the minimum of {repeats} runs; the paper's method: median over "
                   f"{PAPER_METHOD_SAMPLE} cases of the time per step on their first {PAPER_METHOD_STEPS} steps",
         "liggghts_startup_s": startup,
         "pipeline": pipe,
+        "start_up": fixed,
+        "wall_breakdown": wall_breakdown,
+        "scaling": scale_rows,
         "paper_method": paper,
         "one_process_per_case": single,
         "references": refs,
@@ -242,6 +358,8 @@ def report(record):
     """Short human-readable table of a bench record."""
     p, r = record["pipeline"], record["ratios"]
     lines = [
+        f"load average before {record['machine']['load_average_before'][0]:.2f}, after "
+        f"{record['machine']['load_average_after'][0]:.2f} (1 min; {record['machine']['cpus']} CPUs)",
         f"paper grid ({p['cases']} cases, {p['batches']} LIGGGHTS processes): {p['wall_s']:.1f} s wall, "
         f"{p['cpu_s']:.1f} s CPU, peak RSS {p['peak_rss_mb_largest_process']:.0f} MB (largest process)",
         f"paper's method projected: {record['paper_method']['projected_grid_s'] / 3600:.1f} CPU-hours "
@@ -254,6 +372,9 @@ def report(record):
         f"{r['pipeline_stepping_over_floor']:.2f} x floor)",
         f"NumPy replica over the grid: {record['references']['numpy_replica']['grid_s']:.2f} s; exact closed form: "
         f"{record['references']['exact_closed_form']['grid_s']:.3f} s",
+        "wall time: " + ", ".join(f"{k} {v:.2f} s" for k, v in record["wall_breakdown"].items() if k != "what"),
+        "scaling: " + "; ".join(f"{row['scale']}x {row['cases']} cases {row['wall_s']:.1f} s "
+                                f"{row['peak_rss_mb_largest_process']:.0f} MB" for row in record["scaling"]),
     ]
     return "\n".join(lines)
 
