@@ -344,6 +344,8 @@ def run(out, repeats=2, log=sys.stdout):
             "paper_method_over_pipeline": paper["projected_grid_s"] / pipe["wall_s"],
             "one_process_per_case_over_pipeline": single["projected_grid_s_on_2_cores"] / pipe["wall_s"],
             "pipeline_over_floor_on_2_cores": pipe["wall_s"] / (floor_grid / 2.0),
+            # CPU against the floor's CPU: less sensitive than wall time to other work on the machine
+            "pipeline_cpu_over_floor": pipe["cpu_s"] / floor_grid,
             "pipeline_stepping_over_floor": pipe["breakdown_s"]["liggghts_stepping"] / floor_grid,
         },
     }
