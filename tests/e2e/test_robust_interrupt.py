@@ -11,6 +11,7 @@
 
 import os
 import shutil
+from base64 import urlsafe_b64encode
 import signal
 import subprocess
 import sys
@@ -43,6 +44,23 @@ def run(workdir, *extra):
 
 def outputs(workdir):
     return {name: (workdir / name).read_bytes() for name in TARGETS}
+
+
+def recorded_done(workdir):
+    """Batches whose states.csv exists and whose job Snakemake has recorded as finished.
+
+    Between a batch writing its states.csv and Snakemake recording the job, the job's
+    incomplete marker (``.snakemake/incomplete/<urlsafe base64 of the output path>``)
+    is still there; a kill in that window rightly has the batch rerun
+    (``rerun-incomplete``), so it does not count as finished.
+    """
+    markers = workdir / ".snakemake" / "incomplete"
+    done = set()
+    for path in (workdir / "results" / "batches").glob("*/states.csv"):
+        key = urlsafe_b64encode(str(path.relative_to(workdir)).encode()).decode()
+        if not (markers / key).exists():
+            done.add(path.parent.name)
+    return done
 
 
 def liggghts_running(pgid):
@@ -83,8 +101,7 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     try:
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
-            done = sorted(batches.glob("*/states.csv"))
-            if done and liggghts_running(proc.pid):
+            if recorded_done(tmp_path) and liggghts_running(proc.pid):
                 break
             assert proc.poll() is None, "the run ended before it could be killed mid-batch"
             time.sleep(0.05)
@@ -94,7 +111,8 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     finally:
         proc.wait()
     assert proc.returncode == -signal.SIGKILL
-    done = {p.parent.name: (p.stat().st_mtime_ns, p.read_bytes()) for p in batches.glob("*/states.csv")}
+    done = {name: ((batches / name / "states.csv").stat().st_mtime_ns, (batches / name / "states.csv").read_bytes())
+            for name in recorded_done(tmp_path)}
     missing = {p.name for p in batches.iterdir()} - set(done)
     assert 1 <= len(done) < N_BATCHES and missing, (done.keys(), missing)
     assert not (tmp_path / "results" / "cases.csv").exists()
