@@ -13,7 +13,12 @@ except ConfigError as err:
 BATCHES = batch_names(PLAN)
 TEMPLATES = [
     os.path.join(workflow.basedir, "liggghts_templates", name)
-    for name in ("drop_linear.in", "drop_hertz.in", "drop_hertz_stiffness.in", "batch.in")
+    for name in (
+        "drop_linear.in",
+        "drop_hertz.in",
+        "drop_hertz_stiffness.in",
+        "batch.in",
+    )
 ]
 
 

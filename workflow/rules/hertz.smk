@@ -25,16 +25,18 @@ rule hertz_pipeline:
         cases=f"{HERTZ_DIR}/results/cases.csv",
     log:
         "results/logs/hertz_pipeline.log",
-    # a nested run on all the cores Snakemake gives it (a claim above --cores is scaled down;
-    # workflow.cores would fail where no --cores is set, as with the Slurm executor)
-    threads: 1024
     localrule: True
     conda:
         "../envs/mastercurve.yaml"
+    # a nested run on all the cores Snakemake gives it (a claim above --cores is scaled down;
+    # workflow.cores would fail where no --cores is set, as with the Slurm executor)
+    threads: 1024
     params:
         snakefile=workflow.main_snakefile,
         # results/hertz: the nested run's directory, above its results/cases.csv
-        directory=lambda wildcards, output: os.path.dirname(os.path.dirname(output.cases)),
+        directory=lambda wildcards, output: os.path.dirname(
+            os.path.dirname(output.cases)
+        ),
     script:
         "../../scripts/hertz_pipeline.py"
 
@@ -80,10 +82,10 @@ rule hertz_precision:
         summary="results/hertz_precision.json",
     log:
         "results/logs/hertz_precision.log",
+    conda:
+        "../envs/mastercurve.yaml"
     resources:
         runtime=30,
         mem_mb=2000,
-    conda:
-        "../envs/mastercurve.yaml"
     script:
         "../../scripts/hertz_precision.py"

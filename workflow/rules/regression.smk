@@ -22,12 +22,12 @@ rule regression_pipeline:
         liggghts=f"{REGRESSION_DIR}/liggghts.json",
     log:
         "results/logs/regression_pipeline.log",
+    localrule: True
     conda:
         "../envs/mastercurve.yaml"
     # a nested run on all the cores Snakemake gives it (a claim above --cores is scaled down;
     # workflow.cores would fail where no --cores is set, as with the Slurm executor)
     threads: 1024
-    localrule: True
     params:
         snakefile=workflow.main_snakefile,
         directory=lambda wildcards, output: os.path.dirname(output.liggghts),
