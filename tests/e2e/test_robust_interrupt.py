@@ -9,9 +9,9 @@
   bytes as the uninterrupted run.
 """
 
-import base64
 import os
 import shutil
+from base64 import urlsafe_b64encode
 import signal
 import subprocess
 import sys
@@ -46,6 +46,23 @@ def outputs(workdir):
     return {name: (workdir / name).read_bytes() for name in TARGETS}
 
 
+def recorded_done(workdir):
+    """Batches whose states.csv exists and whose job Snakemake has recorded as finished.
+
+    Between a batch writing its states.csv and Snakemake recording the job, the job's
+    incomplete marker (``.snakemake/incomplete/<urlsafe base64 of the output path>``)
+    is still there; a kill in that window rightly has the batch rerun
+    (``rerun-incomplete``), so it does not count as finished.
+    """
+    markers = workdir / ".snakemake" / "incomplete"
+    done = set()
+    for path in (workdir / "results" / "batches").glob("*/states.csv"):
+        key = urlsafe_b64encode(str(path.relative_to(workdir)).encode()).decode()
+        if not (markers / key).exists():
+            done.add(path.parent.name)
+    return done
+
+
 def liggghts_running(pgid):
     """True if a LIGGGHTS process of process group ``pgid`` is alive."""
     for stat in Path("/proc").glob("[0-9]*/stat"):
@@ -57,12 +74,6 @@ def liggghts_running(pgid):
         if comm.startswith("liggghts") and int(rest[2]) == pgid and rest[0] != "Z":
             return True
     return False
-
-
-def incomplete_marker(workdir, output):
-    """Snakemake's marker of an output whose job has not been recorded as finished (``.snakemake/incomplete``)."""
-    name = base64.b64encode(str(output.relative_to(workdir)).encode()).decode()
-    return workdir / ".snakemake" / "incomplete" / name
 
 
 @pytest.fixture(scope="module")
@@ -90,10 +101,7 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     try:
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
-            # a batch Snakemake has recorded as finished (its output no longer marked incomplete), and
-            # LIGGGHTS running another: a kill inside a batch, not inside Snakemake's bookkeeping of one
-            done = [p for p in batches.glob("*/states.csv") if not incomplete_marker(tmp_path, p).exists()]
-            if done and liggghts_running(proc.pid):
+            if recorded_done(tmp_path) and liggghts_running(proc.pid):
                 break
             assert proc.poll() is None, "the run ended before it could be killed mid-batch"
             time.sleep(0.05)
@@ -103,7 +111,8 @@ def test_killed_run_resumes_to_identical_results(reference, tmp_path):
     finally:
         proc.wait()
     assert proc.returncode == -signal.SIGKILL
-    done = {p.parent.name: (p.stat().st_mtime_ns, p.read_bytes()) for p in batches.glob("*/states.csv")}
+    done = {name: ((batches / name / "states.csv").stat().st_mtime_ns, (batches / name / "states.csv").read_bytes())
+            for name in recorded_done(tmp_path)}
     missing = {p.name for p in batches.iterdir()} - set(done)
     assert 1 <= len(done) < N_BATCHES and missing, (done.keys(), missing)
     assert not (tmp_path / "results" / "cases.csv").exists()

@@ -87,7 +87,10 @@ def test_read_data_deck():
     assert any("not in Debian's LIGGGHTS 3.8.0" in m for m in issues_at(deck, 25))
     assert not no_problems(deck)
     report = check_deck(DECKS / "read_data.in", run_liggghts=False)
-    assert sum(r.kind == "wall" for r in report.contacts) == 2 * 4  # 2 walls x (1 + 2 radii + 1) sizes
+    # drum and floor: one material type, one law and settings, the same gravity into them: one distinct contact
+    walls = [r for r in report.contacts if r.kind == "wall"]
+    assert len(walls) == 1 * 4  # 1 distinct wall contact x (1 + 2 radii + 1) sizes
+    assert all(r.source == "drum, walls (mesh floor)" for r in walls)
 
 
 def test_broken_mesh_files_are_named_and_the_rest_is_read():

@@ -13,7 +13,9 @@ except ConfigError as err:
     raise WorkflowError(f"invalid config: {err}") from None
 BATCHES = batch_names(PLAN)
 # every template (scene skeletons, contact decks, batch driver, included decks): editing any re-runs the batches
-TEMPLATES = sorted(glob.glob(os.path.join(workflow.basedir, "liggghts_templates", "*.in")))
+TEMPLATES = sorted(
+    glob.glob(os.path.join(workflow.basedir, "liggghts_templates", "*.in"))
+)
 
 
 def batch_states(wildcards):
