@@ -133,7 +133,7 @@ def test_check_polydisperse_table():
         assert abs(c["e_liggghts"] - c["e_exact"]) <= 1.0 / c["steps_per_contact"]
     proc = mastercurve("check", DECKS / "polydisperse.in", "--no-liggghts")
     assert proc.returncode == 0
-    assert "pts3 (type 1) / wall (type 2)" in proc.stdout and "steps per contact" in proc.stdout
+    assert "pts3 (type 1) / wall type 2: " in proc.stdout and "steps per contact" in proc.stdout
 
 
 def test_strict_exit_codes_and_bad_input(tmp_path):

@@ -57,5 +57,5 @@ def test_every_figure_is_in_the_report(report):
 def test_every_figure_has_its_caption(report):
     html = (report / "results" / "report.html").read_text()
     # one phrase of each caption in workflow/report/, as rendered
-    for phrase in ("paper Fig. 2", "paper Fig. 3", "Fig. 1", "its own loop time", "Hertzian master curve"):
+    for phrase in ("paper Fig. 2", "paper Fig. 3", "Fig. 1", "its own loop time", "a Pi group of their own"):
         assert phrase in html, phrase
