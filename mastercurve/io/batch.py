@@ -13,14 +13,15 @@ from .dump import DumpError, read_last_frame
 from .files import write_csv
 from .runner import run_liggghts
 
-STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]
+STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]  # of the wall scenes
 
 
 def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None):
     """Simulate the plan rows of one batch with LIGGGHTS; return the final state of each case.
 
-    Returns a DataFrame with columns ``case_id, z, vz, timestep`` (m, m/s, steps),
-    sorted by ``case_id``.  If ``timings`` is a dict it receives the wall
+    Returns a DataFrame with columns ``case_id``, the scenes' state columns
+    (the dump columns but ``id`` and ``type``; for the wall scenes ``z, vz``,
+    m and m/s) and ``timestep``, sorted by ``case_id``.  If ``timings`` is a dict it receives the wall
     seconds of ``render``, ``liggghts`` (the process) and ``parse``, and
     ``stepping`` (LIGGGHTS' own loop time, summed over the segments).
 
@@ -42,10 +43,13 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     t_run = time.perf_counter()
     by_segment = dict(tuple(batch_cases.groupby("segment")))
     states = []
+    state_columns = {}
     for segment, dump in dumps:
         rows = by_segment[segment].sort_values("sphere")
+        scene = segment_scene(rows)
+        state_columns.update(dict.fromkeys(scene.state_columns))
         try:
-            frame = read_last_frame(dump, required=segment_scene(rows).dump_columns, n_atoms=len(rows))
+            frame = read_last_frame(dump, required=scene.dump_columns, n_atoms=len(rows))
         except DumpError as err:
             raise DumpError(f"{label}: {err}; log: {log_path}") from None
         # atom k was created k-th with type k: map by type (= sphere), checked
@@ -53,9 +57,10 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
         if not np.array_equal(types, rows["sphere"].to_numpy()):
             raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
                             f"{segment}")
-        states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), "z": frame.columns["z"],
-                                    "vz": frame.columns["vz"], "timestep": frame.timestep}))
-    result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[STATE_COLUMNS]
+        states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(),
+                                    **{c: frame.columns[c] for c in scene.state_columns}, "timestep": frame.timestep}))
+    columns = ["case_id", *state_columns, "timestep"]  # the wall scenes: STATE_COLUMNS
+    result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[columns]
     if timings is not None:
         timings.update(render=t_render - clock, liggghts=t_run - t_render, parse=time.perf_counter() - t_run,
                        stepping=loop_seconds(log_path))

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..models import LAWS, SCENES
+from ..models import LAWS, SCENES, TANGENTIAL_LAWS
 from .deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
@@ -177,6 +177,17 @@ def segment_scene(rows):
     return SCENES[scenes[0]]
 
 
+def segment_tangential(rows):
+    """The tangential law of a segment's plan rows (column ``tangential``, from the registry), validated."""
+    names = rows["tangential"].unique() if "tangential" in rows else []
+    if len(names) != 1 or names[0] not in TANGENTIAL_LAWS:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: one tangential law of {list(TANGENTIAL_LAWS)} per "
+                        f"segment, got {list(names)}")
+    law = TANGENTIAL_LAWS[names[0]]
+    law.validate(rows)
+    return law
+
+
 def segment_file_names(n_segments):
     """Deck and dump names of the segments, padded as LIGGGHTS' ``loop ... pad`` pads them."""
     width = len(str(n_segments))
@@ -188,8 +199,9 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     """Write the decks of one batch into ``workdir``; return ``(driver deck, [(segment id, dump path)])``.
 
     Each segment is its scene's skeleton ``segment_<k>.in`` and its law's
-    contact deck ``segment_<k>_contact.in``, which the skeleton includes.  The
-    driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
+    contact deck ``segment_<k>_contact.in``, which the skeleton includes (and,
+    for a scene with a tangential law, that law's ``segment_<k>_tangential.in``).
+    The driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -197,15 +209,26 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     names = segment_file_names(len(segments))
     dumps = []
     by_segment = dict(tuple(batch_cases.groupby("segment")))
+    included = set()
     for segment, (deck_name, dump_name, contact_name) in zip(segments, names):
         rows = by_segment[segment]
         law, scene = segment_law(rows), segment_scene(rows)
         contact = render(read_template(law.template, template_dir), contact_values(rows))
-        deck = render(read_template(scene.template, template_dir), segment_values(rows, dump_name, contact_name))
+        if scene.deck_values is None:
+            values = segment_values(rows, dump_name, contact_name)
+        else:
+            tangential_name = contact_name.replace("_contact.in", "_tangential.in")
+            if scene.tangential:
+                tangential = segment_tangential(rows)
+                (workdir / tangential_name).write_text(render(read_template(tangential.template, template_dir),
+                                                              tangential.deck_values(rows, len(rows) + 1)))
+            values = scene.deck_values(rows, dump_name, contact_name, tangential_name)
+        deck = render(read_template(scene.template, template_dir), values)
         (workdir / contact_name).write_text(contact)
         (workdir / deck_name).write_text(deck)
         dumps.append((int(segment), workdir / dump_name))
-    for name in INCLUDED_DECKS:
+        included.update(scene.included_decks)
+    for name in sorted(included):
         (workdir / name).write_text(read_template(name, template_dir))
     driver = workdir / "batch.in"
     driver.write_text(render(read_template(BATCH_TEMPLATE, template_dir), {"n_segments": len(segments)}))

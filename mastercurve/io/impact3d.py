@@ -1,12 +1,16 @@
-"""Run 3-D impacts (sphere on the plane z = 0, or two free spheres) in one LIGGGHTS process.
+"""Array-in, array-out access to 3-D impacts in one LIGGGHTS process (a thin shim for tests and studies).
 
-The decks are ``liggghts_templates/impact3d_wall.in`` and ``impact3d_spheres.in``
-(with ``place_spheres3d.in``); every case is a sphere (or a pair) placed far
-from the others along x, all sharing one contact law, one time step and one run
-length.  The final frame (``id vx vy vz omegax omegay omegaz x y z`` at 17
-digits) is read back by name.  The start positions are returned as LIGGGHTS
-holds them, so that the NumPy replica (:mod:`mastercurve.physics.verlet3d`)
-can start from the same doubles.
+:func:`run_wall` builds the plan rows of the registry's ``oblique_wall`` scene
+(:mod:`mastercurve.models.oblique`) with one normal law (``model hooke`` or
+``hertz``) and ``tangential history`` (:mod:`mastercurve.models.tangential_history`)
+for all cases, and runs them through the generic path
+(:func:`mastercurve.io.batch.simulate_batch`: the scene skeleton
+``oblique_wall.in`` with the laws' fragments, one segment, one process).
+The start positions are returned as LIGGGHTS holds them, so that the NumPy
+replica (:mod:`mastercurve.physics.verlet3d`) can start from the same doubles.
+
+:func:`run_spheres` (two free spheres, ``impact3d_spheres.in``) still renders
+its own deck: the two-sphere scene is not in the registry yet.
 """
 
 from __future__ import annotations
@@ -17,11 +21,15 @@ from typing import NamedTuple
 
 import numpy as np
 
+import pandas as pd
+
+from ..models.oblique import positions
+from ..physics.linear import sphere_mass_kg
+from .batch import simulate_batch
 from .deck import TEMPLATE_DIR, FileName, Table, read_template, render
 from .dump import read_last_frame
 from .runner import run_liggghts
 
-WALL_TEMPLATE = "impact3d_wall.in"
 SPHERES_TEMPLATE = "impact3d_spheres.in"
 PLACE_TEMPLATE = "place_spheres3d.in"
 SPACING_PER_DIAMETER = 8.0  # case centres this many (largest) diameters apart along x
@@ -95,21 +103,36 @@ def case_offsets(n, diameter_max):
     return np.arange(n) * (SPACING_PER_DIAMETER * float(diameter_max))
 
 
+def wall_rows(spec, diameter_m, density_kg_per_m3, z0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps):
+    """Plan rows of the ``oblique_wall`` scene for the cases: one segment, one batch, the law of ``spec``."""
+    d = np.asarray(diameter_m, dtype=float)
+    n = d.size
+    v0 = np.array(np.broadcast_to(v0_m_per_s, (n, 3)), dtype=float)
+    w0 = np.array(np.broadcast_to(omega0_rad_per_s, (n, 3)), dtype=float)
+    rho = np.broadcast_to(np.asarray(density_kg_per_m3, dtype=float), (n,))
+    return pd.DataFrame({
+        "case_id": np.arange(n), "scene": "oblique_wall", "model": spec.model, "tangential": "history",
+        "rho": rho, "diameter": d, "radius": 0.5 * d, "mass": sphere_mass_kg(rho, d),
+        "limit_force": bool(spec.limit_force), "youngs_modulus": float(spec.youngs), "poisson_ratio": float(spec.poisson),
+        "youngs_modulus_wall": float(spec.youngs_wall), "poisson_ratio_wall": float(spec.poisson_wall),
+        "e_requested": float(spec.restitution), "characteristic_velocity": float(spec.char_vel),
+        "friction": float(spec.friction), "tangential_damping": bool(spec.tangential_damping),
+        "kt_to_kn": bool(spec.kt_to_kn), "z0": np.asarray(z0_m, dtype=float) * np.ones(n),
+        "vx0": v0[:, 0], "vy0": v0[:, 1], "vz0": v0[:, 2], "wx0": w0[:, 0], "wy0": w0[:, 1], "wz0": w0[:, 2],
+        "dt": float(dt_s), "n_steps": int(n_steps), "segment": 0, "sphere": np.arange(1, n + 1), "batch": 0})
+
+
 def run_wall(spec, diameter_m, density_kg_per_m3, z0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps, workdir,
              binary=None):
     """Spheres on the plane ``z = 0``; returns ``(x0, Final)`` with the start positions ``(n, 3)`` used.
 
     ``diameter_m``, ``density_kg_per_m3``, ``z0_m``: shape ``(n,)``; ``v0``, ``omega0``: ``(n, 3)``.
     """
-    d = np.asarray(diameter_m, dtype=float)
-    n = d.size
-    x0 = np.zeros((n, 3))
-    x0[:, 0] = case_offsets(n, d.max())
-    x0[:, 2] = np.asarray(z0_m, dtype=float)
-    v0 = np.array(np.broadcast_to(v0_m_per_s, (n, 3)), dtype=float)
-    w0 = np.array(np.broadcast_to(omega0_rad_per_s, (n, 3)), dtype=float)
-    rho = np.broadcast_to(np.asarray(density_kg_per_m3, dtype=float), (n,))
-    return x0, _run(WALL_TEMPLATE, spec, d, rho, x0, v0, w0, dt_s, n_steps, workdir, binary)
+    rows = wall_rows(spec, diameter_m, density_kg_per_m3, z0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps)
+    states = simulate_batch(rows, workdir, binary=binary, label="impact3d").set_index("case_id").loc[rows["case_id"]]
+    return positions(rows), Final(v=states[["vx", "vy", "vz"]].to_numpy(),
+                                  omega=states[["omegax", "omegay", "omegaz"]].to_numpy(),
+                                  x=states[["x", "y", "z"]].to_numpy())
 
 
 def run_spheres(spec, diameter_i, density_i, diameter_j, density_j, xrel_j_m, v0_i, w0_i, v0_j, w0_j, dt_s, n_steps,

@@ -1,7 +1,9 @@
 """The registries: every contact law and every scene the project supports, one module each.
 
 ``LAWS`` maps LIGGGHTS' own model name to its :class:`~mastercurve.models.base.ContactLaw`;
-``SCENES`` maps a scene name to its :class:`~mastercurve.models.base.Scene`.
+``SCENES`` maps a scene name to its :class:`~mastercurve.models.base.Scene`;
+``TANGENTIAL_LAWS`` maps LIGGGHTS' tangential model name (``history``) to its
+:class:`~mastercurve.models.base.TangentialLaw`.
 The contracts are written out in :mod:`mastercurve.models.base`.  Adding a law
 is one module here, one entry below, one deck fragment in
 ``liggghts_templates/`` and one branch of the config schema.
@@ -9,11 +11,12 @@ is one module here, one entry below, one deck fragment in
 
 from __future__ import annotations
 
-from . import hertz, hertz_stiffness, hooke, hooke_stiffness, wall
-from .base import ContactLaw, LawInputError, Scene  # noqa: F401 (the contracts)
+from . import hertz, hertz_stiffness, hooke, hooke_stiffness, oblique, tangential_history, wall
+from .base import ContactLaw, LawInputError, Scene, TangentialLaw  # noqa: F401 (the contracts)
 
 LAWS = {law.name: law for law in (hooke_stiffness.LAW, hooke.LAW, hertz.LAW, hertz_stiffness.LAW)}
-SCENES = {scene.name: scene for scene in wall.SCENES}
+SCENES = {scene.name: scene for scene in wall.SCENES + oblique.SCENES}
+TANGENTIAL_LAWS = {law.name: law for law in (tangential_history.LAW,)}  # LIGGGHTS' `tangential <name>`
 DEFAULT_LAW = "hooke/stiffness"  # a config group without `model`
 # spellings of earlier versions (config `model`, plan and cases.csv `model` values)
 OLD_SPELLINGS = {"hooke_stiffness": "hooke/stiffness", "hertz_stiffness": "hertz/stiffness"}
@@ -38,3 +41,10 @@ def scene_named(name, where="scene"):
 def law_columns():
     """Every law's plan columns, in registry order, each once."""
     return list(dict.fromkeys(c for law in LAWS.values() for c in law.columns + law.force_columns))
+
+
+def tangential_named(name, where="tangential"):
+    """The tangential law called ``name``; :class:`LawInputError` naming the valid names."""
+    if name in TANGENTIAL_LAWS:
+        return TANGENTIAL_LAWS[name]
+    raise LawInputError(f"{where} = {name!r}: valid are {', '.join(TANGENTIAL_LAWS)}")

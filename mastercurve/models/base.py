@@ -45,9 +45,22 @@ A contact law (:class:`ContactLaw`) must
     LIGGGHTS lines to paste.
 
 A scene (:class:`Scene`) must supply the start state and run length of its
-cases (``start``), its deck skeleton and dump columns, its observable
-(``observe``: e from a LIGGGHTS or replica frame) and its reduction to the
-reference problem (``reduce``: ``m*``, ``R*`` and the gravity into the contact).
+cases (``start``: a dict of plan columns, ``t_run`` among them), its deck
+skeleton and dump columns, its observable (``observe``: e from a LIGGGHTS or
+replica frame) and its reduction to the reference problem (``reduce``: ``m*``,
+``R*`` and the gravity into the contact).  A 3-D scene (the oblique impacts)
+also names its skeleton's values (``deck_values``), the decks its skeleton
+includes, its observables from a final state (``observables``: a dict of
+arrays), its NumPy replica (``replica``) and its theory (``theory``), and sets
+``tangential``: its rows name a tangential law (:class:`TangentialLaw`) whose
+fragment the skeleton includes beside the normal law's.
+
+A tangential law (:class:`TangentialLaw`, registry ``TANGENTIAL_LAWS``) is
+LIGGGHTS' ``tangential <name>`` on top of a normal law: its config keys and
+plan columns, the normal laws it is verified on, its deck fragment
+(``liggghts_templates/contact_tangential_*.in``: the friction table and the
+variables ``tangential_model`` and ``tangential_settings`` of the wall line),
+the replica's per-case law and its ``kt / kn`` (for the sliding threshold).
 """
 
 from __future__ import annotations
@@ -85,6 +98,7 @@ class Bound:
 
 POSITIVE = Bound(lambda a: a > 0, "> 0")
 NON_NEGATIVE = Bound(lambda a: a >= 0, ">= 0")
+SWITCH = Bound(lambda a: (a == 0) | (a == 1), "true or false (an on/off setting)")
 
 
 @dataclass(frozen=True)
@@ -170,11 +184,39 @@ class Scene:
     summary: str
     template: str
     dump_columns: tuple
-    start: Callable  # (cases, rebound, gravity) -> (z0, vz0, t_run)
+    start: Callable  # (cases, rebound, gravity) -> {plan column: array}: the start state and "t_run"
     observe: Callable  # (z, vz, radius, h0, gravity) -> (e, in_contact)
     reduce: Callable  # (mass_i, radius_i, mass_j, radius_j, gravity_normal) -> (m*, R*, g)
     own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
     replay: bool = True  # the replica takes every step (bit for bit) or jumps the free flight
+    # (rows, dump_file, contact_deck, tangential_deck) -> skeleton values; None: io.deck.segment_values (the wall)
+    deck_values: Callable | None = None
+    included_decks: tuple = ("place_spheres.in",)  # copied beside the rendered decks as they are
+    observables: Callable | None = None  # (rows, state) -> {name: array} from a final state (dump columns)
+    replica: Callable | None = None  # (rows, tangential_law) -> final state (DataFrame of state_columns)
+    theory: Callable | None = None  # (rows, observables) -> {name: array}: the closed-form limit
+    tangential: bool = False  # its rows name a tangential law whose fragment the skeleton includes
+
+    @property
+    def state_columns(self):
+        """The dump columns that make a case's final state (all but ``id`` and ``type``)."""
+        return tuple(c for c in self.dump_columns if c not in ("id", "type"))
+
+
+@dataclass(frozen=True)
+class TangentialLaw:
+    """LIGGGHTS' ``tangential <name>`` model on a normal law (see the module docstring)."""
+
+    name: str  # LIGGGHTS' spelling after ``tangential``
+    summary: str
+    template: str  # its deck fragment
+    keys: Mapping[str, Bound]  # config keys and bounds
+    columns: tuple  # the plan columns it owns
+    normal_models: tuple  # the normal laws (LAWS keys) it is verified on
+    deck_values: Callable  # (rows, n_types) -> fragment values
+    validate: Callable  # (rows) -> None, or LawInputError naming the first bad value
+    replica_law: Callable  # (rows) -> mastercurve.physics.verlet3d.ContactLaw, one element per row
+    kt_over_kn: Callable  # (rows) -> lambda = kt / kn (sliding.liggghts_sliding_threshold_ratio)
 
 
 def by_criterion(cases, rebound_of):

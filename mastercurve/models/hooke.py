@@ -51,7 +51,17 @@ def deck_values(rows, n_types):
     return {"youngs_moduli": per_type_list(column(rows, "youngs_modulus"), rows["youngs_modulus_wall"].iloc[0]),
             "poisson_ratios": per_type_list(column(rows, "poisson_ratio"), rows["poisson_ratio_wall"].iloc[0]),
             "restitution_table": pair_table(n_types, column(rows, "e_requested"), default=1.0),
-            "characteristic_velocity": Table([cv])}
+            "characteristic_velocity": Table([cv]), "kt_to_kn": kt_to_kn_setting(rows)}
+
+
+def kt_to_kn_setting(rows):
+    """``ktToKnUser`` (a setting of ``normal_model_hooke.h``): the tangential law's ``kt_to_kn``, off without one."""
+    if "kt_to_kn" not in rows or rows["kt_to_kn"].isna().all():
+        return False
+    values = rows["kt_to_kn"].astype(bool).unique()
+    if values.size != 1:
+        raise ValueError("spheres of a segment must share kt_to_kn (ktToKnUser is one setting of the wall line)")
+    return bool(values[0])
 
 
 def from_deck(lookup):

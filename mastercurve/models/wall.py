@@ -36,17 +36,18 @@ def _contact_run_s(cases, rebound):
 
 
 def start_contact(cases, rebound, gravity_m_per_s2):
-    """``(z0, vz0, t_run)``: touching the wall at the impact speed."""
-    return column(cases, "radius"), -column(cases, "impact_speed"), _contact_run_s(cases, rebound)
+    """``z0``, ``vz0``, ``t_run``: touching the wall at the impact speed."""
+    return {"z0": column(cases, "radius"), "vz0": -column(cases, "impact_speed"),
+            "t_run": _contact_run_s(cases, rebound)}
 
 
 def start_full_drop(cases, rebound, gravity_m_per_s2):
-    """``(z0, vz0, t_run)``: at rest ``h0`` above the wall; the run ends at the rebound's apex."""
+    """``z0``, ``vz0``, ``t_run``: at rest ``h0`` above the wall; the run ends at the rebound's apex."""
     h0 = column(cases, "h0")
     t_fall = np.sqrt(2.0 * h0 / gravity_m_per_s2)
     t_rise = rebound.e * column(cases, "impact_speed") / gravity_m_per_s2  # to the apex of the rebound
     t_run = t_fall + _contact_run_s(cases, rebound) + np.where(rebound.leaves, t_rise, 0.0)
-    return column(cases, "radius") + h0, np.zeros(len(cases)), t_run
+    return {"z0": column(cases, "radius") + h0, "vz0": np.zeros(len(cases)), "t_run": t_run}
 
 
 def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):

@@ -144,8 +144,8 @@ def _derive(rows, law, gravity):
     rebound = law.reference(cases, gravity, PLANNING_STEPS_PER_CONTACT)
     for name, part in cases.groupby("scene", sort=False):
         sel = (cases["scene"] == name).to_numpy()
-        z0, vz0, t_run = scene_named(name).start(part, _take(rebound, sel), gravity)
-        cases.loc[sel, "z0"], cases.loc[sel, "vz0"], cases.loc[sel, "t_run"] = z0, vz0, t_run
+        for column, values in scene_named(name).start(part, _take(rebound, sel), gravity).items():
+            cases.loc[sel, column] = values
     return cases
 
 

@@ -1,0 +1,175 @@
+"""A sphere hitting a rigid plane with a normal speed, a tangential speed and a spin: the scene ``oblique_wall``.
+
+The deck skeleton is ``liggghts_templates/oblique_wall.in``: spheres in a row
+along x, far apart, each its own atom type (its own contact parameters with the
+wall, the last type), above the primitive plane ``zplane 0.0`` of
+``fix wall/gran model <normal> tangential <tangential>``; the normal law's
+fragment (``contact_*.in``) and the tangential law's
+(``contact_tangential_*.in``) are included.  No gravity.  Only the final frame
+is dumped: ``id type vx vy vz omegax omegay omegaz x y z`` at 17 digits.
+
+Start state (plan columns): the sphere's centre ``x0, y0, z0`` (``x0`` from
+its place in the segment, :func:`positions`), velocity ``vx0, vy0, vz0`` and
+spin ``wx0, wy0, wz0``.  A case given as ``normal_speed`` ``v_n0``,
+``tangential_speed`` ``v_t0`` and ``spin`` ``omega_0`` (Chung & Ooi's tests)
+starts with ``v = (v_t0, 0, -v_n0)`` and ``omega = (0, omega_0, 0)``, so that
+the contact point slips at ``u_0 = v_t0 - R omega_0`` along ``+x``
+(:mod:`mastercurve.physics.sliding`, eq 1), half a step above the plane: the
+contact starts inside the first step, after LIGGGHTS' ``setup`` (a contact that
+exists at ``setup`` gets one tangential dashpot half-kick, ``docs/friction3d.md``).
+The run lasts ``RUN_FACTOR`` contact times (the normal law's ``t_contact`` at
+the normal speed).
+
+Observables of a final state (:func:`observables`): ``e_n = v_z' / v_n0``,
+``e_t = v_x' / v_x0``, the rebound spin ``omega_y'``, the rebound angle of the
+contact point ``arctan(u' / v_z')`` (deg, ``u' = v_x' - R omega_y'``) and of the
+centre, and Chung & Ooi's normalised test-5/6 axes.  The theory
+(:func:`theory`) is the rigid-body limit of :func:`mastercurve.physics.sliding.rigid_rebound`
+with the run's own ``e_n``.  The replica (:func:`replica`) is
+:func:`mastercurve.physics.verlet3d.wall_impact`, bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..io.deckvalues import FileName, Table
+from ..physics import verlet3d
+from ..physics.sliding import rigid_rebound
+from .base import LawInputError, Scene, column
+
+TEMPLATE = "oblique_wall.in"
+DUMP_COLUMNS = ("id", "type", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
+START_COLUMNS = ("z0", "vx0", "vy0", "vz0", "wx0", "wy0", "wz0", "t_run")
+RUN_FACTOR = 1.6  # run this many contact times at the normal speed (the damped Hertz contact is < 1.2 of them)
+SPACING_PER_DIAMETER = 8.0  # case centres this many (largest) diameters apart along x
+SKIN_PER_DIAMETER = 0.5
+DIAGNOSTIC_COLUMNS = ("contact_steps", "slip_steps")  # of the replica: steps in contact, steps capped at mu |Fn|
+
+
+def start(cases, rebound, gravity_m_per_s2):
+    """Start state from ``normal_speed``, ``tangential_speed``, ``spin`` (and ``dt``, ``t_contact``).
+
+    ``rebound`` and the gravity are not used: the run length follows from
+    the normal law's contact time, and the scene has no gravity.
+    """
+    vn = column(cases, "normal_speed")
+    zeros = np.zeros(len(cases))
+    return {"z0": column(cases, "radius") + 0.5 * vn * column(cases, "dt"), "vx0": column(cases, "tangential_speed"),
+            "vy0": zeros, "vz0": -vn, "wx0": zeros, "wy0": column(cases, "spin"), "wz0": zeros,
+            "t_run": RUN_FACTOR * column(cases, "t_contact")}
+
+
+def positions(rows):
+    """Start centres ``(n, 3)`` of a segment's rows (sorted by ``sphere``): ``x`` from the sphere's place."""
+    d_max = float(column(rows, "diameter").max())
+    x = (rows["sphere"].to_numpy(dtype=float) - 1.0) * (SPACING_PER_DIAMETER * d_max)
+    y = column(rows, "y0") if "y0" in rows else np.zeros(len(rows))
+    return np.column_stack([x, y, column(rows, "z0")])
+
+
+def _vectors(rows, prefix):
+    return np.column_stack([column(rows, f"{prefix}{a}0") for a in "xyz"])
+
+
+def deck_values(rows, dump_file, contact_deck, tangential_deck):
+    """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
+    rows = rows.sort_values("sphere")
+    n = len(rows)
+    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
+        raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
+    for name in ("dt", "n_steps"):
+        if rows[name].nunique() != 1:
+            raise LawInputError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share {name}")
+    x0, v0, w0 = positions(rows), _vectors(rows, "v"), _vectors(rows, "w")
+    d = column(rows, "diameter")
+    d_max = float(d.max())
+    dt, n_steps = float(rows["dt"].iloc[0]), int(rows["n_steps"].iloc[0])
+    travel = float(np.abs(v0).max()) * dt * n_steps  # furthest a sphere can fly in the run
+    return {
+        "n_spheres": n, "n_types": n + 1, "diameters": Table(d), "densities": Table(column(rows, "rho")),
+        "x0s": Table(x0[:, 0]), "y0s": Table(x0[:, 1]), "z0s": Table(x0[:, 2]),
+        "vx0s": Table(v0[:, 0]), "vy0s": Table(v0[:, 1]), "vz0s": Table(v0[:, 2]),
+        "wx0s": Table(w0[:, 0]), "wy0s": Table(w0[:, 1]), "wz0s": Table(w0[:, 2]),
+        "dt": dt, "n_steps": n_steps,
+        "box_xlo": -2.0 * d_max - travel, "box_xhi": float(x0[:, 0].max()) + 2.0 * d_max + travel,
+        "box_y": float(np.abs(x0[:, 1]).max()) + 4.0 * d_max + travel,
+        "box_zhi": float(x0[:, 2].max()) + 4.0 * d_max + travel,
+        "skin": SKIN_PER_DIAMETER * float(d.min()),
+        "dump_file": FileName(dump_file), "contact_deck": FileName(contact_deck),
+        "tangential_deck": FileName(tangential_deck),
+    }
+
+
+def replica(rows, tangential_law):
+    """The replica's final state of every row (per segment: the positions LIGGGHTS starts from).
+
+    Returns a DataFrame with ``case_id``, the state columns and the replica's
+    ``DIAGNOSTIC_COLUMNS``, in the order of ``rows``.
+    """
+    parts = []
+    for _, seg in rows.groupby(["segment", "model"], sort=False):
+        seg = seg.sort_values("sphere")
+        law = tangential_law.replica_law(seg)
+        s = verlet3d.wall_impact(law, column(seg, "radius"), column(seg, "mass"), positions(seg), _vectors(seg, "v"),
+                                 _vectors(seg, "w"), column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64))
+        parts.append(pd.DataFrame({
+            "case_id": seg["case_id"].to_numpy(),
+            "vx": s.v_m_per_s[:, 0], "vy": s.v_m_per_s[:, 1], "vz": s.v_m_per_s[:, 2],
+            "omegax": s.omega_rad_per_s[:, 0], "omegay": s.omega_rad_per_s[:, 1], "omegaz": s.omega_rad_per_s[:, 2],
+            "x": s.x_m[:, 0], "y": s.x_m[:, 1], "z": s.x_m[:, 2],
+            "contact_steps": s.contact_steps, "slip_steps": s.slip_steps}))
+    out = pd.concat(parts, ignore_index=True).set_index("case_id").loc[rows["case_id"].to_numpy()]
+    return out.reset_index()
+
+
+def observables(rows, state):
+    """Rebound observables of final states ``state`` (columns as dumped) of ``rows`` (same order).
+
+    Returns a dict of arrays: ``e_n``, ``e_t`` (NaN without a start tangential
+    speed), ``spin`` (``omega_y'``, rad/s), ``rebound_angle`` (contact point, deg),
+    ``rebound_angle_centre`` (deg), ``psi_out = u' / (mu v_z')`` and
+    ``spin_change = R (omega_y' - omega_0) / (mu v_n0)`` (Chung & Ooi's
+    normalised axes; NaN with mu = 0), ``left`` (above the plane, moving away).
+    """
+    r, vn0, vt0, w0 = column(rows, "radius"), -column(rows, "vz0"), column(rows, "vx0"), column(rows, "wy0")
+    mu = column(rows, "friction")
+    vx, vz, wy, z = (np.asarray(state[c], dtype=float) for c in ("vx", "vz", "omegay", "z"))
+    slip = vx - r * wy
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"e_n": vz / vn0, "e_t": np.where(vt0 != 0.0, vx / vt0, np.nan), "spin": wy,
+                "rebound_angle": np.degrees(np.arctan2(slip, vz)), "rebound_angle_centre": np.degrees(np.arctan2(vx, vz)),
+                "psi_out": np.where(mu > 0.0, slip / (mu * vz), np.nan),
+                "spin_change": np.where(mu > 0.0, r * (wy - w0) / (mu * vn0), np.nan),
+                "left": (z > r) & (vz > 0.0)}
+
+
+def theory(rows, observed):
+    """The rigid-body limit with Coulomb friction (gross sliding or rolling) at the run's own ``e_n``."""
+    r, vn0, vt0, w0 = column(rows, "radius"), -column(rows, "vz0"), column(rows, "vx0"), column(rows, "wy0")
+    mu = column(rows, "friction")
+    ref = rigid_rebound(vn0, vt0, w0, r, mu, observed["e_n"])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"e_t": ref.e_t, "spin": ref.omega, "rebound_angle": np.degrees(ref.rebound_angle),
+                "rebound_angle_centre": np.degrees(ref.rebound_angle_centre), "sliding": ref.sliding,
+                "psi_out": np.where(mu > 0.0, ref.slip / (mu * ref.v_n), np.nan),
+                "spin_change": np.where(mu > 0.0, r * (ref.omega - w0) / (mu * vn0), np.nan)}
+
+
+def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):
+    """The reference problem: the sphere itself on a rigid plane, no gravity."""
+    return mass_kg, radius_m, 0.0
+
+
+def _observe_1d(z, vz, radius, h0, gravity):
+    raise LawInputError("oblique_wall has no 1-D observable e = sqrt(h/h0): use Scene.observables")
+
+
+OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
+                     template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
+                     reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
+                     included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
+                     theory=theory, tangential=True)
+SCENES = (OBLIQUE_WALL,)
+RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)
