@@ -3,6 +3,7 @@
 #   snakemake --cores 2 --configfile config/paper.yaml   the paper's grid
 #   snakemake --cores 2 regression                    CI regression of the coefficients (docs/regression.md)
 #   snakemake --cores 2 hertz                         the Hertzian master curve (docs/hertz.md)
+#   snakemake --cores 2 oblique                       Chung & Ooi's oblique-impact tests (docs/oblique.md)
 # Rules live in workflow/rules/; the config is validated in common.smk.
 
 import os
@@ -20,6 +21,7 @@ include: "workflow/rules/analyse.smk"
 include: "workflow/rules/precision.smk"
 include: "workflow/rules/regression.smk"
 include: "workflow/rules/hertz.smk"
+include: "workflow/rules/oblique.smk"
 
 
 rule all:

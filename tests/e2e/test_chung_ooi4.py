@@ -1,4 +1,4 @@
-"""End to end: Chung & Ooi's test 4 with its materials (tests/fixtures/chung_ooi_2011.yaml) on LIGGGHTS.
+"""End to end: Chung & Ooi's test 4 with its materials (config/chung_ooi_2011.yaml) on LIGGGHTS.
 
 model hertz, tangential history, 3.9 m/s at 5-85 deg, no spin, R = 2.5 mm, mu = 0.092, e = 0.98,
 aluminium oxide (E = 380 GPa: needs hard_particles yes) and aluminium alloy, on LIGGGHTS' rigid
@@ -24,7 +24,7 @@ from mastercurve.physics.sliding import rigid_rebound, sliding_threshold_angle
 
 pytestmark = pytest.mark.liggghts
 
-DATA = yaml.safe_load((Path(__file__).parents[1] / "fixtures" / "chung_ooi_2011.yaml").read_text())["tests"][4]
+DATA = yaml.safe_load((Path(__file__).parents[2] / "config" / "chung_ooi_2011.yaml").read_text())["tests"][4]
 N = 200  # steps per contact at the full speed
 
 

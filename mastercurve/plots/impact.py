@@ -1,0 +1,116 @@
+"""Figures of the oblique impacts: Chung & Ooi's test 4 and tests 5/6, and the convergence (speed against error).
+
+Each panel shows LIGGGHTS (markers), its NumPy replica (crosses on the same
+points: bit-identical) and the theory (lines: the rigid-body limit with
+Coulomb friction at LIGGGHTS' own e_n, :mod:`mastercurve.physics.sliding`).
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..io.files import atomic_path  # noqa: E402
+from ..physics.sliding import normalised_rebound  # noqa: E402
+
+SETTING_MARKERS = {"defaults": "o", "textbook": "s"}
+SETTING_LABELS = {"defaults": "LIGGGHTS defaults (tangential_damping on, limitForce off)",
+                  "textbook": "tangential_damping off, limitForce on"}
+
+
+def _save(fig, path):
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=130, format="png")
+    plt.close(fig)
+
+
+def test4_figure(table, path):
+    """Test 4: e_t, rebound spin and contact-point rebound angle against the incidence angle."""
+    t4 = table[table["test"] == 4]
+    panels = [("e_t", "tangential restitution e_t = v_t' / v_t0"), ("spin", "rebound spin omega' [rad/s]"),
+              ("rebound_angle", "rebound angle of the contact point [deg]")]
+    fig, axes = plt.subplots(1, 3, figsize=(16, 5.2))
+    colours = dict(zip(sorted(t4["material"].unique()), ("C0", "C3", "C2", "C1")))
+    for ax, (q, label) in zip(axes, panels):
+        for (material, setting), part in t4.groupby(["material", "setting"], sort=True):
+            part = part.sort_values("incidence_deg")
+            c = colours[material]
+            ax.plot(part["incidence_deg"], part[f"{q}_liggghts"], SETTING_MARKERS.get(setting, "^"), color=c,
+                    mfc="none" if setting == "textbook" else c, ms=6, label=f"LIGGGHTS, {material}, {setting}")
+            ax.plot(part["incidence_deg"], part[f"{q}_replica"], "+", color="k", ms=5,
+                    label="replica (bit-identical)" if (material, setting) == (sorted(colours)[0], "defaults") else None)
+            if setting == "textbook":
+                ax.plot(part["incidence_deg"], part[f"{q}_theory"], "-", color=c, lw=1,
+                        label=f"theory (rigid limit, own e_n), {material}")
+        thr = t4["threshold_rigid_deg"].iloc[0]
+        ax.axvline(thr, color="grey", ls=":", lw=1)
+        ax.set_xlabel("incidence angle [deg]")
+        ax.set_ylabel(label)
+    axes[0].legend(fontsize=7, loc="lower right")
+    fig.suptitle(f"Chung & Ooi (2011) test 4: model hertz, tangential history, mu = {t4['friction'].iloc[0]:g}, "
+                 f"e = {t4['e_requested'].iloc[0]:g}, {t4['normal_speed'].pow(2).add(t4['tangential_speed'].pow(2)).pow(0.5).iloc[0]:.3g} m/s; "
+                 f"dotted: rigid sliding threshold {thr:.1f} deg", fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+def tests56_figure(table, path):
+    """Tests 5 and 6 on Chung & Ooi's normalised axes (signs for a positive slip), with the rigid limit."""
+    part56 = table[table["test"].isin([5, 6])]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2))
+    colours = {}
+    for (test, material, setting), part in part56.groupby(["test", "material", "setting"], sort=True):
+        c = colours.setdefault((test, material), f"C{len(colours)}")
+        sign = np.sign(part["psi_in"])
+        x = np.abs(part["psi_in"])
+        for ax, q in zip(axes, ("psi_out", "spin_change")):
+            ax.plot(x, sign * part[f"{q}_liggghts"], SETTING_MARKERS.get(setting, "^"), color=c,
+                    mfc="none" if setting == "textbook" else c, ms=6,
+                    label=f"LIGGGHTS, test {test} {material}, {setting}")
+            ax.plot(x, sign * part[f"{q}_replica"], "+", color="k", ms=5)
+    for (test, material), c in colours.items():
+        rows = part56[(part56["test"] == test) & (part56["material"] == material)]
+        e = rows["e_requested"].iloc[0]
+        grid = np.linspace(0.0, float(np.abs(rows["psi_in"]).max()), 400)
+        psi_out, spin = normalised_rebound(grid, e)
+        axes[0].plot(grid, psi_out, "-", color=c, lw=1, label=f"rigid limit, e = {e:g} (test {test})")
+        axes[1].plot(grid, spin, "-", color=c, lw=1)
+    axes[0].set_xlabel("psi_in = |u_0| / (mu v_n0)")
+    axes[0].set_ylabel("psi_out = u' / (mu v_n')  (contact-point recoil)")
+    axes[1].set_xlabel("psi_in = |u_0| / (mu v_n0)")
+    axes[1].set_ylabel("R (omega' - omega_0) / (mu v_n0)")
+    axes[0].set_xscale("symlog", linthresh=1.0)
+    axes[1].set_xscale("symlog", linthresh=1.0)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("Chung & Ooi (2011) tests 5 (tangential speed varied) and 6 (spin only): model hertz, "
+                 "tangential history", fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+def convergence_figure(records, summary, path):
+    """Max error in e_t and spin against steps per contact (left) and LIGGGHTS' stepping time (right)."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    target = summary["error_target"]
+    for k, (name, part) in enumerate(records.groupby("setting", sort=False)):
+        for q, style in (("e_t", "-o"), ("spin", "--s")):
+            r = part[part["quantity"] == q].sort_values("steps_per_contact")
+            p = summary["settings"][name][q]["order"]
+            axes[0].loglog(r["steps_per_contact"], r["error_max"], style, color=f"C{k}", ms=4,
+                           label=f"{name}, {q} (order {p:.2f})")
+            axes[1].loglog(r["liggghts_stepping_s_per_case"], r["error_max"], style, color=f"C{k}", ms=4)
+    for ax in axes:
+        ax.axhline(target, color="grey", ls=":", lw=1)
+        ax.set_ylabel("max over angles |x - x_ref| (x = e_t, omega R / v)")
+    axes[0].axvline(summary["default_steps_per_contact"], color="grey", ls="-.", lw=1)
+    axes[0].set_xlabel("steps per contact time N")
+    axes[1].set_xlabel("LIGGGHTS time stepping per case [s]")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"Oblique impact on LIGGGHTS (replica bit-identical): error against steps per contact; "
+                 f"{target:g} needs {summary['default_steps_per_contact']} steps per contact (damped settings)",
+                 fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
