@@ -1,0 +1,220 @@
+"""``mastercurve check``'s tangential table: what a deck's ``tangential history`` does at oblique impacts.
+
+For each particle-wall contact of a deck whose wall line reads ``tangential
+<name>`` of :data:`mastercurve.models.TANGENTIAL_LAWS` on a normal law that
+law is verified on, LIGGGHTS runs the registry's ``oblique_wall`` scene
+(:mod:`mastercurve.models.oblique`) with the deck's materials, friction,
+switches and time step, at the check's impact speed over ``ANGLES_DEG``
+(incidence from the normal, no spin), all contacts in one process.  Each row
+gives LIGGGHTS' ``e_t``, rebound spin and contact-point rebound angle beside
+the rigid-body limit with Coulomb friction at LIGGGHTS' own ``e_n``
+(:func:`mastercurve.models.oblique.theory`); the table states the rigid
+sliding threshold angle and LIGGGHTS' own (eq 5 and eq 7 of
+:mod:`mastercurve.physics.sliding`).  The replica runs the same cases and is
+compared bit for bit.  A warning is raised where, in the sliding regime,
+LIGGGHTS' ``e_t`` is further from the limit than the error target, naming the
+switches that cause it (``docs/friction3d.md``: behaviours (a) and (b)).
+
+The one call for ``cli/check.py``: :func:`tangential_check` after
+``analyse_contacts``, then :func:`format_tangential` for the text output
+(``dataclasses.asdict`` of each table for ``--json``).
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..io.batch import simulate_batch
+from ..models import LAWS, SCENES, TANGENTIAL_LAWS
+from ..models.base import ERROR_TARGET, LawInputError
+from ..physics.sliding import liggghts_sliding_threshold_angle, sliding_threshold_angle
+from ..pipeline.plan import RUN_EXTRA_STEPS
+from .check import deck_lookup
+
+ANGLES_DEG = (5.0, 15.0, 30.0, 45.0, 60.0, 75.0, 85.0)
+SLIDING_MARGIN_DEG = 5.0  # rows this far above the rigid threshold are compared with the gross-sliding limit
+SCENE = "oblique_wall"
+
+
+@dataclass
+class TangentialRow:
+    """One incidence angle (deg) of one contact; LIGGGHTS and the rigid-body limit (spin in rad/s)."""
+
+    incidence_deg: float
+    e_n: float
+    e_t: float
+    spin_rad_per_s: float
+    rebound_angle_deg: float
+    e_t_theory: float
+    spin_theory_rad_per_s: float
+    rebound_angle_theory_deg: float
+    sliding_theory: bool
+
+
+@dataclass
+class TangentialTable:
+    """The tangential behaviour of one particle-wall contact of the deck."""
+
+    contact: str
+    source: str
+    source_line: int
+    model: str
+    tangential: str
+    friction: float
+    settings: dict
+    impact_speed_m_per_s: float
+    timestep_s: float
+    steps_per_contact: float
+    threshold_rigid_deg: float
+    threshold_liggghts_deg: float
+    status: str = "not run"
+    replica_identical: bool = False
+    rows: list = field(default_factory=list)
+    warnings: list = field(default_factory=list)
+
+
+def _wall_model(deck, report):
+    for wall in deck.walls:
+        if wall.source == report.source and wall.line == report.source_line:
+            return wall
+    return None
+
+
+def _case_rows(table_index, report, model, friction, angles_deg, dt):
+    """The ``oblique_wall`` plan rows of one contact (segment ``table_index``, one sphere per angle)."""
+    law = LAWS[report.model]
+    a = np.radians(np.asarray(angles_deg, dtype=float))
+    v = report.impact_speed_m_per_s
+    r, rho = report.radius_m[0], report.density_kg_per_m3[0]
+    keys = {law.column_of(k): value for k, value in report.keys.items()}
+    rows = pd.DataFrame({
+        "case_id": table_index * len(a) + np.arange(len(a)), "scene": SCENE, "model": law.name,
+        "tangential": model.tangential, "rho": rho, "diameter": 2.0 * r, "radius": r, "mass": report.mass_eff_kg,
+        "limit_force": bool(report.limit_force), "friction": friction,
+        "tangential_damping": bool(model.settings.get("tangential_damping", True)),  # LIGGGHTS' default: on
+        "kt_to_kn": bool(model.settings.get("ktToKnUser", False)), "normal_speed": v * np.cos(a),
+        "tangential_speed": v * np.sin(a), "spin": 0.0, "impact_speed": v * np.cos(a), "gravity": 0.0,
+        "segment": table_index, "sphere": np.arange(1, len(a) + 1), "batch": 0, "incidence_deg": np.degrees(a),
+        **keys})
+    rows = law.derive(rows)
+    rows["dt"] = dt
+    t_full = float(law.derive(rows.iloc[:1].assign(impact_speed=v))["t_contact"].iloc[0])
+    for column, values in SCENES[SCENE].start(rows, None, 0.0).items():
+        rows[column] = values
+    rows["n_steps"] = int(math.ceil(float((rows["t_run"] / dt).max()))) + RUN_EXTRA_STEPS
+    return rows, t_full / dt
+
+
+def tangential_check(deck, reports, binary=None, workdir=None, angles_deg=ANGLES_DEG, error_target=ERROR_TARGET,
+                     run_liggghts=True):
+    """The :class:`TangentialTable` of every particle-wall contact with a tangential law of the registry.
+
+    ``deck`` is the :class:`~mastercurve.io.deckread.DeckModel`, ``reports``
+    the :class:`~mastercurve.cli.check.ContactReport` list of
+    ``analyse_contacts`` (their keys, radius, mass and impact speed are used).
+    Contacts with another tangential model are returned with status
+    ``not interpreted`` and the line that names it.
+    """
+    tables, plans = [], []
+    for rep in reports:
+        if rep.kind != "wall":
+            continue
+        model = _wall_model(deck, rep)
+        if model is None or not model.tangential or model.tangential == "no_history":
+            continue
+        base = dict(contact=rep.contact, source=rep.source, source_line=rep.source_line, model=rep.model,
+                    tangential=model.tangential, friction=math.nan, settings=dict(model.settings),
+                    impact_speed_m_per_s=rep.impact_speed_m_per_s, timestep_s=deck.timestep_s or math.nan,
+                    steps_per_contact=math.nan, threshold_rigid_deg=math.nan, threshold_liggghts_deg=math.nan)
+        law = TANGENTIAL_LAWS.get(model.tangential)
+        if law is None or rep.model not in law.normal_models:
+            tables.append(TangentialTable(**base, status="not interpreted", warnings=[
+                f"tangential {model.tangential} on model {rep.model} ({rep.source}, line {rep.source_line}) is not "
+                f"interpreted (only tangential {', '.join(TANGENTIAL_LAWS)} on model "
+                f"{', '.join(sorted({m for t in TANGENTIAL_LAWS.values() for m in t.normal_models}))})"]))
+            continue
+        if not rep.keys or deck.timestep_s is None:
+            tables.append(TangentialTable(**base, status="not measured",
+                                          warnings=["the normal contact or the timestep is not known"]))
+            continue
+        try:
+            friction = deck_lookup(deck, model, *rep.types).pair("coefficientFriction")
+            rows, n_per_contact = _case_rows(len(plans), rep, model, friction, angles_deg, deck.timestep_s)
+            law.validate(rows)
+        except LawInputError as err:
+            tables.append(TangentialTable(**base, status="not measured", warnings=[str(err)]))
+            continue
+        e = float(rows["e_requested"].iloc[0]) if "e_requested" in rows else 1.0
+        base.update(friction=float(friction), steps_per_contact=float(n_per_contact),
+                    threshold_rigid_deg=float(np.degrees(sliding_threshold_angle(friction, e))),
+                    threshold_liggghts_deg=float(np.degrees(liggghts_sliding_threshold_angle(
+                        friction, law.kt_over_kn(rows.iloc[:1])[0], e))))
+        tables.append(TangentialTable(**base))
+        plans.append((len(tables) - 1, rows))
+    if run_liggghts and plans:
+        _measure(tables, plans, binary, workdir, error_target)
+    return tables
+
+
+def _measure(tables, plans, binary, workdir, error_target):
+    scene = SCENES[SCENE]
+    rows = pd.concat([r for _, r in plans], ignore_index=True)
+    workdir = Path(workdir or tempfile.mkdtemp(prefix="check_tangential_"))
+    states = simulate_batch(rows, workdir, binary=binary, label="check tangential").set_index("case_id")
+    for k, part in plans:
+        lig = states.loc[part["case_id"]].reset_index()
+        rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])
+        obs = scene.observables(part, lig)
+        theo = scene.theory(part, obs)
+        t = tables[k]
+        t.replica_identical = all(np.array_equal(lig[c].to_numpy(), rep[c].to_numpy()) for c in scene.state_columns)
+        t.status = "ok" if bool(np.all(obs["left"])) else "in contact at the end"
+        for i in range(len(part)):
+            t.rows.append(TangentialRow(
+                float(part["incidence_deg"].iloc[i]), float(obs["e_n"][i]), float(obs["e_t"][i]),
+                float(obs["spin"][i]), float(obs["rebound_angle"][i]), float(theo["e_t"][i]),
+                float(theo["spin"][i]), float(theo["rebound_angle"][i]), bool(theo["sliding"][i])))
+        sliding = [r for r in t.rows if r.incidence_deg > t.threshold_rigid_deg + SLIDING_MARGIN_DEG]
+        worst = max((abs(r.e_t - r.e_t_theory) for r in sliding), default=0.0)
+        if worst > error_target:
+            causes = []
+            if t.settings.get("tangential_damping", True):
+                causes.append("tangential_damping on (the dashpot is added after the Coulomb check: |Ft| > mu |Fn| "
+                              "in stick steps)")
+            if not t.settings.get("limitForce", False):
+                causes.append("limitForce off (friction acts while the normal force is attractive)")
+            causes.append(f"dt ({t.steps_per_contact:.3g} steps per contact)")
+            t.warnings.append(f"in the sliding regime e_t is {worst:.2g} from the gross-sliding limit (target "
+                              f"{error_target:g}); causes: {'; '.join(causes)}")
+        if not t.replica_identical:
+            t.warnings.append("the replica differs from LIGGGHTS (report this deck)")
+
+
+def format_tangential(tables):
+    """Text of the tangential tables (one block per contact)."""
+    lines = []
+    for t in tables:
+        on = ", ".join(f"{k} {'on' if v else 'off'}" for k, v in t.settings.items())
+        lines.append(f"tangential: {t.contact}: model {t.model} tangential {t.tangential} ({t.source}, line "
+                     f"{t.source_line}){'; ' + on if on else ''}")
+        if t.status in ("not interpreted", "not measured"):
+            lines += [f"  {t.status}: {w}" for w in t.warnings]
+            continue
+        lines.append(f"  mu = {t.friction:g}, {t.impact_speed_m_per_s:g} m/s, dt = {t.timestep_s:.3g} s "
+                     f"({t.steps_per_contact:.3g} steps per contact); sliding throughout above "
+                     f"{t.threshold_rigid_deg:.2f} deg (rigid) / {t.threshold_liggghts_deg:.2f} deg (LIGGGHTS' spring)"
+                     f"; LIGGGHTS {t.status}, replica {'bit-identical' if t.replica_identical else 'DIFFERS'}")
+        lines.append(f"  {'angle':>6}  {'e_n':>8}  {'e_t':>8}  {'e_t limit':>9}  {'spin [rad/s]':>12}  "
+                     f"{'limit':>10}  {'rebound [deg]':>13}  {'limit':>7}  regime")
+        for r in t.rows:
+            lines.append(f"  {r.incidence_deg:6.1f}  {r.e_n:8.5f}  {r.e_t:8.5f}  {r.e_t_theory:9.5f}  "
+                         f"{r.spin_rad_per_s:12.5g}  {r.spin_theory_rad_per_s:10.5g}  {r.rebound_angle_deg:13.3f}  "
+                         f"{r.rebound_angle_theory_deg:7.3f}  {'sliding' if r.sliding_theory else 'rolling (rigid)'}")
+        lines += [f"  WARNING: {w}" for w in t.warnings]
+    return "\n".join(lines)
