@@ -39,8 +39,8 @@ from ..pipeline.plan import RUN_EXTRA_STEPS
 
 YOUNGS_PA, POISSON, DENSITY, DIAMETER, SPEED, FRICTION = 7.0e10, 0.33, 2700.0, 0.01, 3.9, 0.3
 ANGLES_DEG = (10.0, 30.0, 45.0, 75.0)
-STEPS = (50, 100, 200, 400, 800, 1600)
-REFERENCE_STEPS = 12800
+STEPS = (50, 100, 200, 400, 800, 1600, 3200, 6400)
+REFERENCE_STEPS = 51200
 FIT_FROM = 100  # the order is fitted over N >= FIT_FROM (below it the error is not yet asymptotic)
 SETTINGS = {  # name: (model, e, tangential_damping, limit_force)
     "hooke e=0.5 defaults": ("hooke", 0.5, True, False),
