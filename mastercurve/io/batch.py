@@ -49,16 +49,18 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
         scene = segment_scene(rows)
         state_columns.update(dict.fromkeys(scene.state_columns))
         try:
-            frame = read_last_frame(dump, required=scene.dump_columns, n_atoms=len(rows))
-        except DumpError as err:
-            raise DumpError(f"{label}: {err}; log: {log_path}") from None
-        # atom k was created k-th with type k: map by type (= sphere), checked
-        types = frame.columns["type"].astype(np.int64)
-        if not np.array_equal(types, rows["sphere"].to_numpy()):
-            raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
-                            f"{segment}")
-        states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(),
-                                    **{c: frame.columns[c] for c in scene.state_columns}, "timestep": frame.timestep}))
+            frame = read_last_frame(dump, required=scene.dump_columns, n_atoms=len(rows) * scene.atoms_per_case)
+            state = None if scene.state_of_frame is None else scene.state_of_frame(rows, frame.columns)
+        except (DumpError, ValueError) as err:
+            raise DumpError(f"{label}: {dump}: {err}; log: {log_path}") from None
+        if state is None:
+            # atom k was created k-th with type k: map by type (= sphere), checked
+            types = frame.columns["type"].astype(np.int64)
+            if not np.array_equal(types, rows["sphere"].to_numpy()):
+                raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
+                                f"{segment}")
+            state = {c: frame.columns[c] for c in scene.state_columns}
+        states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), **state, "timestep": frame.timestep}))
     columns = ["case_id", *state_columns, "timestep"]  # the wall scenes: STATE_COLUMNS
     result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[columns]
     if timings is not None:

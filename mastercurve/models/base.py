@@ -196,11 +196,16 @@ class Scene:
     replica: Callable | None = None  # (rows, tangential_law) -> final state (DataFrame of state_columns)
     theory: Callable | None = None  # (rows, observables) -> {name: array}: the closed-form limit
     tangential: bool = False  # its rows name a tangential law whose fragment the skeleton includes
+    atoms_per_case: int = 1  # atoms a case puts in the dump (two for a pair of spheres)
+    # (rows, frame columns) -> {state column: array in the rows' order}, checking the atoms; None: atom k is
+    # sphere k of type k and the state is its dump columns
+    state_of_frame: Callable | None = None
+    state_names: tuple = ()  # the state columns when state_of_frame builds them
 
     @property
     def state_columns(self):
-        """The dump columns that make a case's final state (all but ``id`` and ``type``)."""
-        return tuple(c for c in self.dump_columns if c not in ("id", "type"))
+        """The columns of a case's final state (default: the dump columns but ``id`` and ``type``)."""
+        return self.state_names or tuple(c for c in self.dump_columns if c not in ("id", "type"))
 
 
 @dataclass(frozen=True)

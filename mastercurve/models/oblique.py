@@ -1,4 +1,4 @@
-"""A sphere hitting a rigid plane with a normal speed, a tangential speed and a spin: the scene ``oblique_wall``.
+"""Oblique impacts: a sphere on a rigid plane (scene ``oblique_wall``) and two free spheres (``oblique_spheres``).
 
 The deck skeleton is ``liggghts_templates/oblique_wall.in``: spheres in a row
 along x, far apart, each its own atom type (its own contact parameters with the
@@ -27,6 +27,20 @@ centre, and Chung & Ooi's normalised test-5/6 axes.  The theory
 (:func:`theory`) is the rigid-body limit of :func:`mastercurve.physics.sliding.rigid_rebound`
 with the run's own ``e_n``.  The replica (:func:`replica`) is
 :func:`mastercurve.physics.verlet3d.wall_impact`, bit for bit.
+
+``oblique_spheres`` (``liggghts_templates/oblique_spheres.in``, ``pair_style
+gran``): case k is sphere i of atom type k and sphere j of the last type (the
+*partner* type, in the place of the wall), so the contact (k, last) carries
+case k's parameters in the laws' tables exactly as a sphere against a wall does
+and the normal and tangential fragments serve both scenes unchanged (the j
+spheres of a segment share the partner material: ``youngs_modulus_wall``,
+``poisson_ratio_wall``; each has its own diameter, density and start state).
+Its start state is given per case (``xrel_x, xrel_y, xrel_z``: j relative to i;
+``v*0_i``, ``w*0_i``, ``v*0_j``, ``w*0_j``); the state has every dump column of
+both spheres (``vx_i ... z_j``); the replica is
+:func:`mastercurve.physics.verlet3d.sphere_impact`, bit for bit; the observables
+are the relative ``e_n`` (along the start line of centres) and ``e_t``.  No
+closed-form theory is attached yet.
 """
 
 from __future__ import annotations
@@ -166,10 +180,131 @@ def _observe_1d(z, vz, radius, h0, gravity):
     raise LawInputError("oblique_wall has no 1-D observable e = sqrt(h/h0): use Scene.observables")
 
 
+# ---- oblique_spheres: two free spheres -------------------------------------------------------------------------
+PAIR_TEMPLATE = "oblique_spheres.in"
+_AXES = ("vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
+PAIR_STATE = tuple(f"{c}_{s}" for s in ("i", "j") for c in _AXES)
+
+
+def start_pair(cases, rebound, gravity_m_per_s2):
+    """The pair scene takes its start state as given (``xrel_*``, ``v*0_i/j``, ``w*0_i/j``); ``t_run`` from ``t_contact``."""
+    missing = [c for c in ("xrel_x", "xrel_y", "xrel_z", "vx0_i", "vx0_j", "wy0_i", "wy0_j") if c not in cases]
+    if missing:
+        raise LawInputError(f"oblique_spheres needs the start columns {missing}")
+    return {"t_run": RUN_FACTOR * column(cases, "t_contact")}
+
+
+def pair_positions(rows):
+    """Start centres ``(n, 3)`` of spheres i and j of a segment's rows (sorted by ``sphere``)."""
+    d_max = float(max(column(rows, "radius_i").max(), column(rows, "radius_j").max())) * 2.0
+    xi = np.zeros((len(rows), 3))
+    xi[:, 0] = (rows["sphere"].to_numpy(dtype=float) - 1.0) * (2.0 * SPACING_PER_DIAMETER * d_max)
+    return xi, xi + np.column_stack([column(rows, f"xrel_{a}") for a in "xyz"])
+
+
+def _pair_vectors(rows, prefix, which):
+    return np.column_stack([column(rows, f"{prefix}{a}0_{which}") for a in "xyz"])
+
+
+def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
+    """Values of ``oblique_spheres.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
+    rows = rows.sort_values("sphere")
+    n = len(rows)
+    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
+        raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
+    for name in ("dt", "n_steps"):
+        if rows[name].nunique() != 1:
+            raise LawInputError(f"segment {rows.iloc[0]['segment']}: pairs of a segment must share {name}")
+    xi, xj = pair_positions(rows)
+    vi, vj = _pair_vectors(rows, "v", "i"), _pair_vectors(rows, "v", "j")
+    wi, wj = _pair_vectors(rows, "w", "i"), _pair_vectors(rows, "w", "j")
+    di, dj = 2.0 * column(rows, "radius_i"), 2.0 * column(rows, "radius_j")
+    d_max = float(max(di.max(), dj.max()))
+    dt, n_steps = float(rows["dt"].iloc[0]), int(rows["n_steps"].iloc[0])
+    travel = float(max(np.abs(vi).max(), np.abs(vj).max())) * dt * n_steps
+    allx = np.vstack([xi, xj])
+    values = {"n_spheres": n, "n_types": n + 1, "diameters_i": Table(di), "diameters_j": Table(dj),
+              "densities_i": Table(column(rows, "rho_i")), "densities_j": Table(column(rows, "rho_j")),
+              "dt": dt, "n_steps": n_steps, "box_xlo": float(allx[:, 0].min()) - 2.0 * d_max - travel,
+              "box_xhi": float(allx[:, 0].max()) + 2.0 * d_max + travel,
+              "box_y": float(np.abs(allx[:, 1]).max()) + 4.0 * d_max + travel,
+              "box_z": float(np.abs(allx[:, 2]).max()) + 4.0 * d_max + travel,
+              "skin": SKIN_PER_DIAMETER * float(min(di.min(), dj.min())), "dump_file": FileName(dump_file),
+              "contact_deck": FileName(contact_deck), "tangential_deck": FileName(tangential_deck)}
+    for which, x, v, w in (("i", xi, vi, wi), ("j", xj, vj, wj)):
+        for k, a in enumerate("xyz"):
+            values[f"{a}{which}0s"] = Table(x[:, k])
+            values[f"v{a}{which}0s"] = Table(v[:, k])
+            values[f"w{a}{which}0s"] = Table(w[:, k])
+    return values
+
+
+def pair_state_of_frame(rows, columns):
+    """Atoms ``2k-1`` (type k) and ``2k`` (the partner type) of the dump as the state of case k."""
+    rows = rows.sort_values("sphere")
+    n = len(rows)
+    types = columns["type"].astype(np.int64)
+    expected = np.column_stack([rows["sphere"].to_numpy(), np.full(n, n + 1)]).ravel()
+    if not np.array_equal(types, expected):
+        raise ValueError(f"atom types {types.tolist()[:6]}... do not match the pairs of the segment")
+    return {f"{c}_{s}": columns[c][k::2] for s, k in (("i", 0), ("j", 1)) for c in _AXES}
+
+
+def pair_replica(rows, tangential_law):
+    """The replica's final state of both spheres of every row (:func:`mastercurve.physics.verlet3d.sphere_impact`)."""
+    parts = []
+    for _, seg in rows.groupby(["segment", "model"], sort=False):
+        seg = seg.sort_values("sphere")
+        law = tangential_law.replica_law(seg)
+        xi, xj = pair_positions(seg)
+        si, sj = verlet3d.sphere_impact(law, column(seg, "radius_i"), column(seg, "mass_i"), xi,
+                                        _pair_vectors(seg, "v", "i"), _pair_vectors(seg, "w", "i"),
+                                        column(seg, "radius_j"), column(seg, "mass_j"), xj,
+                                        _pair_vectors(seg, "v", "j"), _pair_vectors(seg, "w", "j"),
+                                        column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64))
+        frame = {"case_id": seg["case_id"].to_numpy()}
+        for which, st in (("i", si), ("j", sj)):
+            for k, a in enumerate("xyz"):
+                frame[f"v{a}_{which}"] = st.v_m_per_s[:, k]
+                frame[f"omega{a}_{which}"] = st.omega_rad_per_s[:, k]
+                frame[f"{a}_{which}"] = st.x_m[:, k]
+        frame["contact_steps"], frame["slip_steps"] = si.contact_steps, si.slip_steps
+        parts.append(pd.DataFrame(frame))
+    out = pd.concat(parts, ignore_index=True).set_index("case_id").loc[rows["case_id"].to_numpy()]
+    return out.reset_index()
+
+
+def pair_observables(rows, state):
+    """Relative rebound: ``e_n`` along the start line of centres, ``e_t`` of the relative tangential velocity.
+
+    ``left``: the spheres have separated and move apart.
+    """
+    xi, xj = pair_positions(rows.assign(sphere=1))  # the relative geometry does not depend on the place
+    n0 = (xi - xj) / np.linalg.norm(xi - xj, axis=1)[:, None]
+    v0 = _pair_vectors(rows, "v", "i") - _pair_vectors(rows, "v", "j")
+    v1 = np.column_stack([np.asarray(state[f"v{a}_i"], float) - np.asarray(state[f"v{a}_j"], float) for a in "xyz"])
+    d1 = np.column_stack([np.asarray(state[f"{a}_i"], float) - np.asarray(state[f"{a}_j"], float) for a in "xyz"])
+    vn0, vn1 = -(v0 * n0).sum(axis=1), (v1 * n0).sum(axis=1)
+    vt0 = np.linalg.norm(v0 + vn0[:, None] * n0, axis=1)
+    vt1 = np.linalg.norm(v1 - vn1[:, None] * n0, axis=1)
+    gap = np.linalg.norm(d1, axis=1) - column(rows, "radius_i") - column(rows, "radius_j")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"e_n": vn1 / vn0, "e_t": np.where(vt0 > 0.0, vt1 / vt0, np.nan),
+                "left": (gap > 0.0) & ((v1 * d1).sum(axis=1) > 0.0)}
+
+
+OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres colliding with speeds and spins",
+                        template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, observe=_observe_1d,
+                        reduce=lambda mi, ri, mj, rj, g: (mi * mj / (mi + mj), ri * rj / (ri + rj), 0.0),
+                        deck_values=pair_deck_values, included_decks=("place_pairs.in",),
+                        observables=pair_observables, replica=pair_replica, theory=None, tangential=True,
+                        atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE)
+
+
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
                      template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
                      reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
                      theory=theory, tangential=True)
-SCENES = (OBLIQUE_WALL,)
+SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)
