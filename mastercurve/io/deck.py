@@ -213,13 +213,13 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     for segment, (deck_name, dump_name, contact_name) in zip(segments, names):
         rows = by_segment[segment]
         law, scene = segment_law(rows), segment_scene(rows)
+        tangential = segment_tangential(rows) if scene.tangential else None  # validated before any rendering
         contact = render(read_template(law.template, template_dir), contact_values(rows))
         if scene.deck_values is None:
             values = segment_values(rows, dump_name, contact_name)
         else:
             tangential_name = contact_name.replace("_contact.in", "_tangential.in")
-            if scene.tangential:
-                tangential = segment_tangential(rows)
+            if tangential is not None:
                 (workdir / tangential_name).write_text(render(read_template(tangential.template, template_dir),
                                                               tangential.deck_values(rows, len(rows) + 1)))
             values = scene.deck_values(rows, dump_name, contact_name, tangential_name)
