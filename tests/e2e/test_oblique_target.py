@@ -92,3 +92,15 @@ def test_snakemake_target_is_wired(tmp_path):
     for rule in ("oblique_plan", "oblique_batch", "oblique_replica", "oblique_table", "oblique_figures",
                  "oblique_convergence"):
         assert rule in out.stdout
+
+
+def test_liggghts_threshold_below_the_rigid_one(table):
+    """Test 5 (e = 1): LIGGGHTS slides in every step exactly above its own threshold (eq 7 of sliding.py, 61.4 and
+    61.7 deg), so at 63.4 deg it gives the gross-sliding e_t where the rigid limit (64.5 deg) would roll."""
+    t5 = table[table["test"] == 5]
+    np.testing.assert_array_equal(t5["slides_throughout"], t5["incidence_deg"] > t5["threshold_liggghts_deg"])
+    between = t5[(t5["incidence_deg"] > t5["threshold_liggghts_deg"]) & ~t5["sliding_theory"]]
+    assert len(between) == 4  # 63.4 deg, both materials, both settings
+    gross = 1.0 - between["friction"] * (1.0 + between["e_n_liggghts"]) / np.tan(np.radians(between["incidence_deg"]))
+    assert (between["e_t_liggghts"] - gross).abs().max() < 1e-13  # round-off (every step capped at mu Fn)
+    assert (between["psi_out_liggghts"] < 0.0).all()  # the contact point leaves backwards
