@@ -50,8 +50,11 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
         state_columns.update(dict.fromkeys(scene.state_columns))
         try:
             frame = read_last_frame(dump, required=scene.dump_columns, n_atoms=len(rows) * scene.atoms_per_case)
+        except DumpError as err:
+            raise DumpError(f"{label}: {err}; log: {log_path}") from None
+        try:
             state = None if scene.state_of_frame is None else scene.state_of_frame(rows, frame.columns)
-        except (DumpError, ValueError) as err:
+        except ValueError as err:
             raise DumpError(f"{label}: {dump}: {err}; log: {log_path}") from None
         if state is None:
             # atom k was created k-th with type k: map by type (= sphere), checked
