@@ -4,8 +4,9 @@ The deck skeleton is ``liggghts_templates/oblique_wall.in``: spheres in a row
 along x, far apart, each its own atom type (its own contact parameters with the
 wall, the last type), above the primitive plane ``zplane 0.0`` of
 ``fix wall/gran model <normal> tangential <tangential>``; the normal law's
-fragment (``contact_*.in``) and the tangential law's
-(``contact_tangential_*.in``) are included.  No gravity.  Only the final frame
+fragment (``contact_*.in``, frictionless) and then the tangential law's
+(``contact_tangential_*.in``, whose ``fix friction`` replaces the normal
+fragment's by its ID) are included.  No gravity.  Only the final frame
 is dumped: ``id type vx vy vz omegax omegay omegaz x y z`` at 17 digits.
 
 Start state (plan columns): the sphere's centre ``x0, y0, z0`` (``x0`` from
@@ -110,7 +111,7 @@ def deck_values(rows, dump_file, contact_deck, tangential_deck):
         "box_xlo": -2.0 * d_max - travel, "box_xhi": float(x0[:, 0].max()) + 2.0 * d_max + travel,
         "box_y": float(np.abs(x0[:, 1]).max()) + 4.0 * d_max + travel,
         "box_zhi": float(x0[:, 2].max()) + 4.0 * d_max + travel,
-        "skin": SKIN_PER_DIAMETER * float(d.min()),
+        "skin": SKIN_PER_DIAMETER * float(d.min()), "zero_table": Table(np.zeros((n + 1) ** 2)),
         "dump_file": FileName(dump_file), "contact_deck": FileName(contact_deck),
         "tangential_deck": FileName(tangential_deck),
     }
@@ -229,7 +230,8 @@ def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
               "box_xhi": float(allx[:, 0].max()) + 2.0 * d_max + travel,
               "box_y": float(np.abs(allx[:, 1]).max()) + 4.0 * d_max + travel,
               "box_z": float(np.abs(allx[:, 2]).max()) + 4.0 * d_max + travel,
-              "skin": SKIN_PER_DIAMETER * float(min(di.min(), dj.min())), "dump_file": FileName(dump_file),
+              "skin": SKIN_PER_DIAMETER * float(min(di.min(), dj.min())), "zero_table": Table(np.zeros((n + 1) ** 2)),
+              "dump_file": FileName(dump_file),
               "contact_deck": FileName(contact_deck), "tangential_deck": FileName(tangential_deck)}
     for which, x, v, w in (("i", xi, vi, wi), ("j", xj, vj, wj)):
         for k, a in enumerate("xyz"):

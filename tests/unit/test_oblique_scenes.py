@@ -28,11 +28,12 @@ def test_wall_segment_renders_every_placeholder_with_numbers(tmp_path):
     for name in ("segment_1.in", "segment_1_contact.in", "segment_1_tangential.in"):
         assert not PLACEHOLDER.search((tmp_path / name).read_text()), name
     deck = (tmp_path / "segment_1.in").read_text()
-    assert "include         segment_1_tangential.in\ninclude         segment_1_contact.in" in deck
+    assert "include         segment_1_contact.in\ninclude         segment_1_tangential.in" in deck
     tangential = (tmp_path / "segment_1_tangential.in").read_text()
     assert 'tangential_settings string "tangential_damping on"' in tangential
     # friction at (sphere k, wall) of a 4 x 4 table, zero elsewhere
     table = re.search(r'friction_table +string "([^"]*)"', tangential).group(1).split()
+    assert "fix friction    all property/global coefficientFriction" in tangential  # replaces the normal one
     assert np.array(table, dtype=float).reshape(4, 4)[:3, 3].tolist() == [0.3, 0.3, 0.3]
 
 
