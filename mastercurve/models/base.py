@@ -53,13 +53,15 @@ also names its skeleton's values (``deck_values``), the decks its skeleton
 includes, its observables from a final state (``observables``: a dict of
 arrays), its NumPy replica (``replica``) and its theory (``theory``), and sets
 ``tangential``: its rows name a tangential law (:class:`TangentialLaw`) whose
-fragment the skeleton includes beside the normal law's.
+fragment the skeleton includes after the normal law's.
 
 A tangential law (:class:`TangentialLaw`, registry ``TANGENTIAL_LAWS``) is
 LIGGGHTS' ``tangential <name>`` on top of a normal law: its config keys and
 plan columns, the normal laws it is verified on, its deck fragment
-(``liggghts_templates/contact_tangential_*.in``: the friction table and the
-variables ``tangential_model`` and ``tangential_settings`` of the wall line),
+(``liggghts_templates/contact_tangential_*.in``, included after the normal
+one: a ``fix friction`` table that replaces the normal fragment's frictionless
+one by its ID, and the variables ``tangential_model`` and ``tangential_settings``
+of the wall or pair line),
 the replica's per-case law and its ``kt / kn`` (for the sliding threshold).
 """
 
