@@ -73,3 +73,31 @@ def test_contract_fields():
         s = SCENES[scene]
         assert s.tangential and s.deck_values and s.replica and s.observables
     assert SCENES["contact"].state_columns == ("z", "vz") and SCENES["contact"].deck_values is None
+
+
+def test_kt_over_kn_of_each_normal_model():
+    rows = _wall().iloc[:1]
+    hertz = TANGENTIAL_LAWS["history"].kt_over_kn(rows)[0]
+    # rigid plane: 3 (1 - nu) / (2 - nu) (sliding.hertz_kt_over_kn), to round-off
+    assert abs(hertz - 3.0 * (1.0 - 0.33) / (2.0 - 0.33)) < 1e-12
+    hooke = _wall(SPEC._replace(model="hooke")).iloc[:1]
+    assert TANGENTIAL_LAWS["history"].kt_over_kn(hooke)[0] == 1.0
+    assert TANGENTIAL_LAWS["history"].kt_over_kn(hooke.assign(kt_to_kn=True))[0] == V.KT_TO_KN_USER
+
+
+def test_convergence_summary_on_a_known_power_law():
+    import pandas as pd
+
+    from mastercurve.studies.impact_convergence import observed_order, summarise
+
+    steps = np.array([50, 100, 200, 400, 800])
+    p, c = observed_order(steps, 0.4 / steps)
+    assert abs(p - 1.0) < 1e-12 and abs(c - 0.4) < 1e-12  # exact on an exact power law
+    rows = [{"setting": s, "quantity": q, "steps_per_contact": n, "error_max": k / n ** order, "restitution": e,
+             "replica_identical": True}
+            for s, e, k, order in (("damped", 0.5, 0.4, 1.0), ("erratic", 0.5, 0.1, 0.5), ("elastic", 1.0, 9.0, 1.0))
+            for q in ("e_t", "spin") for n in steps]
+    summary = summarise(pd.DataFrame(rows))
+    assert summary["settings"]["damped"]["e_t"]["steps_for_target"] in (4000, 4001)  # 0.4 / 1e-4, rounded up
+    assert summary["default_steps_per_contact"] == 4000  # elastic (e = 1) and order 0.5 left out
+    assert summary["not_asymptotic"] == ["erratic: e_t", "erratic: spin"]
