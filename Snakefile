@@ -4,6 +4,7 @@
 #   snakemake --cores 2 regression                    CI regression of the coefficients (docs/regression.md)
 #   snakemake --cores 2 hertz                         the Hertzian master curve (docs/hertz.md)
 #   snakemake --cores 2 figures                       every figure, for --report (make report)
+#   snakemake --cores 2 oblique                       Chung & Ooi's oblique-impact tests (docs/oblique.md)
 # Rules live in workflow/rules/; the config is validated in common.smk.
 
 import os
@@ -21,6 +22,7 @@ include: "workflow/rules/analyse.smk"
 include: "workflow/rules/precision.smk"
 include: "workflow/rules/regression.smk"
 include: "workflow/rules/hertz.smk"
+include: "workflow/rules/oblique.smk"
 
 
 rule all:
