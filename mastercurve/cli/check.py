@@ -119,10 +119,11 @@ class CheckReport:
     contacts: list
     issues: list
     notes: list
+    tangential: list = field(default_factory=list)  # a table over incidence angles per contact with friction
 
     def n_warnings(self):
         """Warnings and uninterpretable items (what ``--strict`` fails on)."""
-        return (sum(len(c.warnings) for c in self.contacts)
+        return (sum(len(c.warnings) for c in self.contacts) + sum(len(t.warnings) for t in self.tangential)
                 + sum(1 for i in self.issues if i.kind in ("warning", "unsupported")))
 
     def as_dict(self):
@@ -412,6 +413,11 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
         for rep in reports:
             if rep.kind == "wall":
                 rep.liggghts_status, rep.liggghts_reason = "not run", "--no-liggghts"
+    from .friction import tangential_check  # it reads the deck through this module's deck_lookup
+
+    tangential = tangential_check(deck, reports, binary=binary, workdir=None if workdir is None else
+                                  f"{workdir}/tangential", run_liggghts=run_liggghts, error_target=error_target)
     return CheckReport(deck=str(path), units=deck.units, timestep_s=deck.timestep_s,
                        gravity_m_per_s2=deck.gravity_m_per_s2, impact_speed_m_per_s=v, impact_speed_source=source,
-                       error_target=error_target, contacts=reports, issues=deck.issues, notes=notes)
+                       error_target=error_target, contacts=reports, issues=deck.issues, notes=notes,
+                       tangential=tangential)

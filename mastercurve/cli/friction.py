@@ -80,8 +80,10 @@ class TangentialTable:
 
 
 def _wall_model(deck, report):
+    """The deck's wall that a wall row of ``check`` stands for (the first of its distinct walls)."""
+    first = report.walls[0] if report.walls else {}
     for wall in deck.walls:
-        if wall.source == report.source and wall.line == report.source_line:
+        if wall.line == first.get("line") and wall.fix_id == first.get("fix") and wall.mesh_id == first.get("mesh"):
             return wall
     return None
 

@@ -21,6 +21,7 @@ from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
 from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
 from .check import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
+from .friction import format_tangential
 from .tables import format_number as _g
 from .tables import table as _table
 
@@ -287,6 +288,8 @@ def print_check(report, out):
             where = f"line {issue.line}" if issue.line else "deck"
             shown_file = "" if issue.file == report.deck else f" ({issue.file})"
             print(f"  {where}{shown_file}: {issue.kind.upper()}: {issue.message}", file=out)
+    if report.tangential:
+        print(format_tangential(report.tangential), file=out)
     print(f"{report.n_warnings()} warning(s)", file=out)
 
 
