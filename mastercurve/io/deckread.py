@@ -1070,6 +1070,9 @@ class _Reader:
                     found.cohesion = value
                     self.issue(number, "unsupported", f"{source}: cohesion {value} changes the normal force; "
                                                       "its effect on e is not included")
+                elif key == "rolling_friction" and value != "off":
+                    self.issue(number, "unsupported", f"{source}: rolling_friction {value} is not interpreted (its "
+                                                      "torque changes the rebound spin, not e)")
                 elif key == "surface" and value != "default":
                     self.issue(number, "unsupported", f"{source}: surface {value} is not interpreted")
                 k += 2
