@@ -30,7 +30,7 @@ from ..physics import verlet3d
 from ..physics.sliding import hertz_kt_over_kn
 from .base import NON_NEGATIVE, SWITCH, LawInputError, TangentialLaw, column
 
-NORMAL_MODELS = ("hooke", "hertz")  # the normal laws the replica follows (verlet3d.MODELS)
+NORMAL_MODELS = verlet3d.MODELS  # the normal laws the 3-D replica follows
 KT_TO_KN_MODELS = ("hooke",)  # ktToKnUser is registered by normal_model_hooke.h only
 COLUMNS = ("friction", "tangential_damping", "kt_to_kn")
 

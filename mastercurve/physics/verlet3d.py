@@ -108,7 +108,6 @@ INERTIA = 0.4  # fix_nve_sphere.cpp:68, moment of inertia prefactor of a sphere
 KT_TO_KN_USER = 0.285714286  # normal_model_hooke.h:271, literal used for ktToKnUser on ("2//7")
 SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875  # normal_model_hertz.h:236
 RIGID_WALL_YOUNGS_PA = 1.0e30  # wall modulus that leaves Y* and G* of spheres below 1e13 Pa bit-identical to rigid
-MODELS = ("hooke", "hertz")
 TEXTBOOK_OPTIONS = frozenset({"cap_after_damping", "no_friction_when_attractive", "incremental_stiffness"})
 _CHUNK_STEPS = 256  # steps between compactions of finished cases
 
@@ -120,10 +119,10 @@ class ContactLaw(NamedTuple):
     is ``ln e`` (``coeffRestLog``), ``beta`` is ``betaeff``, ``friction`` is
     ``mu``, ``char_vel_m_per_s`` is ``characteristicVelocity`` (``hooke`` only);
     ``kt_to_kn``, ``tangential_damping``, ``limit_force`` are booleans.
-    ``model`` is ``"hooke"`` or ``"hertz"`` for all cases.
+    ``model`` is the :class:`NormalModel` of all cases (``HOOKE`` or ``HERTZ``).
     """
 
-    model: str
+    model: "NormalModel"
     youngs_eff_Pa: np.ndarray
     shear_eff_Pa: np.ndarray
     log_restitution: np.ndarray
@@ -195,7 +194,7 @@ def contact_law(model, youngs_i, poisson_i, youngs_j, poisson_j, restitution, fr
 
     Parameters
     ----------
-    model : {"hooke", "hertz"}
+    model : NormalModel or {"hooke", "hertz"}
         ``model hooke`` or ``model hertz`` (both with ``tangential history``).
     youngs_i, poisson_i, youngs_j, poisson_j : array_like, shape (n,)
         ``youngsModulus`` (Pa) and ``poissonsRatio`` of the two atom types
@@ -207,8 +206,10 @@ def contact_law(model, youngs_i, poisson_i, youngs_j, poisson_j, restitution, fr
     kt_to_kn, tangential_damping, limit_force : bool or array_like of bool
         The model switches ``ktToKnUser`` (``hooke`` only), ``tangential_damping``, ``limitForce``.
     """
-    if model not in MODELS:
-        raise ValueError(f"model {model!r}: one of {MODELS}")
+    if isinstance(model, str):
+        if model not in NORMAL_MODELS:
+            raise ValueError(f"model {model!r}: one of {MODELS}")
+        model = NORMAL_MODELS[model]
     y = youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
     n = np.broadcast_shapes(y.shape, np.shape(restitution), np.shape(friction), np.shape(char_vel_m_per_s),
                             np.shape(kt_to_kn), np.shape(tangential_damping), np.shape(limit_force))
@@ -284,6 +285,29 @@ class _Diag:
         return d
 
 
+class NormalModel(NamedTuple):
+    """How a normal model's ``(kn, kt, gamman, gammat)`` are formed: once per contact (``constant(law,
+    reff, meff)``) or at every step from the overlap (``at_overlap(law, reff, meff, deltan)``)."""
+
+    name: str
+    constant: object = None
+    at_overlap: object = None
+
+    def __str__(self):
+        return self.name
+
+
+HOOKE = NormalModel("hooke", constant=hooke_coefficients)  # normal_model_hooke.h: constant over a contact
+HERTZ = NormalModel("hertz", at_overlap=_hertz_coefficients)  # normal_model_hertz.h: kn, kt ~ sqrt(deltan)
+NORMAL_MODELS = {m.name: m for m in (HOOKE, HERTZ)}  # the normal models replayed, by LIGGGHTS' name
+MODELS = tuple(NORMAL_MODELS)
+
+
+def _constants(law, reff, meff):
+    """The per-contact coefficients of a normal model that has them (None: formed at every step)."""
+    return None if law.model.constant is None else law.model.constant(law, reff, meff)
+
+
 def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, shear, reff, meff, shearupdate,
              dt, textbook, diag):
     """Normal and tangential force of the touching cases (``surface_model_default.h``, normal model,
@@ -296,10 +320,10 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     else:
         wr = (cri[:, None] * wi + crj[:, None] * wj) * rinv[:, None]
     vtr = _cross_sub(vt, d, wr)
-    if law.model == "hooke":
+    if consts is not None:
         kn, kt, gamman, gammat = consts
     else:
-        kn, kt, gamman, gammat = _hertz_coefficients(law, reff, meff, deltan_n)
+        kn, kt, gamman, gammat = law.model.at_overlap(law, reff, meff, deltan_n)
     fn_damping = -gamman * vn
     fn_contact = kn * deltan_n
     fn = fn_damping + fn_contact
@@ -424,7 +448,7 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
     dt = _arr(dt_s, n).copy()
     steps = _cases(n_steps, n)
     lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
-    consts = hooke_coefficients(lw, r, m) if lw.model == "hooke" else None
+    consts = _constants(lw, r, m)
     return _run([x], [v], [w], [r], [m], dt, steps, lw, consts, gravity_m_per_s2, textbook, pair=False)
 
 
@@ -451,7 +475,7 @@ def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad
     lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
     reff = ri * rj / (ri + rj)  # normal_model_hooke.h:236
     meff = mi * mj / (mi + mj)  # pair_gran_base.h:384
-    consts = hooke_coefficients(lw, reff, meff) if lw.model == "hooke" else None
+    consts = _constants(lw, reff, meff)
     return _run([xi, xj], [vi, vj], [wi, wj], [ri, rj], [mi, mj], dt, steps, lw, consts, 0.0, textbook, pair=True)
 
 
