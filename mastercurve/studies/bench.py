@@ -48,7 +48,7 @@ from ..physics.linear import exact_rebound
 from ..physics.paper import PAPER_DT_S
 from ..pipeline.plan import plan_cases
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]  # the repository (mastercurve/studies/bench.py)
 PAPER_CONFIG = REPO / "config" / "paper.yaml"
 PAPER_METHOD_SAMPLE = 4  # cases run the paper's way
 PAPER_METHOD_STEPS = 2_000_000  # steps measured per sampled case (of about 9e7 for a whole drop)
