@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..io.deckvalues import pair_table
-from ..physics.hertz import VISCOELASTIC_EXPONENT, hertz_stiffness_parameters, hertz_stiffness_wall_force
+from ..physics.hertz import VISCOELASTIC_EXPONENT, damping_group, hertz_stiffness_parameters, hertz_stiffness_wall_force
 from ..physics.inverse import invert_decreasing
 from .base import NON_NEGATIVE, POSITIVE, ContactLaw, column
 from ._hertz_family import COMMON, HERTZ_COLUMNS, finish, reference
@@ -65,7 +65,6 @@ def calibrate(rows, e_target, gravity_m_per_s2):
 def _gamman_scale(row):
     """``gamman`` at which ``alpha`` (eq 2 of :mod:`mastercurve.physics.hertz`) is 1: the search's unit."""
     trial = derive(row.assign(gamman_hertz=1.0))
-    from ..physics.hertz import damping_group
     alpha_per_unit = damping_group(column(trial, "mass"), column(trial, "k_hertz"), column(trial, "damping_hertz"),
                                    VISCOELASTIC_EXPONENT, column(trial, "impact_speed"))
     return float(1.0 / alpha_per_unit[0])

@@ -130,7 +130,7 @@ def _timeline(run_dir, epoch, wall_s):
 def start_up(workdir, repeats):
     """Fixed costs: Snakemake's dry run of the paper grid (start-up, parse with the plan, DAG), the plan
     alone (what parsing computes), and the Python start-up of one script job (minimum of repeats)."""
-    from .config import load_schema, validated_config
+    from ..pipeline.config import load_schema, validated_config
 
     cmd = _pipeline_cmd(PAPER_CONFIG) + ["--directory", str(workdir / "dry"), "--dry-run"]
     subprocess.run(cmd, check=True, capture_output=True)  # warm-up
