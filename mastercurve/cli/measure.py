@@ -19,7 +19,7 @@ import numpy as np
 from ..io.batch import simulate_batch
 from ..models import SCENES
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2
-from ..pipeline.config import ConfigError
+from ..pipeline.errors import ConfigError
 from ..pipeline.plan import plan_cases
 
 ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS process

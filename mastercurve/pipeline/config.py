@@ -9,15 +9,12 @@ import jsonschema
 import yaml
 
 from ..models import DEFAULT_LAW, OLD_SPELLINGS
+from .errors import ConfigError  # noqa: F401 (raised here, and part of this module's interface)
 
 # YAML 1.2 (and JSON) read 1e-4 and 1.0e3 as numbers; PyYAML (YAML 1.1) reads
 # them as strings.  Numbers written either way mean the same to a user.
 _YAML12_FLOAT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$")
 _TEXT_KEYS = {"name", "liggghts", "sweep_groups", "model"}
-
-
-class ConfigError(ValueError):
-    """A config value the pipeline refuses; the message names the key and what is valid."""
 
 
 def coerce_numbers(value, key=None):

@@ -27,7 +27,7 @@ import pandas as pd
 from ..models import DEFAULT_LAW, LAWS, LawInputError, law_columns, law_named, scene_named
 from ..models.base import POSITIVE, Bound
 from ..physics.linear import impact_speed_m_per_s, sphere_mass_kg
-from ..pipeline.config import ConfigError
+from .errors import ConfigError
 
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
 # Smallest steps per contact keeping max |e_liggghts - e_exact| <= 1e-4 over the paper grid

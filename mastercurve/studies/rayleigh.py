@@ -20,7 +20,7 @@ from ..io.batch import simulate_batch
 from ..models import LAWS
 from ..physics.timestep_criteria import rayleigh_time_s
 from ..pipeline.cases import assemble_cases
-from ..pipeline.config import ConfigError
+from ..pipeline.errors import ConfigError
 from ..pipeline.plan import plan_cases
 from ..pipeline.references import compute_references
 
