@@ -26,20 +26,22 @@ A contact law (:class:`ContactLaw`) must
    (its contact time scale) and its Pi group ``pi_column``;
 5. ``liggghts_force(overlap, vn, p1, p2, radius, mass)``: the normal force
    operation for operation as LIGGGHTS computes it (before ``limitForce``);
-6. ``reference(cases, gravity_m_per_s2, limit_force, steps_per_contact)``:
-   the reference rebound of each row (a
-   :class:`~mastercurve.physics.linear.Rebound`), the closed form where one
+6. ``reference(cases, gravity_m_per_s2, steps_per_contact=None)``: the
+   reference rebound of each row with the contact end of its ``limit_force``
+   (a :class:`~mastercurve.physics.linear.Rebound`), the closed form where one
    exists (``closed_form``) or the accurate RK4 of
-   :mod:`mastercurve.physics.accurate` at ``steps_per_contact``
-   (``None``: the law's reference accuracy);
-7. ``largest_stable_dt(cases)``: the largest time step at which LIGGGHTS'
-   scheme stays stable for each row;
+   :mod:`mastercurve.physics.accurate` at ``steps_per_contact`` (``None``: the
+   law's reference accuracy); ``e_no_gravity(cases)``: its e without gravity;
+7. ``stable(cases, dt_s)`` and ``largest_stable_dt(cases)``: whether LIGGGHTS'
+   scheme stays stable at ``dt_s``, and the largest such time step, per row;
 8. ``scheme_error_coefficient`` ``C``: LIGGGHTS' ``|e - e_ref|`` is about
    ``C / N`` at ``N`` steps per ``t_contact`` (measured; its source in a comment);
 9. ``collapse_constant`` ``lambda``: ``e(Pi) = e_lin(lambda Pi)`` onto the
    linear master curve without gravity (``None`` if the law does not collapse);
-10. ``from_deck(lookup)``: its config keys from a user's deck
-    (:class:`DeckLookup`), raising :class:`LawInputError` naming what is missing;
+10. ``from_deck(lookup)``: ``(keys, notes)``, its config keys from a user's
+    deck (:class:`DeckLookup`), raising :class:`LawInputError` naming what is
+    missing (``complete_from_deck`` and ``deck_notes`` where a key needs ``m*``
+    or a table is stated but unused);
 11. ``calibrate(rows, e_target, gravity_m_per_s2)``: the value of its
     ``calibrated_key`` that gives the target rebound, and ``snippet(row)``:
     LIGGGHTS lines to paste;
