@@ -2,7 +2,10 @@
 # The cases are rows of the registry's scene oblique_wall (mastercurve.models.oblique) with
 # model hertz and tangential history; the batches run through the same LIGGGHTS entry point as
 # the master curve's (scripts/simulate_batch.py).  docs/oblique.md.
-from mastercurve.studies.chung_ooi import load_config as _load_impact_config, plan_impacts as _plan_impacts
+from mastercurve.studies.chung_ooi import (
+    load_config as _load_impact_config,
+    plan_impacts as _plan_impacts,
+)
 
 IMPACT_CONFIG = os.path.join(workflow.basedir, "config/chung_ooi_2011.yaml")
 IMPACT_BATCHES = batch_names(_plan_impacts(_load_impact_config(IMPACT_CONFIG)))
@@ -64,7 +67,9 @@ rule oblique_replica:
 rule oblique_table:
     input:
         plan="results/oblique/plan.csv",
-        states=expand("results/oblique/batches/{batch}/states.csv", batch=IMPACT_BATCHES),
+        states=expand(
+            "results/oblique/batches/{batch}/states.csv", batch=IMPACT_BATCHES
+        ),
         replica="results/oblique/replica.csv",
     output:
         table="results/oblique.csv",
