@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pandas as pd
 
-from ..models import LAWS, LawInputError
+from ..models import LAWS
 from ..models.base import ERROR_TARGET, POSITIVE
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, sphere_mass_kg
 from .measure import SceneCase, measure_restitution

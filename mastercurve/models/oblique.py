@@ -88,15 +88,22 @@ def _vectors(rows, prefix):
     return np.column_stack([column(rows, f"{prefix}{a}0") for a in "xyz"])
 
 
-def deck_values(rows, dump_file, contact_deck, tangential_deck):
-    """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
+def _segment_rows(rows, what):
+    """A segment's rows sorted by ``sphere`` (1..n), checked to share ``dt`` and ``n_steps``."""
     rows = rows.sort_values("sphere")
     n = len(rows)
     if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
         raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
     for name in ("dt", "n_steps"):
         if rows[name].nunique() != 1:
-            raise LawInputError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share {name}")
+            raise LawInputError(f"segment {rows.iloc[0]['segment']}: {what} of a segment must share {name}")
+    return rows
+
+
+def deck_values(rows, dump_file, contact_deck, tangential_deck):
+    """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
+    rows = _segment_rows(rows, "spheres")
+    n = len(rows)
     x0, v0, w0 = positions(rows), _vectors(rows, "v"), _vectors(rows, "w")
     d = column(rows, "diameter")
     d_max = float(d.max())
@@ -209,13 +216,8 @@ def _pair_vectors(rows, prefix, which):
 
 def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
     """Values of ``oblique_spheres.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
-    rows = rows.sort_values("sphere")
+    rows = _segment_rows(rows, "pairs")
     n = len(rows)
-    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
-        raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
-    for name in ("dt", "n_steps"):
-        if rows[name].nunique() != 1:
-            raise LawInputError(f"segment {rows.iloc[0]['segment']}: pairs of a segment must share {name}")
     xi, xj = pair_positions(rows)
     vi, vj = _pair_vectors(rows, "v", "i"), _pair_vectors(rows, "v", "j")
     wi, wj = _pair_vectors(rows, "w", "i"), _pair_vectors(rows, "w", "j")

@@ -6,7 +6,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 from ..io.files import atomic_path  # noqa: E402
 from ..studies.parity import E_RANGES, PREDICTORS  # noqa: E402

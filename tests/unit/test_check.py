@@ -18,7 +18,7 @@ from mastercurve.cli.check import analyse_contacts
 from mastercurve.cli.main import main
 from mastercurve.io.deckread import read_deck
 from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, coefficient_restitution_for,
-                                       gravity_group, hertz_contact_time_s, hertz_parameters_from_material,
+                                       hertz_contact_time_s, hertz_parameters_from_material,
                                        hertz_rebound, hertz_stiffness_parameters, restitution_hertz)
 from mastercurve.physics.linear import sphere_mass_kg
 
