@@ -22,7 +22,6 @@ from .deckvalues import FileName, Table, pair_table  # noqa: F401 (the value typ
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
 BATCH_TEMPLATE = "batch.in"
-INCLUDED_DECKS = ("place_spheres.in",)  # copied beside the rendered decks as they are
 PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 _FILE_NAME = re.compile(r"^[A-Za-z0-9_]+\.[A-Za-z0-9]+$")
 SPACING_PER_DIAMETER = 3.0  # sphere centres this many diameters apart: they never meet

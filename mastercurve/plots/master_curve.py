@@ -9,6 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..io.files import atomic_path  # noqa: E402
+from ..models import DEFAULT_LAW, LAWS  # noqa: E402
 from ..physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
                              restitution_of_damping_ratio)
 from ..physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
@@ -126,7 +127,8 @@ def work_precision_figure(records, path):
             axes[0].loglog(paper["seconds_per_case"], paper["err_max"], "*", color=color, ms=14, mec="k",
                            label=f"{label.split(' (')[0].split(' of ')[0]} at the paper's dt = 1e-8 s")
     n = np.array([8.0, 8192.0])
-    axes[1].loglog(n, 0.6 / n, "k:", lw=1, label=r"$0.6\,N^{-1}$")
+    c = LAWS[DEFAULT_LAW].scheme_error_coefficient  # LIGGGHTS' error law for the paper's contact law
+    axes[1].loglog(n, c / n, "k:", lw=1, label=rf"${c:g}\,N^{{-1}}$")
     axes[1].loglog(n, 0.5 * (8.0 / n) ** 4 * 1e-3, "k--", lw=1, label=r"$\propto N^{-4}$")
     axes[1].axhline(1e-4, color="0.5", lw=0.8)
     axes[0].axhline(1e-4, color="0.5", lw=0.8)

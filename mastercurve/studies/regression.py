@@ -27,13 +27,14 @@ import numpy as np
 import yaml
 
 from ..io.files import write_text
+from ..models import DEFAULT_LAW, LAWS
 from ..physics.fit import fit_cubic
 from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11
 from ..studies.master_curve import COEFFICIENT_NAMES, FIT_PI_RANGE, fit_points
 
-# max |e_liggghts - e_exact| * N over the paper grid (Pi <= 1, 13,295 rebounding cases,
-# NumPy replica = LIGGGHTS bit for bit): 0.579 at N = 1024, 0.580 at N = 2048; rounded up.
-E_ERROR_CONSTANT = 0.6
+# the regression's law is the paper's (hooke/stiffness): its C, max |e_liggghts - e_exact| * N over the
+# paper grid (0.579 at N = 1024, 0.580 at N = 2048), rounded up, stated once in its law module
+E_ERROR_CONSTANT = LAWS[DEFAULT_LAW].scheme_error_coefficient
 MACHINE_EPS = float(np.finfo(float).eps)
 PAPER_ROUNDING = 0.05  # eq 11's coefficients are printed to one decimal: each is within +-0.05
 PAPER_SCAN_MIN_PI = 0.3  # shortest fitting range [0, Pi_max] scanned against the paper

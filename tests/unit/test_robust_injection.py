@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 
 from mastercurve.pipeline.config import key_path, load_schema, validated_config
-from mastercurve.io.deck import BATCH_TEMPLATE, INCLUDED_DECKS, PLACEHOLDER, DeckError, read_template, render_batch
+from mastercurve.io.deck import BATCH_TEMPLATE, PLACEHOLDER, DeckError, read_template, render_batch
 from mastercurve.models import LAWS, SCENES
 from mastercurve.pipeline.plan import ConfigError, plan_cases
 
@@ -73,7 +73,8 @@ def assert_decks_clean(workdir):
         elif path.name == "batch.in":
             assert batch.fullmatch(text), path
         else:
-            assert path.name in INCLUDED_DECKS and text == read_template(path.name), path
+            included = {d for scene in SCENES.values() for d in scene.included_decks}
+            assert path.name in included and text == read_template(path.name), path
 
 
 @pytest.mark.parametrize("path", FIELDS, ids=[".".join(map(str, f)) for f in FIELDS])
