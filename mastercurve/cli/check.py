@@ -11,8 +11,10 @@ LIGGGHTS does (``law.from_deck``).  Then, the same way for every law:
   without gravity for particle-particle contacts, reduced to one sphere with
   ``m* = m_i m_j / (m_i + m_j)`` and ``R* = R_i R_j / (R_i + R_j)`` (a pair in
   free flight feels no net gravity in its relative motion);
-* LIGGGHTS' own e on the pipeline's single-sphere scene at the deck's dt and
-  impact speed (particle-wall contacts), all contacts in one LIGGGHTS process;
+* LIGGGHTS' own e at the deck's dt and impact speed, all contacts in one
+  LIGGGHTS process: a particle-wall contact on the registry's scene
+  ``contact`` (one sphere on a plane), a particle-particle contact on
+  ``head_on`` (the two spheres meeting head-on, no gravity);
 * steps per contact, the expected error ``C / N`` of the law, its stability
   limit, peak overlap over radius, and warnings.
 """
@@ -342,30 +344,34 @@ def _evaluate(law, rows, g, dt, reports, error_target):
                      f"at {rep.impact_speed_m_per_s:g} m/s")
 
 
-def measure_walls(deck, reports, binary=None, workdir=None):
-    """LIGGGHTS' e on the single-sphere scene for every evaluated particle-wall contact, in one process (in place).
+def measure_contacts(deck, reports, binary=None, workdir=None):
+    """LIGGGHTS' e for every evaluated contact of the deck, all in one LIGGGHTS process (in place).
 
-    Each contact runs at the deck's dt and impact speed with the gravity it
-    feels into its wall (none: started at the impact speed, e = vz / v0).  A
-    mesh face and a cylinder use the particle's radius and no wall curvature
-    in LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene is the same
+    Particle-wall contacts run on the registry's scene ``contact`` (one sphere
+    on a plane) at the deck's dt and impact speed with the gravity it feels
+    into its wall (none: started at the impact speed, e = vz / v0).  A mesh
+    face and a cylinder use the particle's radius and no wall curvature in
+    LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene is the same
     contact; edge and corner contacts of a mesh are not covered.
+    Particle-particle contacts run on the scene ``head_on``
+    (:mod:`mastercurve.models.pair`): the two spheres, their sizes, densities
+    and material types, meeting head-on at the impact speed without gravity.
     """
     items = []
     for k, rep in enumerate(reports):
-        if rep.kind != "wall":
-            continue
         if not rep.keys or deck.timestep_s is None:
             rep.liggghts_status, rep.liggghts_reason = "not measured", "contact or timestep not known"
             continue
         if rep.overlap_max_over_radius > 1.0:
             rep.liggghts_status = "not measured"
-            rep.liggghts_reason = "peak overlap > radius: LIGGGHTS' plane wall pushes the sphere through"
+            rep.liggghts_reason = ("peak overlap > radius: LIGGGHTS' plane wall pushes the sphere through"
+                                   if rep.kind == "wall" else "peak overlap > the smaller radius")
             continue
+        partner = None if rep.kind == "wall" else (rep.density_kg_per_m3[1], 2.0 * rep.radius_m[1])
         items.append((k, SceneCase(model=rep.model, keys=rep.keys, rho_kg_per_m3=rep.density_kg_per_m3[0],
                                    diameter_m=2.0 * rep.radius_m[0], impact_speed_m_per_s=rep.impact_speed_m_per_s,
                                    gravity_m_per_s2=rep.gravity_normal_m_per_s2, dt_s=deck.timestep_s,
-                                   limit_force=rep.limit_force)))
+                                   limit_force=rep.limit_force, partner=partner)))
     for (k, _), meas in zip(items, measure_restitution([c for _, c in items], binary=binary, workdir=workdir)):
         reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
         reports[k].liggghts_reason = meas.reason
@@ -400,19 +406,14 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
         notes.append("the deck has no 'fix gravity ... vector': particle-wall e is computed without gravity")
     if deck.pair is not None:
         notes.append("particle-particle contacts: reference e without gravity with m* = m_i m_j / (m_i + m_j) and "
-                     "R* = R_i R_j / (R_i + R_j); overlap over the smaller radius; not measured by LIGGGHTS (its "
-                     "scene is a sphere on a wall)")
+                     "R* = R_i R_j / (R_i + R_j); overlap over the smaller radius; measured by LIGGGHTS on the two "
+                     "spheres meeting head-on")
     reports = analyse_contacts(deck, v, error_target)
-    for rep in reports:
-        if rep.kind == "pair":
-            rep.liggghts_status = "not measured"
-            rep.liggghts_reason = "the LIGGGHTS scene is a sphere on a wall; pairs: reference e only"
     if run_liggghts:
-        measure_walls(deck, reports, binary=binary, workdir=workdir)
+        measure_contacts(deck, reports, binary=binary, workdir=workdir)
     else:
         for rep in reports:
-            if rep.kind == "wall":
-                rep.liggghts_status, rep.liggghts_reason = "not run", "--no-liggghts"
+            rep.liggghts_status, rep.liggghts_reason = "not run", "--no-liggghts"
     from .friction import tangential_check  # it reads the deck through this module's deck_lookup
 
     tangential = tangential_check(deck, reports, binary=binary, workdir=None if workdir is None else

@@ -1,4 +1,4 @@
-"""Measure e with the real LIGGGHTS on the pipeline's scene, for contacts given one by one.
+"""Measure e with the real LIGGGHTS on the pipeline's scenes, for contacts given one by one.
 
 A thin bridge from a list of contacts (a user's material, or the contacts read
 from a user's deck) to the pipeline's own planner
@@ -27,12 +27,15 @@ ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS pro
 
 @dataclass
 class SceneCase:
-    """One sphere-on-wall contact to measure (SI units).
+    """One contact to measure (SI units): a sphere on a wall, or a sphere meeting a partner head-on.
 
     ``model`` is a law of the registry and ``keys`` its config keys (for
     ``hooke/stiffness``: ``kappa`` and ``eta``; for ``hertz``:
-    ``youngs_modulus``, ``poisson_ratio``, the wall's, ``e``; ...).  Give the
-    time step either as ``dt_s`` or as ``steps_per_contact``.
+    ``youngs_modulus``, ``poisson_ratio``, the wall's (the partner's), ``e``;
+    ...).  Give the time step either as ``dt_s`` or as ``steps_per_contact``.
+    With ``partner = (rho_j, diameter_j)`` the case is the registry's scene
+    ``head_on`` (no gravity; ``impact_speed_m_per_s`` is the relative speed);
+    otherwise ``contact``, a sphere on the wall.
     """
 
     model: str
@@ -44,6 +47,7 @@ class SceneCase:
     dt_s: float | None = None
     steps_per_contact: float | None = None
     limit_force: bool = False
+    partner: tuple | None = None  # (density kg/m^3, diameter m) of sphere j: a particle-particle contact
 
 
 @dataclass
@@ -62,10 +66,14 @@ class Measurement:
 def _group(case, index):
     timestep = {"dt_s": float(case.dt_s)} if case.dt_s is not None else {
         "steps_per_contact": float(case.steps_per_contact)}
-    return {"name": f"contact{index}", "model": case.model, "rho": float(case.rho_kg_per_m3),
-            "diameter": float(case.diameter_m), "impact_speed": float(case.impact_speed_m_per_s),
-            "gravity": float(case.gravity_m_per_s2), "timestep": timestep,
-            "limit_force": bool(case.limit_force)} | {k: float(v) for k, v in case.keys.items()}
+    group = {"name": f"contact{index}", "model": case.model, "rho": float(case.rho_kg_per_m3),
+             "diameter": float(case.diameter_m), "impact_speed": float(case.impact_speed_m_per_s),
+             "timestep": timestep, "limit_force": bool(case.limit_force)}
+    if case.partner is None:
+        group["gravity"] = float(case.gravity_m_per_s2)
+    else:  # the pair scene: no gravity
+        group |= {"scene": "head_on", "rho_j": float(case.partner[0]), "diameter_j": float(case.partner[1])}
+    return group | {k: float(v) for k, v in case.keys.items()}
 
 
 def measure_restitution(cases, binary=None, workdir=None):
@@ -107,9 +115,11 @@ def measure_restitution(cases, binary=None, workdir=None):
         for row, e_k, stuck in zip(rows.itertuples(), e, in_contact):
             k = index_of_group[int(row.case_id)]
             status = "stuck" if stuck else "ok"
-            reason = "still on the wall at the end of the run" if stuck else ""
+            pair = SCENES[scene].atoms_per_case == 2
+            reason = ("still in contact" if pair else "still on the wall") + " at the end of the run" if stuck else ""
             if not np.isfinite(e_k):
-                status, reason = "not measured", "LIGGGHTS left the sphere's centre below the wall plane"
+                status, reason = "not measured", ("LIGGGHTS left an overlap deeper than R*" if pair else
+                                                  "LIGGGHTS left the sphere's centre below the wall plane")
             results[k] = Measurement(float(e_k), float(row.dt), float(row.steps_per_contact), int(row.n_steps),
                                      status, reason)
     return results

@@ -11,11 +11,11 @@ is one module here, one entry below, one deck fragment in
 
 from __future__ import annotations
 
-from . import hertz, hertz_stiffness, hooke, hooke_stiffness, oblique, tangential_history, wall
+from . import hertz, hertz_stiffness, hooke, hooke_stiffness, oblique, pair, tangential_history, wall
 from .base import ContactLaw, LawInputError, Scene, TangentialLaw  # noqa: F401 (the contracts)
 
 LAWS = {law.name: law for law in (hooke_stiffness.LAW, hooke.LAW, hertz.LAW, hertz_stiffness.LAW)}
-SCENES = {scene.name: scene for scene in wall.SCENES + oblique.SCENES}
+SCENES = {scene.name: scene for scene in wall.SCENES + pair.SCENES + oblique.SCENES}
 TANGENTIAL_LAWS = {law.name: law for law in (tangential_history.LAW,)}  # LIGGGHTS' `tangential <name>`
 DEFAULT_LAW = "hooke/stiffness"  # a config group without `model`
 # spellings of earlier versions (config `model`, plan and cases.csv `model` values)
@@ -36,6 +36,11 @@ def scene_named(name, where="scene"):
     if name in SCENES:
         return SCENES[name]
     raise LawInputError(f"{where} = {name!r}: valid are {', '.join(SCENES)}")
+
+
+def scene_columns():
+    """Every plannable scene's own plan columns (its config keys), in registry order, each once."""
+    return list(dict.fromkeys(k for scene in SCENES.values() if scene.plannable for k in scene.keys))
 
 
 def law_columns():

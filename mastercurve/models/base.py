@@ -52,8 +52,12 @@ A contact law (:class:`ContactLaw`) must
 A scene (:class:`Scene`) must supply the start state and run length of its
 cases (``start``: a dict of plan columns, ``t_run`` among them), its deck
 skeleton and dump columns, its observable (``observe``: e from a LIGGGHTS or
-replica frame) and its reduction to the reference problem (``reduce``: ``m*``,
-``R*`` and the gravity into the contact).  A 3-D scene (the oblique impacts)
+replica frame) and its reduction to the reference problem (``reduce``: the
+plan columns ``mass`` = ``m*`` and ``radius`` = ``R*`` of the one sphere on a
+wall that the law's ``derive`` and ``reference`` then see).  A scene the
+planner serves (``plannable``) may add config keys of its own (``keys``, e.g.
+the partner sphere of ``head_on``) and may be ``gravity_free`` (its groups give
+``impact_speed`` and run without gravity).  A 3-D scene (the oblique impacts)
 also names its skeleton's values (``deck_values``), the decks its skeleton
 includes, its observables from a final state (``observables``: a dict of
 arrays), its NumPy replica (``replica``) and its theory (``theory``), and sets
@@ -194,7 +198,7 @@ class Scene:
     dump_columns: tuple
     start: Callable  # (cases, rebound, gravity) -> {plan column: array}: the start state and "t_run"
     observe: Callable  # (z, vz, cases, gravity) -> (e, in_contact) from a final frame of the cases (plan rows)
-    reduce: Callable  # (mass_i, radius_i, mass_j, radius_j, gravity_normal) -> (m*, R*, g)
+    reduce: Callable  # (cases) -> {"mass": m*, "radius": R*}: the reference problem's sphere, per plan row
     own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
     replay: bool = True  # the replica takes every step (bit for bit) or jumps the free flight
     # (rows, dump_file, contact_deck, tangential_deck) -> skeleton values; None: io.deck.segment_values (the wall)
@@ -209,6 +213,9 @@ class Scene:
     # sphere k of type k and the state is its dump columns
     state_of_frame: Callable | None = None
     state_names: tuple = ()  # the state columns when state_of_frame builds them
+    keys: Mapping[str, Bound] = field(default_factory=dict)  # config keys (= plan columns) the scene adds
+    gravity_free: bool = False  # no gravity in the scene: its groups give impact_speed (planner)
+    plannable: bool = True  # config groups may name it (``scene:``); False: its study builds its rows
 
     @property
     def state_columns(self):

@@ -51,7 +51,9 @@ import pandas as pd
 
 from ..io.deckvalues import FileName, Table
 from ..physics import verlet3d
+from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.sliding import rigid_rebound
+from . import wall
 from .base import LawInputError, Scene, column
 
 TEMPLATE = "oblique_wall.in"
@@ -179,9 +181,15 @@ def theory(rows, observed):
                 "spin_change": np.where(mu > 0.0, r * (ref.omega - w0) / (mu * vn0), np.nan)}
 
 
-def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):
-    """The reference problem: the sphere itself on a rigid plane, no gravity."""
-    return mass_kg, radius_m, 0.0
+def reduce_to_wall(cases):
+    """The reference problem: the sphere itself on a rigid plane (no gravity in the scene)."""
+    return wall.reduce_to_wall(cases)
+
+
+def reduce_pair(cases):
+    """The reference problem of the pair: ``m* = m_i m_j / (m_i + m_j)``, ``R* = R_i R_j / (R_i + R_j)``."""
+    return {"mass": effective_mass_kg(column(cases, "mass_i"), column(cases, "mass_j")),
+            "radius": effective_radius_m(column(cases, "radius_i"), column(cases, "radius_j"))}
 
 
 def _observe_1d(z, vz, radius, h0, gravity):
@@ -299,16 +307,17 @@ def pair_observables(rows, state):
 
 OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres colliding with speeds and spins",
                         template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, observe=_observe_1d,
-                        reduce=lambda mi, ri, mj, rj, g: (mi * mj / (mi + mj), ri * rj / (ri + rj), 0.0),
+                        reduce=reduce_pair,
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
                         observables=pair_observables, replica=pair_replica, theory=None, tangential=True,
-                        atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE)
+                        atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
+                        plannable=False)
 
 
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
                      template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
                      reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
-                     theory=theory, tangential=True)
+                     theory=theory, tangential=True, plannable=False)
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)

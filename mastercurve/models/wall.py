@@ -16,7 +16,7 @@ The observable is the paper's ``e = sqrt(h / h0)`` with
 ``h = z - r + vz^2 / (2 g)`` (:func:`~mastercurve.physics.integrator.restitution_from_frame`);
 without gravity (a group's ``gravity: 0`` with its ``impact_speed``) it is ``vz / v0``.
 The reference problem is the sphere itself on the wall: ``m* = m``,
-``R* = r``, gravity into the wall (``fix_wall_gran_base.h``).
+``R* = r`` (:func:`reduce_to_wall`), gravity into the wall (``fix_wall_gran_base.h``).
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.integrator import restitution_from_frame
+from ..physics.linear import sphere_mass_kg
 from .base import Scene, column
 
 RUN_MARGIN = 0.02  # run past the reference contact end by this fraction of it (the planner adds a few steps)
@@ -65,9 +66,10 @@ def observe(z_m, vz_m_per_s, cases, gravity_m_per_s2):
     return np.where(g > 0, e, e_free), in_contact
 
 
-def reduce_to_wall(mass_kg, radius_m, gravity_normal_m_per_s2):
-    """The reference problem of a sphere on a wall: itself, with the gravity into the wall."""
-    return mass_kg, radius_m, gravity_normal_m_per_s2
+def reduce_to_wall(cases):
+    """The reference problem of a sphere on a wall: the sphere itself (``m = rho pi D^3 / 6``, ``R = D / 2``)."""
+    return {"mass": sphere_mass_kg(column(cases, "rho"), column(cases, "diameter")),
+            "radius": 0.5 * column(cases, "diameter")}
 
 
 CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impact speed", template=TEMPLATE,

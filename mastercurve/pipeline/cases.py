@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..models import SCENES, law_columns
+from ..models import SCENES, law_columns, scene_columns
 
 # Columns of results/cases.csv (a contract: README, tests and other rules rely on them).
 CONTRACT_COLUMNS = [
@@ -20,8 +20,11 @@ CONTRACT_COLUMNS = [
 
 
 def case_columns():
-    """``CONTRACT_COLUMNS``, then every other column a law of the registry owns: a new law only appends."""
-    return CONTRACT_COLUMNS + [c for c in law_columns() if c not in CONTRACT_COLUMNS]
+    """``CONTRACT_COLUMNS``, then every other column a law or a plannable scene of the registry owns.
+
+    A new law or scene only appends (the scene ``head_on`` appends its partner's ``rho_j``, ``diameter_j``).
+    """
+    return CONTRACT_COLUMNS + [c for c in law_columns() + scene_columns() if c not in CONTRACT_COLUMNS]
 
 
 CASE_COLUMNS = case_columns()  # with the laws of the registry as shipped

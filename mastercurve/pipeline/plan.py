@@ -24,9 +24,9 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..models import DEFAULT_LAW, LAWS, LawInputError, law_columns, law_named, scene_named
+from ..models import DEFAULT_LAW, LAWS, SCENES, LawInputError, law_columns, law_named, scene_columns, scene_named
 from ..models.base import POSITIVE, Bound
-from ..physics.linear import impact_speed_m_per_s, sphere_mass_kg
+from ..physics.linear import impact_speed_m_per_s
 from .errors import ConfigError
 
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
@@ -44,6 +44,9 @@ COST_PER_SPHERE_STEP_S = 1e-7
 COST_PER_SEGMENT_S = 2e-3
 SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": Bound(lambda a: a > 0, "> 0 m (the drop height)")}
 IMPACT_SPEED = Bound(lambda a: a > 0, "> 0 m/s")
+DEFAULT_SCENE = "contact"  # a config group without `scene`
+# the scenes a config group may name (`full_drop: true` adds the scene full_drop to a group's)
+GROUP_SCENES = [n for n, s in SCENES.items() if s.plannable and not s.own_segment]
 PLAN_COLUMNS = ["case_id", "group", "scene", "model", "rho", "diameter", "h0", "gravity", "limit_force", "mass",
                 "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0", "vz0", "t_run", "n_steps",
                 "segment", "sphere", "batch"]
@@ -85,8 +88,23 @@ def _group_rows(group, index, defaults):
     given = [k for k in law.one_of if k in group]
     if law.one_of and len(given) != 1:
         raise ConfigError(f"{where}: give exactly one of {' or '.join(map(repr, law.one_of))}, got {given}")
-    keys = dict(SPHERE_KEYS, **{k: b for k, b in law.keys.items() if k not in law.one_of or k in given})
+    name_of_scene = group.get("scene", DEFAULT_SCENE)
+    if name_of_scene not in GROUP_SCENES:
+        known = SCENES.get(name_of_scene)
+        why = "" if known is None or known.plannable else " (its study builds its cases)"
+        raise ConfigError(f"{where}.scene = {name_of_scene!r}{why}: valid are {', '.join(GROUP_SCENES)} "
+                          "(full_drop: true adds the whole drop)")
+    scene = SCENES[name_of_scene]
+    keys = dict(SPHERE_KEYS, **scene.keys, **{k: b for k, b in law.keys.items() if k not in law.one_of or k in given})
     gravity = float(group.get("gravity", defaults["gravity"]))
+    if scene.gravity_free:
+        if "gravity" in group and gravity != 0.0:
+            raise ConfigError(f"{where}: scene {scene.name} has no gravity (the relative motion of a free pair feels "
+                              f"none): gravity = {gravity!r} must be 0 or left out")
+        if "impact_speed" not in group:
+            raise ConfigError(f"{where}: scene {scene.name} needs impact_speed (m/s, the relative speed at first "
+                              "touch): it has no gravity to fall through h0")
+        gravity = 0.0
     if "impact_speed" in group:  # the speed at first touch given directly (h0 = v^2 / (2 g) where g > 0)
         if "h0" in group:
             raise ConfigError(f"{where}: give the impact as h0 (m) or as impact_speed (m/s), not both")
@@ -96,15 +114,21 @@ def _group_rows(group, index, defaults):
         raise ConfigError(f"{where}: gravity = 0 m/s^2: give impact_speed (m/s), a drop height h0 needs gravity")
     if gravity == 0.0 and group.get("full_drop", False):
         raise ConfigError(f"{where}: full_drop needs gravity > 0 (the sphere falls through h0)")
+    stray = [k for k in scene_columns() if k in group and k not in scene.keys]
+    if stray:
+        owners = [n for n, other in SCENES.items() if any(k in other.keys for k in stray)]
+        raise ConfigError(f"{where}: {stray} are keys of scene {' or '.join(owners)}, not of scene {scene.name} "
+                          "(set scene: to use them)")
     missing = [k for k in keys if k not in group and not (k == "h0" and "h0" in defaults)]
     if missing:
-        raise ConfigError(f"{where}: model {law.name} needs {missing}")
+        on = f" on scene {scene.name}" if scene.keys else ""
+        raise ConfigError(f"{where}: model {law.name}{on} needs {missing}")
     values = {k: expand_values(group.get(k, defaults.get(k)), f"{where}.{k}") for k in keys}
     for key, arr in values.items():
         bad = keys[key].first_bad(arr)
         if bad is not None:
             raise ConfigError(f"{where}.{key} = {bad!r}: must be {keys[key].text}")
-    values["scene"] = ["contact", "full_drop"] if group.get("full_drop", False) else ["contact"]
+    values["scene"] = [scene.name, "full_drop"] if group.get("full_drop", False) else [scene.name]
     if given:
         values["damping"] = values.pop(given[0])
     timestep = group.get("timestep", defaults["timestep"])
@@ -113,6 +137,7 @@ def _group_rows(group, index, defaults):
                 steps_per_contact_requested=timestep.get("steps_per_contact", np.nan),
                 dt_requested=timestep.get("dt_s", np.nan), where=where)
     order = tuple("impact_speed" if k == "h0" and "h0" not in values else k for k in law.product_order)
+    order += tuple(scene.keys)  # the scene's own keys vary fastest
     rows = []
     for combo in itertools.product(*(values[k] for k in order)):
         row = dict(base)
@@ -144,8 +169,14 @@ def _refuse_coarse_or_unstable(cases, law):
 def _derive(rows, law, gravity):
     """The planned columns of one law's rows of one ``gravity``: its own, dt, the reference, start state, run length."""
     cases = rows.copy()
-    cases["mass"] = sphere_mass_kg(cases["rho"].to_numpy(dtype=float), cases["diameter"].to_numpy(dtype=float))
-    cases["radius"] = 0.5 * cases["diameter"]
+    for column in scene_columns():
+        if column not in cases:
+            cases[column] = np.nan
+    cases["mass"], cases["radius"] = np.nan, np.nan
+    for name, part in cases.groupby("scene", sort=False):  # the reference problem's sphere (m*, R*)
+        sel = (cases["scene"] == name).to_numpy()
+        for column, values in scene_named(name).reduce(part).items():
+            cases.loc[sel, column] = values
     if "impact_speed" not in cases:
         cases["impact_speed"] = np.nan
     if "h0" not in cases:
@@ -192,7 +223,7 @@ def plan_cases(config):
     all_rows = pd.DataFrame(rows)
     parts = [_derive(part, LAWS[name], g) for (name, g), part in all_rows.groupby(["model", "gravity"], sort=False)]
     cases = pd.concat(parts).sort_index(kind="stable").reset_index(drop=True)
-    columns = PLAN_COLUMNS + [c for c in law_columns() if c not in PLAN_COLUMNS]
+    columns = PLAN_COLUMNS + [c for c in law_columns() + scene_columns() if c not in PLAN_COLUMNS]
     for column in columns:
         if column not in cases:
             cases[column] = np.nan

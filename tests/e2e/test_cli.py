@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from mastercurve.io.dump import read_last_frame
+from mastercurve.models import LAWS
 from mastercurve.physics.integrator import restitution_from_frame
 
 pytestmark = pytest.mark.liggghts
@@ -102,6 +103,39 @@ def test_calibrate_csv_table_and_snippet_round_trip(tmp_path):
     assert "fix m2 all property/global gamman_abs peratomtypepair 1 " in proc.stdout
 
 
+def run_pair_deck_itself(deck, tmp_path, radius_m, impact_speed_m_per_s, dt_s):
+    """Reference for the test: the test deck with two of its particles meeting head-on instead of the drop.
+
+    Its wall and gravity go; particle 1 moves at the impact speed towards particle 2, at rest half a step
+    away (as the scene ``head_on`` starts); e = (vx_2 - vx_1) / v0 of the last frame.
+    """
+    work = tmp_path / f"pair_{deck}"
+    work.mkdir()
+    out, skip = [], False
+    for line in (DECKS / deck).read_text().splitlines():
+        command = line.split("#")[0].split()
+        if skip or command[:2] in (["fix", "wall"], ["fix", "gravity"]):
+            skip = line.split("#")[0].rstrip().endswith("&")  # a continued line goes with its command
+            continue
+        if command[:1] == ["create_atoms"]:
+            gap = 0.5 * impact_speed_m_per_s * dt_s
+            line = (f"create_atoms 1 single 0.0 0.0 0.0 units box\n"
+                    f"create_atoms 1 single {2.0 * radius_m + gap!r} 0.0 0.0 units box")
+        elif command[:1] == ["velocity"]:
+            line = f"velocity all set 0.0 0.0 0.0 units box\nset atom 1 vx {impact_speed_m_per_s!r}"
+        elif command[:1] == ["write_dump"]:
+            line = 'write_dump all custom rebound.dump id type x vx modify format "%d %d %.17g %.17g"'
+        out.append(line)
+    (work / deck).write_text("\n".join(out) + "\n")
+    proc = subprocess.run(["liggghts", "-in", deck, "-log", "log.liggghts", "-screen", "none", "-nocite"], cwd=work,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, (work / "log.liggghts").read_text()[-2000:]
+    frame = read_last_frame(work / "rebound.dump", required=("id", "x", "vx"), n_atoms=2)
+    x, vx = frame.columns["x"], frame.columns["vx"]
+    assert x[1] - x[0] > 2.0 * radius_m, "the deck's run must end after the spheres separate"
+    return float((vx[1] - vx[0]) / impact_speed_m_per_s)
+
+
 @pytest.mark.parametrize("deck, radius_m, impact_speed", [
     ("hooke_stiffness_abs.in", 0.001, 1.0),
     ("hooke_stiffness_mass.in", 0.002, 2.0),
@@ -118,8 +152,14 @@ def test_check_against_the_deck_run_and_exact(deck, radius_m, impact_speed, tmp_
     # ... and against LIGGGHTS running the deck itself: the same contact to round-off
     e_deck = run_deck_itself(deck, tmp_path, radius_m, impact_speed)
     assert abs(wall["e_liggghts"] - e_deck) <= SAME_RUN_TOLERANCE
+    # the particle-particle contact: our head-on scene against the exact reduced problem, within 1 / N,
+    # and against LIGGGHTS running the deck's own pair contact (two of its particles meeting head-on)
     pairs = [c for c in report["contacts"] if c["kind"] == "pair"]
-    assert len(pairs) == 1 and pairs[0]["liggghts_status"] == "not measured"
+    assert len(pairs) == 1 and pairs[0]["liggghts_status"] == "ok"
+    pair = pairs[0]
+    assert abs(pair["e_liggghts"] - pair["e_exact"]) <= 1.0 / pair["steps_per_contact"]
+    e_pair_deck = run_pair_deck_itself(deck, tmp_path, radius_m, impact_speed, report["timestep_s"])
+    assert abs(pair["e_liggghts"] - e_pair_deck) <= SAME_RUN_TOLERANCE  # measured: 0 (the same doubles)
 
 
 def test_check_polydisperse_table():
@@ -252,3 +292,16 @@ def test_calibrate_snippet_check_round_trip_for_every_law(model, tmp_path):
     assert abs(wall["e_exact"] - 0.6) <= round_trip  # check reads back the contact that was calibrated
     assert abs(wall["e_liggghts"] - res["e_liggghts"]) <= SAME_RUN_TOLERANCE  # the same LIGGGHTS run
     assert wall["steps_per_contact"] == pytest.approx(n, rel=1e-12)
+
+
+def test_check_measures_every_contact_of_a_production_deck():
+    """mesh_chute.in (two STL meshes, a cylinder, two templates, four materials): all 9 distinct contacts,
+    6 particle-wall and 3 particle-particle, measured by LIGGGHTS in one process, each within 1.5 C / N of
+    the exact e (C = 0.6 for model hooke; N = 106 to 190 at the deck's dt)."""
+    report = run_json("check", DECKS / "mesh_chute.in")
+    contacts = report["contacts"]
+    assert len(contacts) == 9 and sorted({c["kind"] for c in contacts}) == ["pair", "wall"]
+    for c in contacts:
+        assert c["liggghts_status"] == "ok", c["contact"]
+        c_hooke = LAWS["hooke"].scheme_error_coefficient
+        assert abs(c["e_liggghts"] - c["e_exact"]) <= 1.5 * c_hooke / c["steps_per_contact"], c["contact"]

@@ -129,6 +129,14 @@ properties:
         timestep: {$ref: "#/$defs/timestep"}
         limit_force: {type: boolean}
         full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
+        scene:
+          enum: [contact, head_on]
+          description: >
+            contact (default): the sphere on the wall; head_on: the sphere meeting a partner
+            sphere j (rho_j, diameter_j; the wall's material keys are j's) head-on at
+            impact_speed, without gravity (mastercurve.models.pair)
+        rho_j: {$ref: "#/$defs/positive_values", description: "head_on: density of the partner sphere j in kg/m^3"}
+        diameter_j: {$ref: "#/$defs/positive_values", description: "head_on: diameter of the partner sphere j in m"}
       oneOf:
         # one branch per contact law (mastercurve.models.LAWS)
         - required: [kappa, eta]
