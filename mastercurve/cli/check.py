@@ -13,8 +13,9 @@ LIGGGHTS does (``law.from_deck``).  Then, the same way for every law:
   free flight feels no net gravity in its relative motion);
 * LIGGGHTS' own e at the deck's dt and impact speed, all contacts in one
   LIGGGHTS process: a particle-wall contact on the registry's scene
-  ``contact`` (one sphere on a plane), a particle-particle contact on
-  ``head_on`` (the two spheres meeting head-on, no gravity);
+  ``contact`` (one sphere on a plane) or, for a mesh wall, ``mesh_contact``
+  (on an STL mesh face), a particle-particle contact on ``head_on`` (the two
+  spheres meeting head-on, no gravity);
 * steps per contact, the expected error ``C / N`` of the law, its stability
   limit, peak overlap over radius, and warnings.
 """
@@ -96,6 +97,7 @@ class ContactReport:
     e_liggghts: float = math.nan
     liggghts_status: str = "not run"
     liggghts_reason: str = ""
+    liggghts_scene: str = ""  # the registry's scene LIGGGHTS measured it on (contact, mesh_contact, head_on)
     contact_time_s: float = math.nan
     steps_per_contact: float = math.nan
     expected_error: float = math.nan
@@ -347,12 +349,14 @@ def _evaluate(law, rows, g, dt, reports, error_target):
 def measure_contacts(deck, reports, binary=None, workdir=None):
     """LIGGGHTS' e for every evaluated contact of the deck, all in one LIGGGHTS process (in place).
 
-    Particle-wall contacts run on the registry's scene ``contact`` (one sphere
-    on a plane) at the deck's dt and impact speed with the gravity it feels
-    into its wall (none: started at the impact speed, e = vz / v0).  A mesh
-    face and a cylinder use the particle's radius and no wall curvature in
-    LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene is the same
-    contact; edge and corner contacts of a mesh are not covered.
+    Particle-wall contacts run at the deck's dt and impact speed with the
+    gravity they feel into their wall (none: started at the impact speed,
+    e = vz / v0): a contact that stands for a mesh wall on the registry's scene
+    ``mesh_contact`` (a sphere on the face of an STL mesh the project writes,
+    of the wall's material type), any other on ``contact`` (a sphere on a
+    primitive plane).  A cylinder uses the particle's radius and no wall
+    curvature in LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene is
+    the same contact; edge and corner contacts of a mesh are not covered.
     Particle-particle contacts run on the scene ``head_on``
     (:mod:`mastercurve.models.pair`): the two spheres, their sizes, densities
     and material types, meeting head-on at the impact speed without gravity.
@@ -368,13 +372,15 @@ def measure_contacts(deck, reports, binary=None, workdir=None):
                                    if rep.kind == "wall" else "peak overlap > the smaller radius")
             continue
         partner = None if rep.kind == "wall" else (rep.density_kg_per_m3[1], 2.0 * rep.radius_m[1])
+        scene = "mesh_contact" if any(w["style"] == "mesh" for w in rep.walls) else "contact"
         items.append((k, SceneCase(model=rep.model, keys=rep.keys, rho_kg_per_m3=rep.density_kg_per_m3[0],
                                    diameter_m=2.0 * rep.radius_m[0], impact_speed_m_per_s=rep.impact_speed_m_per_s,
                                    gravity_m_per_s2=rep.gravity_normal_m_per_s2, dt_s=deck.timestep_s,
-                                   limit_force=rep.limit_force, partner=partner)))
-    for (k, _), meas in zip(items, measure_restitution([c for _, c in items], binary=binary, workdir=workdir)):
+                                   limit_force=rep.limit_force, partner=partner, scene=scene)))
+    for (k, case), meas in zip(items, measure_restitution([c for _, c in items], binary=binary, workdir=workdir)):
         reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
         reports[k].liggghts_reason = meas.reason
+        reports[k].liggghts_scene = "head_on" if case.partner is not None else case.scene
 
 
 def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGET, run_liggghts=True, binary=None,

@@ -35,7 +35,8 @@ class SceneCase:
     ...).  Give the time step either as ``dt_s`` or as ``steps_per_contact``.
     With ``partner = (rho_j, diameter_j)`` the case is the registry's scene
     ``head_on`` (no gravity; ``impact_speed_m_per_s`` is the relative speed);
-    otherwise ``contact``, a sphere on the wall.
+    otherwise ``scene``: ``contact`` (a sphere on a primitive plane) or
+    ``mesh_contact`` (on an STL mesh wall).
     """
 
     model: str
@@ -48,6 +49,7 @@ class SceneCase:
     steps_per_contact: float | None = None
     limit_force: bool = False
     partner: tuple | None = None  # (density kg/m^3, diameter m) of sphere j: a particle-particle contact
+    scene: str = "contact"  # the wall scene of a particle-wall contact
 
 
 @dataclass
@@ -70,7 +72,7 @@ def _group(case, index):
              "diameter": float(case.diameter_m), "impact_speed": float(case.impact_speed_m_per_s),
              "timestep": timestep, "limit_force": bool(case.limit_force)}
     if case.partner is None:
-        group["gravity"] = float(case.gravity_m_per_s2)
+        group |= {"scene": case.scene, "gravity": float(case.gravity_m_per_s2)}
     else:  # the pair scene: no gravity
         group |= {"scene": "head_on", "rho_j": float(case.partner[0]), "diameter_j": float(case.partner[1])}
     return group | {k: float(v) for k, v in case.keys.items()}

@@ -1,4 +1,4 @@
-"""The sphere dropped onto a flat wall (Lim 2008): the scenes ``contact`` and ``full_drop``.
+"""The sphere dropped onto a flat wall (Lim 2008): the scenes ``contact``, ``full_drop`` and ``mesh_contact``.
 
 Both run in ``liggghts_templates/drop.in``: spheres in a row along x, far
 enough apart never to meet, above a primitive ``zplane`` wall of the last atom
@@ -11,6 +11,14 @@ type; only the final frame is dumped (``id type z vz``, 17 digits).
 * ``full_drop`` also falls the whole ``h0`` from rest and rises to the apex,
   so the shortcut is shown equal, not assumed; each case runs in a segment
   of its own (a shared segment could let an early bouncer fall back).
+
+* ``mesh_contact`` is ``contact`` on an STL mesh wall (``drop_mesh.in``:
+  ``fix mesh/surface file plane.stl`` of the wall's type and ``fix wall/gran
+  ... mesh``), the wall a user's deck builds from CAD.  A sphere on a face
+  gets LIGGGHTS' plane contact with its own radius (``tri_mesh_I.h``
+  ``resolveFaceContactBary``, ``fix_wall_gran_base.h``), so the rebound is the
+  zplane's to the last bit (``tests/e2e/test_mesh_wall.py``); edge and corner
+  contacts are not covered (the spheres land inside the one face).
 
 The observable is the paper's ``e = sqrt(h / h0)`` with
 ``h = z - r + vz^2 / (2 g)`` (:func:`~mastercurve.physics.integrator.restitution_from_frame`);
@@ -29,6 +37,8 @@ from .base import Scene, column
 
 RUN_MARGIN = 0.02  # run past the reference contact end by this fraction of it (the planner adds a few steps)
 TEMPLATE = "drop.in"
+MESH_TEMPLATE = "drop_mesh.in"  # drop.in with an STL mesh wall instead of the primitive zplane
+MESH_FILE = "plane.stl"  # one triangle in z = 0 (ASCII STL, liggghts_templates/), scaled by the segment's box_x
 DUMP_COLUMNS = ("id", "type", "z", "vz")
 
 
@@ -78,4 +88,7 @@ CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impa
 FULL_DROP = Scene(name="full_drop", summary="sphere falling from rest through h0, to the apex of the rebound",
                   template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=observe,
                   reduce=reduce_to_wall, own_segment=True, replay=False)
-SCENES = (CONTACT, FULL_DROP)
+MESH_CONTACT = Scene(name="mesh_contact", summary="sphere starting on an STL mesh wall at the impact speed",
+                     template=MESH_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
+                     reduce=reduce_to_wall, replay=True, included_decks=("place_spheres.in", MESH_FILE))
+SCENES = (CONTACT, FULL_DROP, MESH_CONTACT)

@@ -296,11 +296,14 @@ def test_calibrate_snippet_check_round_trip_for_every_law(model, tmp_path):
 
 def test_check_measures_every_contact_of_a_production_deck():
     """mesh_chute.in (two STL meshes, a cylinder, two templates, four materials): all 9 distinct contacts,
-    6 particle-wall and 3 particle-particle, measured by LIGGGHTS in one process, each within 1.5 C / N of
-    the exact e (C = 0.6 for model hooke; N = 106 to 190 at the deck's dt)."""
+    6 particle-wall (4 on the mesh scene, 2 on the plane: the cylinder) and 3 particle-particle (head-on),
+    measured by LIGGGHTS in one process, each within 1.5 C / N of the exact e (C = 0.6 for model hooke;
+    N = 106 to 190 at the deck's dt)."""
     report = run_json("check", DECKS / "mesh_chute.in")
     contacts = report["contacts"]
     assert len(contacts) == 9 and sorted({c["kind"] for c in contacts}) == ["pair", "wall"]
+    scenes = {c["contact"]: c["liggghts_scene"] for c in contacts}
+    assert [scenes[c["contact"]] for c in contacts] == ["mesh_contact"] * 4 + ["contact"] * 2 + ["head_on"] * 3
     for c in contacts:
         assert c["liggghts_status"] == "ok", c["contact"]
         c_hooke = LAWS["hooke"].scheme_error_coefficient

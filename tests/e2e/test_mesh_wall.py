@@ -80,3 +80,32 @@ def test_mesh_face_rebound_equals_zplane(tmp_path, x, y):
     assert (wall.wall_style, wall.wall_type, wall.fix_id, wall.mesh_id) == ("mesh", 2, "wall", "plane")
     assert wall.normal == (0.0, 0.0, 1.0)
     assert read_stl(mesh_deck.parent / "plane.stl").n_triangles == 2
+
+
+def test_mesh_scene_equals_plane_scene_through_the_planner(tmp_path):
+    """The registry's scene mesh_contact (drop_mesh.in, the project's plane.stl scaled to the segment) gives
+    the primitive contact scene's final frame to the last bit (tolerance 0), for 8 spheres of one segment
+    (the face spans the whole row) and every law; the 1-D replica reproduces both."""
+    from mastercurve.io.batch import simulate_batch
+    from mastercurve.pipeline.plan import plan_cases
+    from mastercurve.pipeline.references import compute_references
+
+    material = {"youngs_modulus": [5.0e6, 5.0e7], "poisson_ratio": 0.25, "youngs_modulus_wall": 7.0e7,
+                "poisson_ratio_wall": 0.3, "e": [0.5, 0.8]}
+    laws = {"hooke/stiffness": {"kappa": [1.0e3, 1.0e4], "eta": [0.0, 0.02]},
+            "hooke": dict(material, characteristic_velocity=1.0), "hertz": material,
+            "hertz/stiffness": {"kn": [5.0e7, 5.0e8], "gamman": [0.0, 2.0e8]}}
+    groups = [dict(values, name=f"{scene}{k}", scene=scene, model=model, rho=2500.0, diameter=[1.0e-3, 3.0e-3],
+                   h0=0.05) for scene in ("contact", "mesh_contact") for k, (model, values) in enumerate(laws.items())]
+    plan = plan_cases({"groups": groups, "timestep": {"steps_per_contact": 256}, "min_batches": 1,
+                       "dt_bin_ratio": 1.0e3})  # one segment per law and scene
+    states = simulate_batch(plan, tmp_path / "batch").set_index("case_id")
+    refs = compute_references(plan).set_index("case_id")
+    key = ["model", "kappa", "eta", "youngs_modulus", "e_requested", "kn_hertz", "gamman_hertz", "diameter"]
+    mesh = plan[plan["scene"] == "mesh_contact"].sort_values(key)
+    plane = plan[plan["scene"] == "contact"].sort_values(key)
+    assert len(mesh) == len(plane) == 32 and plan[plan["scene"] == "mesh_contact"]["sphere"].max() == 8
+    for c in ("z", "vz"):
+        assert states.loc[mesh["case_id"], c].tolist() == states.loc[plane["case_id"], c].tolist()  # tolerance 0
+        assert states.loc[mesh["case_id"], c].tolist() == refs.loc[mesh["case_id"], f"{c}_numpy"].tolist()
+    assert (states.loc[mesh["case_id"], "vz"] > 0).all()  # every sphere rebounded off the face

@@ -12,9 +12,11 @@ try:
 except ConfigError as err:
     raise WorkflowError(f"invalid config: {err}") from None
 BATCHES = batch_names(PLAN)
-# every template (scene skeletons, contact decks, batch driver, included decks): editing any re-runs the batches
+# every template (scene skeletons, contact decks, batch driver, included decks and meshes): editing any re-runs
+# the batches
 TEMPLATES = sorted(
     glob.glob(os.path.join(workflow.basedir, "liggghts_templates", "*.in"))
+    + glob.glob(os.path.join(workflow.basedir, "liggghts_templates", "*.stl"))
 )
 
 

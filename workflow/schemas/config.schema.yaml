@@ -130,9 +130,10 @@ properties:
         limit_force: {type: boolean}
         full_drop: {type: boolean, description: "also simulate the whole fall from h0 and the rise to the apex"}
         scene:
-          enum: [contact, head_on]
+          enum: [contact, mesh_contact, head_on]
           description: >
-            contact (default): the sphere on the wall; head_on: the sphere meeting a partner
+            contact (default): the sphere on the wall; mesh_contact: the same on an STL mesh
+            wall (one face, mastercurve.models.wall); head_on: the sphere meeting a partner
             sphere j (rho_j, diameter_j; the wall's material keys are j's) head-on at
             impact_speed, without gravity (mastercurve.models.pair)
         rho_j: {$ref: "#/$defs/positive_values", description: "head_on: density of the partner sphere j in kg/m^3"}
