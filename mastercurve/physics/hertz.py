@@ -148,6 +148,39 @@ def hertz_contact_time_s(mass_kg, k_N_per_m1_5, impact_speed_m_per_s):
     return HERTZ_CONTACT_CONSTANT * (4.0 / 3.0 * m / k) ** 0.4 * v0 ** -0.2
 
 
+class ElasticImpact(NamedTuple):
+    """Peaks of an undamped Hertz impact (SI units, one element per case)."""
+
+    contact_time_s: np.ndarray
+    overlap_max_m: np.ndarray
+    force_max_N: np.ndarray
+
+
+def hertz_elastic_impact(mass_eff_kg, radius_eff_m, youngs_eff_Pa, impact_speed_m_per_s):
+    """Contact duration, peak overlap and peak force of an elastic Hertz impact (Chung & Ooi's tests 1, 2).
+
+    With ``F = k_H delta^(3/2)``, ``k_H = 4/3 Y* sqrt(R*)`` (Hertz 1882) and the
+    relative approach speed ``v``, energy conservation
+    ``m* v^2 / 2 = int_0^delta_max F = (2/5) k_H delta_max^(5/2)`` gives
+
+        delta_max = (5 m* v^2 / (4 k_H))^(2/5) = (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5),
+        F_max = k_H delta_max^(3/2) = 4/3 Y* sqrt(R*) delta_max^(3/2),
+
+    and ``dt = d delta / sqrt(v^2 - (4 k_H / (5 m*)) delta^(5/2))`` integrated over
+    approach and restitution gives :func:`hertz_contact_time_s`,
+    ``t_c = 2.868 (m*^2 / (R* Y*^2 v))^(1/5)`` (Johnson 1985, sec. 11.4).  For two
+    spheres ``m* = m_i m_j / (m_i + m_j)``, ``R* = R_i R_j / (R_i + R_j)``,
+    ``1/Y* = (1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j``; for a rigid plane ``m* = m``,
+    ``R* = R``, ``Y* = Y / (1 - nu^2)``.
+    """
+    m, r, y, v = (np.asarray(a, dtype=float) for a in (mass_eff_kg, radius_eff_m, youngs_eff_Pa,
+                                                        impact_speed_m_per_s))
+    k = 4.0 / 3.0 * y * np.sqrt(r)
+    overlap = (15.0 * m * v * v / (16.0 * y * np.sqrt(r))) ** 0.4
+    return ElasticImpact(contact_time_s=hertz_contact_time_s(m, k, v), overlap_max_m=overlap,
+                         force_max_N=k * overlap ** 1.5)
+
+
 def overlap_scale_m(mass_kg, k_N_per_m1_5, impact_speed_m_per_s):
     """``X = (m v0^2 / k_H)^(2/5)``; the undamped peak overlap is ``(5/4)^(2/5) X``."""
     m, k, v0 = (np.asarray(a, dtype=float) for a in (mass_kg, k_N_per_m1_5, impact_speed_m_per_s))

@@ -222,6 +222,56 @@ def rigid_rebound(normal_speed, tangential_speed, omega, radius, friction, resti
     return Rebound(vt, w, slip, vn, sliding, e_t, np.arctan2(slip, vn), np.arctan2(vt, vn))
 
 
+class PairRebound(NamedTuple):
+    """Rigid-body rebound of sphere ``i`` against sphere ``j`` (eq 8), one element per case (SI units).
+
+    ``dv_t_i``, ``domega_i``: change of ``i``'s tangential centre velocity and spin;
+    ``dv_t_j``, ``domega_j`` the same of ``j``; ``slip``: relative contact-point
+    velocity ``u'``; ``v_n``: relative normal rebound speed ``e v_n0``; ``sliding``.
+    """
+
+    dv_t_i: np.ndarray
+    domega_i: np.ndarray
+    dv_t_j: np.ndarray
+    domega_j: np.ndarray
+    slip: np.ndarray
+    v_n: np.ndarray
+    sliding: np.ndarray
+
+
+def rigid_pair_rebound(normal_speed, slip, mass_i, mass_j, radius_i, radius_j, friction, restitution,
+                       inertia_factor=SOLID_SPHERE_INERTIA):
+    """Rigid-body rebound of two spheres with Coulomb friction (Chung & Ooi's tests 7 and 8).
+
+    Sphere ``i`` approaches ``j`` along the line of centres ``n`` (from ``j`` to
+    ``i``) at the relative speed ``v_n0``; the relative contact-point slip is
+    ``u = (v_i - R_i omega_i x n) - (v_j + R_j omega_j x n)`` (tangential part;
+    along ``t`` with the spin axis ``b = n x t``: ``u = v_ti - R_i omega_i - v_tj -
+    R_j omega_j``).  A tangential impulse ``J_t`` on ``i`` (``-J_t`` on ``j``) along
+    ``-sign(u) t`` (torque ``(-R_i n) x F`` on ``i``, ``(R_j n) x (-F)`` on ``j``) changes, for ``u > 0``,
+
+        v_ti by -J_t / m_i,  omega_i by +J_t / (kappa m_i R_i),
+        v_tj by +J_t / m_j,  omega_j by +J_t / (kappa m_j R_j),
+        u by -(1/m_i + 1/m_j)(1 + 1/kappa) J_t = -(1 + 1/kappa) J_t / m*,          (8)
+
+    so in terms of ``J_t / m*`` the relative problem is the one of a sphere on a
+    plane (eqs 2-4) with ``m -> m*``: ``J_n = m* (1 + e) v_n0``, gross sliding
+    (``J_t = mu J_n``) iff ``|u_0| >= (1 + 1/kappa) mu (1 + e) v_n0``, else the slip
+    stops (``J_t = m* |u_0| kappa / (1 + kappa)``, ``u' = 0``).  With ``u_0 = 0``
+    (equal and opposite spins of identical spheres, test 7) no tangential impulse
+    acts: spins and tangential velocities are unchanged.
+    """
+    vn0, u0, mi, mj, ri, rj, mu, e, k = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (
+        normal_speed, slip, mass_i, mass_j, radius_i, radius_j, friction, restitution, inertia_factor)))
+    meff = mi * mj / (mi + mj)
+    sign = np.sign(u0)
+    sliding = (np.abs(u0) >= sliding_threshold_ratio(mu, e, k) * vn0) & (u0 != 0.0)
+    jt = meff * np.where(sliding, mu * (1.0 + e) * vn0, np.abs(u0) * k / (1.0 + k))  # J_t, along -sign(u0) t on i
+    dv_i, dv_j = -sign * jt / mi, sign * jt / mj
+    dw_i, dw_j = sign * jt / (k * mi * ri), sign * jt / (k * mj * rj)
+    return PairRebound(dv_i, dw_i, dv_j, dw_j, u0 + dv_i - ri * dw_i - dv_j - rj * dw_j, e * vn0, sliding)
+
+
 def initial_stick_time_hooke(friction, gamma_n, kn, kt, normal_speed, slip_speed):
     """Duration of the stick phase that starts every damped LIGGGHTS Hooke contact (dt -> 0).
 

@@ -148,6 +148,9 @@ class ImpactState(NamedTuple):
     ``|Ft| > mu |Fn|`` (the damping added after the check).  ``ratio_max``:
     largest ``|Ft| / (mu |Fn|)`` in any contact step.
     ``attractive_impulse_N_s``: ``sum dt |Ft|`` over steps with ``Fn < 0``.
+    ``series_x_m``, ``series_f_N`` (``record=True`` only): what ``dump ... every 1
+    step`` shows at the end of step k = 0 (setup) .. n: ``x`` after the drift and the
+    force ``f`` computed there (NaN after a case's last step).
     """
 
     x_m: np.ndarray
@@ -159,6 +162,8 @@ class ImpactState(NamedTuple):
     stick_over_limit_steps: np.ndarray
     ratio_max: np.ndarray
     attractive_impulse_N_s: np.ndarray
+    series_x_m: np.ndarray | None = None  # with record=True: position after the drift of steps 0..n, (n+1, cases, 3)
+    series_f_N: np.ndarray | None = None  # and the force of those steps (step 0: setup), as a dump at every step
 
 
 def _arr(value, n):
@@ -413,7 +418,7 @@ def _cases(n_steps, n):
 
 
 def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps, *,
-                gravity_m_per_s2=0.0, textbook=()):
+                gravity_m_per_s2=0.0, textbook=(), record=False):
     """Run ``fix nve/sphere`` with ``fix wall/gran ... primitive zplane 0.0`` for every case at once.
 
     Parameters
@@ -431,6 +436,8 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
         ``fix gravity g vector 0 0 -1`` after the wall (0: none).
     textbook : iterable of str
         Options of :data:`TEXTBOOK_OPTIONS` (default none: LIGGGHTS as it is).
+    record : bool
+        Also return the time series of position and force (``ImpactState.series_*``).
 
     Returns
     -------
@@ -449,11 +456,13 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
     steps = _cases(n_steps, n)
     lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
     consts = _constants(lw, r, m)
-    return _run([x], [v], [w], [r], [m], dt, steps, lw, consts, gravity_m_per_s2, textbook, pair=False)
+    return _run([x], [v], [w], [r], [m], dt, steps, lw, consts, gravity_m_per_s2, textbook, pair=False,
+                record=record)
 
 
 def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad_per_s,
-                  radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, omega0_j_rad_per_s, dt_s, n_steps, *, textbook=()):
+                  radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, omega0_j_rad_per_s, dt_s, n_steps, *, textbook=(),
+                  record=False):
     """Run ``fix nve/sphere`` with ``pair_style gran`` for every two-sphere case at once (no gravity).
 
     Sphere ``i`` is the one LIGGGHTS visits first (the lower atom id; the
@@ -476,7 +485,8 @@ def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad
     reff = ri * rj / (ri + rj)  # normal_model_hooke.h:236
     meff = mi * mj / (mi + mj)  # pair_gran_base.h:384
     consts = _constants(lw, reff, meff)
-    return _run([xi, xj], [vi, vj], [wi, wj], [ri, rj], [mi, mj], dt, steps, lw, consts, 0.0, textbook, pair=True)
+    return _run([xi, xj], [vi, vj], [wi, wj], [ri, rj], [mi, mj], dt, steps, lw, consts, 0.0, textbook, pair=True,
+                record=record)
 
 
 def _pair_forces(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbook, diag):
@@ -500,8 +510,13 @@ def _pair_forces(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbo
     return (force, -force), (ti, tj)
 
 
-def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair):
+def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=False):
     n = steps.size
+    k_spheres = len(xs)
+    series = None
+    if record:  # [sphere][x or f]: (steps + 1, n, 3), filled as the steps go
+        series = [[np.full((int(steps.max(initial=0)) + 1, n, 3), np.nan) for _ in range(2)]
+                  for _ in range(k_spheres)]
     shear = np.zeros((n, 3))
     diag = _Diag(n)
     k = len(xs)
@@ -523,6 +538,15 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair):
 
     idx = np.arange(n)
     f, t = forces(xs, vs, ws, shear, rs, ms, law, consts, dt, False, None)  # setup: shearupdate = 0
+    step = 0  # steps taken by every alive case (they all start together)
+
+    def keep_series(idx_, xs_, f_):
+        if series is not None:
+            for a in range(k_spheres):
+                series[a][0][step, idx_] = xs_[a]
+                series[a][1][step, idx_] = f_[a]
+
+    keep_series(idx, xs, f)
     state = dict(xs=xs, vs=vs, ws=ws, rs=rs, ms=ms, dt=dt, dtfm=dtfm, dtirot=dtirot, steps=steps, shear=shear,
                  law=law, consts=consts, f=f, t=t, diag=diag)
     while idx.size:
@@ -555,6 +579,8 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair):
                 ws_[a] += s["dtirot"][a][:, None] * t[a]
             f, t = forces(xs_, vs_, ws_, s["shear"], s["rs"], s["ms"], s["law"], s["consts"], s["dt"], True,
                           s["diag"])
+            step += 1
+            keep_series(idx, xs_, f)
             for a in range(k):  # final_integrate
                 vs_[a] += s["dtfm"][a][:, None] * f[a]
                 ws_[a] += s["dtirot"][a][:, None] * t[a]
@@ -564,5 +590,6 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair):
     for a in range(k):
         states.append(ImpactState(out[a][0], out[a][1], out[a][2], out[a][3], out_diag.contact.copy(),
                                   out_diag.slip.copy(), out_diag.over.copy(), out_diag.ratio.copy(),
-                                  out_diag.attractive.copy()))
+                                  out_diag.attractive.copy(),
+                                  *(() if series is None else (series[a][0], series[a][1]))))
     return states[0] if not pair else tuple(states)
