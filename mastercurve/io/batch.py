@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 
 from .deck import TEMPLATE_DIR, render_batch, segment_scene
-from .dump import DumpError, read_last_frame
+from .deckvalues import series_file_name
+from .dump import DumpError, read_frames, read_last_frame
 from .files import write_csv
 from .liggghts_log import stepping_seconds
 from .runner import run_liggghts
@@ -40,6 +41,7 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     t_render = time.perf_counter()
     for _, dump in dumps:  # a dump left by an earlier (interrupted) run must not pass for this run's
         dump.unlink(missing_ok=True)
+        dump.with_name(series_file_name(dump.name)).unlink(missing_ok=True)
     log_path = run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
     t_run = time.perf_counter()
     by_segment = dict(tuple(batch_cases.groupby("segment")))
@@ -64,6 +66,10 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
                 raise DumpError(f"{label}: {dump}: atom types {types.tolist()} do not match the spheres of segment "
                                 f"{segment}")
             state = {c: frame.columns[c] for c in scene.state_columns}
+        if scene.series is not None and int(rows["series_every"].iloc[0] if "series_every" in rows else 0) > 0:
+            peaks = _series_peaks(scene, rows, dump.with_name(series_file_name(dump.name)), label, log_path)
+            state_columns.update(dict.fromkeys(peaks))
+            state.update(peaks)
         states.append(pd.DataFrame({"case_id": rows["case_id"].to_numpy(), **state, "timestep": frame.timestep}))
     columns = ["case_id", *state_columns, "timestep"]  # the wall scenes: STATE_COLUMNS
     result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[columns]
@@ -71,6 +77,23 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
         timings.update(render=t_render - clock, liggghts=t_run - t_render, parse=time.perf_counter() - t_run,
                        stepping=loop_seconds(log_path))
     return result
+
+
+SERIES_COLUMNS = ("id", "type", "x", "y", "z", "fx", "fy", "fz")  # of a scene's time-series dump
+
+
+def _series_peaks(scene, rows, path, label, log_path):
+    """The scene's per-case contact peaks from the segment's time-series dump at ``path``."""
+    try:
+        frames = read_frames(path, required=SERIES_COLUMNS)
+    except DumpError as err:
+        raise DumpError(f"{label}: {err}; log: {log_path}") from None
+    every = int(rows["series_every"].iloc[0])
+    steps = np.array([fr.timestep for fr in frames])
+    if not np.array_equal(steps, every * np.arange(steps.size)) or steps[-1] + every <= int(rows["n_steps"].iloc[0]):
+        raise DumpError(f"{label}: {path}: frames at steps {steps[:3].tolist()}...{steps[-1]}, expected every {every} "
+                        f"steps from 0 to the run's end; log: {log_path}")
+    return scene.series(rows, frames)
 
 
 def loop_seconds(log_path):

@@ -46,3 +46,13 @@ def pair_table(n_types, wall_values, default=0.0):
 def per_type_list(sphere_values, wall_value):
     """A ``peratomtype`` list: one value per sphere type, then the wall's."""
     return Table(list(np.asarray(sphere_values, dtype=float)) + [float(wall_value)])
+
+
+SERIES_SUFFIX = "_series"  # a segment's time-series dump sits beside its final dump: segment_<k>_series.dump
+
+
+def series_file_name(dump_file):
+    """The time-series dump's file name beside the final dump ``dump_file`` (a name or a path's name)."""
+    name = str(dump_file)
+    stem, dot, ext = name.rpartition(".")
+    return f"{stem}{SERIES_SUFFIX}{dot}{ext}" if dot else f"{name}{SERIES_SUFFIX}"

@@ -209,6 +209,9 @@ class Scene:
     # sphere k of type k and the state is its dump columns
     state_of_frame: Callable | None = None
     state_names: tuple = ()  # the state columns when state_of_frame builds them
+    # (rows, frames of the segment's time-series dump) -> {column: array in the rows' order}: per-case contact
+    # peaks; None: the scene has no time series (plan column series_every)
+    series: Callable | None = None
 
     @property
     def state_columns(self):

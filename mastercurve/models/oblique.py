@@ -40,8 +40,19 @@ Its start state is given per case (``xrel_x, xrel_y, xrel_z``: j relative to i;
 ``v*0_i``, ``w*0_i``, ``v*0_j``, ``w*0_j``); the state has every dump column of
 both spheres (``vx_i ... z_j``); the replica is
 :func:`mastercurve.physics.verlet3d.sphere_impact`, bit for bit; the observables
-are the relative ``e_n`` (along the start line of centres) and ``e_t``.  No
-closed-form theory is attached yet.
+are the relative ``e_n`` (along the start line of centres) and ``e_t``, and in
+the pair's contact frame (:func:`pair_frame`) sphere i's spin, tangential
+velocity, contact-point rebound angle and Chung & Ooi's normalised axes; the
+theory (:func:`pair_theory`) is the rigid two-sphere limit
+(:func:`mastercurve.physics.sliding.rigid_pair_rebound`) at the run's own ``e_n``.
+
+Time series (both scenes; Chung & Ooi's tests 1 and 2): with a plan column
+``series_every`` > 0 the segment also dumps ``id type x y z fx fy fz`` every
+that many steps to ``segment_<k>_series.dump`` (17 digits); the scene's
+``series`` hook turns the frames into per-case ``contact_time_s`` (steps with a
+force times dt: resolution one step), ``overlap_max_m`` (wall: ``R - z``; pair:
+``R_i + R_j - |x_i - x_j|``) and ``force_max_N`` (``|f|`` of sphere i), and the
+replica computes the same from its own series (:func:`contact_peaks`).
 """
 
 from __future__ import annotations
@@ -49,9 +60,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..io.deckvalues import FileName, Table
+from ..io.deckvalues import FileName, Table, series_file_name
 from ..physics import verlet3d
-from ..physics.sliding import rigid_rebound
+from ..physics.sliding import rigid_pair_rebound, rigid_rebound
 from .base import LawInputError, Scene, column
 
 TEMPLATE = "oblique_wall.in"
@@ -100,6 +111,67 @@ def _segment_rows(rows, what):
     return rows
 
 
+def series_every(rows):
+    """Steps between frames of a segment's contact time series (plan column ``series_every``; 0 or absent: none)."""
+    if "series_every" not in rows:
+        return 0
+    every = rows["series_every"].to_numpy()
+    if not (np.all(every == every[0]) and float(every[0]) == int(every[0]) and int(every[0]) >= 0):
+        raise LawInputError(f"segment {rows.iloc[0]['segment']}: series_every must be one integer >= 0 per segment")
+    return int(every[0])
+
+
+def _series_values(rows, dump_file):
+    return {"series_every": series_every(rows), "series_file": FileName(series_file_name(dump_file))}
+
+
+def contact_peaks(overlap_m, force_N, dt_s):
+    """Contact duration, peak overlap and peak force from a time series (frames ``(k, n)``, every ``dt_s``).
+
+    ``contact_time_s = dt_s * #{frames with |F| > 0}`` (resolution one frame: the
+    true duration lies within ``dt_s`` of it); ``contact_time_interp_s``: the time
+    between the zero crossings of the sampled overlap, each placed by linear
+    interpolation between the frames around it (error O(dt_s^2) for a smooth
+    overlap); ``overlap_max_m`` and ``force_max_N``: the largest sampled values
+    (``force_N`` is ``|F|`` of the frame).
+    """
+    overlap, force = np.asarray(overlap_m, dtype=float), np.asarray(force_N, dtype=float)
+    dt = np.broadcast_to(np.asarray(dt_s, dtype=float), overlap.shape[1:])
+    inside = np.nan_to_num(overlap, nan=-np.inf) > 0.0
+    cols = np.arange(overlap.shape[1])
+    first = np.argmax(inside, axis=0)  # first frame with overlap
+    last = overlap.shape[0] - 1 - np.argmax(inside[::-1], axis=0)  # last frame with overlap
+    ok = inside.any(axis=0) & (first > 0) & (last < overlap.shape[0] - 1)
+    f0, l0 = np.maximum(first - 1, 0), np.minimum(last + 1, overlap.shape[0] - 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t_in = f0 + -overlap[f0, cols] / (overlap[first, cols] - overlap[f0, cols])
+        t_out = last + overlap[last, cols] / (overlap[last, cols] - overlap[l0, cols])
+    return {"contact_time_s": dt * (force > 0.0).sum(axis=0),
+            "contact_time_interp_s": np.where(ok, (t_out - t_in) * dt, np.nan),
+            "overlap_max_m": np.nanmax(overlap, axis=0), "force_max_N": np.nanmax(force, axis=0)}
+
+
+def _norm(a):
+    return np.sqrt(a[..., 0] * a[..., 0] + a[..., 1] * a[..., 1] + a[..., 2] * a[..., 2])
+
+
+def _wall_peaks(rows, x, f):
+    """Peaks of wall cases from positions and forces ``(frames, n, 3)``: overlap ``R - z``."""
+    every = series_every(rows)
+    return contact_peaks(column(rows, "radius")[None, :] - x[:, :, 2], _norm(f), column(rows, "dt") * every)
+
+
+def _frames_array(frames, name_axes, atoms):
+    return np.stack([np.column_stack([fr.columns[c][atoms] for c in name_axes]) for fr in frames])
+
+
+def wall_series(rows, frames):
+    """Per-case contact peaks from the frames of the segment's time series (atom k is sphere k)."""
+    rows = rows.sort_values("sphere")
+    atoms = np.arange(len(rows))
+    return _wall_peaks(rows, _frames_array(frames, "xyz", atoms), _frames_array(frames, ("fx", "fy", "fz"), atoms))
+
+
 def deck_values(rows, dump_file, contact_deck, tangential_deck):
     """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
     rows = _segment_rows(rows, "spheres")
@@ -120,7 +192,7 @@ def deck_values(rows, dump_file, contact_deck, tangential_deck):
         "box_zhi": float(x0[:, 2].max()) + 4.0 * d_max + travel,
         "skin": SKIN_PER_DIAMETER * float(d.min()), "zero_table": Table(np.zeros((n + 1) ** 2)),
         "dump_file": FileName(dump_file), "contact_deck": FileName(contact_deck),
-        "tangential_deck": FileName(tangential_deck),
+        "tangential_deck": FileName(tangential_deck), **_series_values(rows, dump_file),
     }
 
 
@@ -134,14 +206,17 @@ def replica(rows, tangential_law):
     for _, seg in rows.groupby(["segment", "model"], sort=False):
         seg = seg.sort_values("sphere")
         law = tangential_law.replica_law(seg)
+        every = series_every(seg)
         s = verlet3d.wall_impact(law, column(seg, "radius"), column(seg, "mass"), positions(seg), _vectors(seg, "v"),
-                                 _vectors(seg, "w"), column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64))
+                                 _vectors(seg, "w"), column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64),
+                                 record=every > 0)
         parts.append(pd.DataFrame({
             "case_id": seg["case_id"].to_numpy(),
             "vx": s.v_m_per_s[:, 0], "vy": s.v_m_per_s[:, 1], "vz": s.v_m_per_s[:, 2],
             "omegax": s.omega_rad_per_s[:, 0], "omegay": s.omega_rad_per_s[:, 1], "omegaz": s.omega_rad_per_s[:, 2],
             "x": s.x_m[:, 0], "y": s.x_m[:, 1], "z": s.x_m[:, 2],
-            "contact_steps": s.contact_steps, "slip_steps": s.slip_steps}))
+            "contact_steps": s.contact_steps, "slip_steps": s.slip_steps,
+            **({} if every == 0 else _wall_peaks(seg, s.series_x_m[::every], s.series_f_N[::every]))}))
     out = pd.concat(parts, ignore_index=True).set_index("case_id").loc[rows["case_id"].to_numpy()]
     return out.reset_index()
 
@@ -233,7 +308,7 @@ def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
               "box_y": float(np.abs(allx[:, 1]).max()) + 4.0 * d_max + travel,
               "box_z": float(np.abs(allx[:, 2]).max()) + 4.0 * d_max + travel,
               "skin": SKIN_PER_DIAMETER * float(min(di.min(), dj.min())), "zero_table": Table(np.zeros((n + 1) ** 2)),
-              "dump_file": FileName(dump_file),
+              "dump_file": FileName(dump_file), **_series_values(rows, dump_file),
               "contact_deck": FileName(contact_deck), "tangential_deck": FileName(tangential_deck)}
     for which, x, v, w in (("i", xi, vi, wi), ("j", xj, vj, wj)):
         for k, a in enumerate("xyz"):
@@ -254,6 +329,20 @@ def pair_state_of_frame(rows, columns):
     return {f"{c}_{s}": columns[c][k::2] for s, k in (("i", 0), ("j", 1)) for c in _AXES}
 
 
+def _pair_peaks(rows, xi, xj, fi):
+    """Peaks of pair cases from positions of both spheres and the force on ``i`` ``(frames, n, 3)``."""
+    overlap = (column(rows, "radius_i") + column(rows, "radius_j"))[None, :] - _norm(xi - xj)
+    return contact_peaks(overlap, _norm(fi), column(rows, "dt") * series_every(rows))
+
+
+def pair_series(rows, frames):
+    """Per-case contact peaks from the frames of the segment's time series (atoms 2k-1, 2k are case k's i, j)."""
+    rows = rows.sort_values("sphere")
+    i, j = np.arange(0, 2 * len(rows), 2), np.arange(1, 2 * len(rows), 2)
+    return _pair_peaks(rows, _frames_array(frames, "xyz", i), _frames_array(frames, "xyz", j),
+                       _frames_array(frames, ("fx", "fy", "fz"), i))
+
+
 def pair_replica(rows, tangential_law):
     """The replica's final state of both spheres of every row (:func:`mastercurve.physics.verlet3d.sphere_impact`)."""
     parts = []
@@ -261,11 +350,13 @@ def pair_replica(rows, tangential_law):
         seg = seg.sort_values("sphere")
         law = tangential_law.replica_law(seg)
         xi, xj = pair_positions(seg)
+        every = series_every(seg)
         si, sj = verlet3d.sphere_impact(law, column(seg, "radius_i"), column(seg, "mass_i"), xi,
                                         _pair_vectors(seg, "v", "i"), _pair_vectors(seg, "w", "i"),
                                         column(seg, "radius_j"), column(seg, "mass_j"), xj,
                                         _pair_vectors(seg, "v", "j"), _pair_vectors(seg, "w", "j"),
-                                        column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64))
+                                        column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64),
+                                        record=every > 0)
         frame = {"case_id": seg["case_id"].to_numpy()}
         for which, st in (("i", si), ("j", sj)):
             for k, a in enumerate("xyz"):
@@ -273,42 +364,104 @@ def pair_replica(rows, tangential_law):
                 frame[f"omega{a}_{which}"] = st.omega_rad_per_s[:, k]
                 frame[f"{a}_{which}"] = st.x_m[:, k]
         frame["contact_steps"], frame["slip_steps"] = si.contact_steps, si.slip_steps
+        if every > 0:
+            frame.update(_pair_peaks(seg, si.series_x_m[::every], sj.series_x_m[::every], si.series_f_N[::every]))
         parts.append(pd.DataFrame(frame))
     out = pd.concat(parts, ignore_index=True).set_index("case_id").loc[rows["case_id"].to_numpy()]
     return out.reset_index()
 
 
+def pair_frame(rows):
+    """The pair's contact frame at the start: ``n`` (from j to i along the start line of centres), a tangent
+    ``t`` (``e_x`` projected on the tangent plane, ``e_z`` if ``n`` is near ``e_x``) and the spin axis ``b = n x t``."""
+    xi, xj = pair_positions(rows.assign(sphere=1))  # the relative geometry does not depend on the place
+    n = (xi - xj) / np.linalg.norm(xi - xj, axis=1)[:, None]
+    ref = np.where((np.abs(n[:, 0]) > 0.9)[:, None], np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0]))
+    t = ref - (ref * n).sum(axis=1)[:, None] * n
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    return n, t, np.cross(n, t)
+
+
+def _pair_slip(n, t, ri, rj, vi, vj, wi, wj):
+    """Relative contact-point velocity along ``t``: ``((v_i - R_i w_i x n) - (v_j + R_j w_j x n)) . t``."""
+    u = (vi - ri[:, None] * np.cross(wi, n)) - (vj + rj[:, None] * np.cross(wj, n))
+    return (u * t).sum(axis=1)
+
+
+def _state_vectors(state, prefix, which):
+    return np.column_stack([np.asarray(state[f"{prefix}{a}_{which}"], float) for a in "xyz"])
+
+
 def pair_observables(rows, state):
     """Relative rebound: ``e_n`` along the start line of centres, ``e_t`` of the relative tangential velocity.
 
-    ``left``: the spheres have separated and move apart.
+    ``left``: the spheres have separated and move apart.  In the frame of
+    :func:`pair_frame` also (sphere ``i``, Chung & Ooi's tests 7 and 8): ``spin``
+    (``omega_i' . b``), ``v_t`` (``v_i' . t``), ``rebound_angle`` of the contact
+    point ``arctan(u' / v_n')`` (deg, ``u'`` the relative slip along ``t``,
+    ``v_n'`` the relative separation speed), ``psi_out = u' / (mu v_n')`` and
+    ``spin_change = R_i (spin' - spin_0) / (mu v_n0)``.
     """
-    xi, xj = pair_positions(rows.assign(sphere=1))  # the relative geometry does not depend on the place
-    n0 = (xi - xj) / np.linalg.norm(xi - xj, axis=1)[:, None]
+    n0, t0, b0 = pair_frame(rows)
     v0 = _pair_vectors(rows, "v", "i") - _pair_vectors(rows, "v", "j")
-    v1 = np.column_stack([np.asarray(state[f"v{a}_i"], float) - np.asarray(state[f"v{a}_j"], float) for a in "xyz"])
-    d1 = np.column_stack([np.asarray(state[f"{a}_i"], float) - np.asarray(state[f"{a}_j"], float) for a in "xyz"])
+    vi1, vj1 = _state_vectors(state, "v", "i"), _state_vectors(state, "v", "j")
+    wi1, wj1 = _state_vectors(state, "omega", "i"), _state_vectors(state, "omega", "j")
+    v1 = vi1 - vj1
+    d1 = _state_vectors(state, "", "i") - _state_vectors(state, "", "j")
     vn0, vn1 = -(v0 * n0).sum(axis=1), (v1 * n0).sum(axis=1)
     vt0 = np.linalg.norm(v0 + vn0[:, None] * n0, axis=1)
     vt1 = np.linalg.norm(v1 - vn1[:, None] * n0, axis=1)
-    gap = np.linalg.norm(d1, axis=1) - column(rows, "radius_i") - column(rows, "radius_j")
+    ri, rj = column(rows, "radius_i"), column(rows, "radius_j")
+    gap = np.linalg.norm(d1, axis=1) - ri - rj
+    slip = _pair_slip(n0, t0, ri, rj, vi1, vj1, wi1, wj1)
+    spin, spin0 = (wi1 * b0).sum(axis=1), (_pair_vectors(rows, "w", "i") * b0).sum(axis=1)
+    mu = column(rows, "friction")
     with np.errstate(invalid="ignore", divide="ignore"):
         return {"e_n": vn1 / vn0, "e_t": np.where(vt0 > 0.0, vt1 / vt0, np.nan),
-                "left": (gap > 0.0) & ((v1 * d1).sum(axis=1) > 0.0)}
+                "left": (gap > 0.0) & ((v1 * d1).sum(axis=1) > 0.0),
+                "spin": spin, "v_t": (vi1 * t0).sum(axis=1), "rebound_angle": np.degrees(np.arctan2(slip, vn1)),
+                "psi_out": np.where(mu > 0.0, slip / (mu * vn1), np.nan),
+                "spin_change": np.where(mu > 0.0, ri * (spin - spin0) / (mu * vn0), np.nan)}
+
+
+def pair_start(rows):
+    """The pair's start in its contact frame: ``normal_speed`` (relative approach), ``slip`` ``u_0`` along ``t``,
+    ``v_t`` and ``spin`` of sphere ``i`` (along ``t``, about ``b``)."""
+    n0, t0, b0 = pair_frame(rows)
+    vi, vj = _pair_vectors(rows, "v", "i"), _pair_vectors(rows, "v", "j")
+    wi, wj = _pair_vectors(rows, "w", "i"), _pair_vectors(rows, "w", "j")
+    return {"normal_speed": -((vi - vj) * n0).sum(axis=1),
+            "slip": _pair_slip(n0, t0, column(rows, "radius_i"), column(rows, "radius_j"), vi, vj, wi, wj),
+            "v_t": (vi * t0).sum(axis=1), "spin": (wi * b0).sum(axis=1)}
+
+
+def pair_theory(rows, observed):
+    """The rigid-body two-sphere limit with Coulomb friction at the run's own ``e_n``
+    (:func:`mastercurve.physics.sliding.rigid_pair_rebound`), for sphere ``i``."""
+    st = pair_start(rows)
+    ri, mu = column(rows, "radius_i"), column(rows, "friction")
+    ref = rigid_pair_rebound(st["normal_speed"], st["slip"], column(rows, "mass_i"), column(rows, "mass_j"), ri,
+                             column(rows, "radius_j"), mu, observed["e_n"])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"spin": st["spin"] + ref.domega_i, "v_t": st["v_t"] + ref.dv_t_i, "sliding": ref.sliding,
+                "rebound_angle": np.degrees(np.arctan2(ref.slip, ref.v_n)),
+                "psi_out": np.where(mu > 0.0, ref.slip / (mu * ref.v_n), np.nan),
+                "spin_change": np.where(mu > 0.0, ri * ref.domega_i / (mu * st["normal_speed"]), np.nan)}
 
 
 OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres colliding with speeds and spins",
                         template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, observe=_observe_1d,
                         reduce=lambda mi, ri, mj, rj, g: (mi * mj / (mi + mj), ri * rj / (ri + rj), 0.0),
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
-                        observables=pair_observables, replica=pair_replica, theory=None, tangential=True,
-                        atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE)
+                        observables=pair_observables, replica=pair_replica, theory=pair_theory, tangential=True,
+                        atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
+                        series=pair_series)
 
 
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
                      template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
                      reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
-                     theory=theory, tangential=True)
+                     theory=theory, tangential=True, series=wall_series)
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)
