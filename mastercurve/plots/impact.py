@@ -1,4 +1,4 @@
-"""Figures of the oblique impacts: Chung & Ooi's test 4 and tests 5/6, and the convergence (speed against error).
+"""Figures of Chung & Ooi's tests: 1-3 (normal impacts), 4, 5/6, 7/8, and the convergence (speed against error).
 
 Each panel shows LIGGGHTS (markers), its NumPy replica (crosses on the same
 points: bit-identical) and the theory (lines: the rigid-body limit with
@@ -112,5 +112,105 @@ def convergence_figure(records, summary, path):
     fig.suptitle(f"Oblique impact on LIGGGHTS (replica bit-identical): error against steps per contact; "
                  f"{target:g} needs {summary['default_steps_per_contact']} steps per contact (damped settings)",
                  fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+PEAK_PANELS = (("contact_time_s", "contact duration (steps with a force x dt)"),
+               ("contact_time_interp_s", "contact duration (overlap zero crossings interpolated)"),
+               ("overlap_max_m", "peak overlap"), ("force_max_N", "peak contact force"))
+
+
+def tests123_figure(table, path):
+    """Tests 1, 2 (measured/Hertz - 1 of duration, overlap, force) and test 3 (e_n out against e in)."""
+    fig, axes = plt.subplots(1, 5, figsize=(22, 4.8), gridspec_kw={"width_ratios": [1, 1, 1, 1, 1.4]})
+    t12 = table[table["test"].isin([1, 2])].sort_values(["test", "material"])
+    labels = [f"test {t}\n{m}" for t, m in zip(t12["test"], t12["material"])]
+    x = np.arange(len(t12))
+    for ax, (q, title) in zip(axes[:4], PEAK_PANELS):
+        theory = t12[f"{q}_theory"].to_numpy()
+        ax.axhline(0.0, color="k", lw=1, label="Hertz closed form")
+        ax.plot(x, t12[f"{q}_liggghts"] / theory - 1.0, "o", color="C0", ms=8, label="LIGGGHTS")
+        ax.plot(x, t12[f"{q}_replica"] / theory - 1.0, "+", color="k", ms=10, label="replica (bit-identical)")
+        if q == "contact_time_s":
+            res = (t12["time_resolution_s"] / t12["contact_time_s_theory"]).to_numpy()
+            ax.fill_between(x, -res, res, color="grey", alpha=0.2, step="mid", label="+- one step")
+        ax.set_xticks(x, labels, fontsize=7)
+        ax.set_title(title, fontsize=9)
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    axes[0].set_ylabel("measured / theory - 1")
+    axes[0].legend(fontsize=7)
+    ax = axes[4]
+    t3 = table[table["test"] == 3]
+    colours = dict(zip(sorted(t3["material"].unique()), ("C0", "C3")))
+    ax.plot([0, 1], [0, 1], "-", color="grey", lw=1, label="requested (Chung & Ooi's theory)")
+    for (material, setting), part in t3.groupby(["material", "setting"], sort=True):
+        part = part.sort_values("e_requested")
+        c = colours[material]
+        ax.plot(part["e_requested"], part["e_n_liggghts"], SETTING_MARKERS.get(setting, "^"), color=c,
+                mfc="none" if setting == "textbook" else c, ms=7, label=f"LIGGGHTS, {material}, {setting}")
+        ax.plot(part["e_requested"], part["e_n_replica"], "+", color="k", ms=6)
+    for setting, part in t3.groupby("setting"):
+        part = part.drop_duplicates("e_requested").sort_values("e_requested")
+        ax.plot(part["e_requested"], part["e_n_theory"], "--" if part["limit_force"].iloc[0] else ":", color="k",
+                lw=1, label=f"LIGGGHTS' law, dt -> 0 ({setting}: limitForce "
+                            f"{'on' if part['limit_force'].iloc[0] else 'off'})")
+    ax.set_xlabel("requested coefficient of restitution e")
+    ax.set_ylabel("measured e_n = v_n' / v_n0")
+    ax.set_title("test 3: restitution varied", fontsize=9)
+    ax.legend(fontsize=7)
+    n = table.loc[table["test"].isin([1, 2, 3]), "steps_per_contact"].min()
+    fig.suptitle(f"Chung & Ooi (2011) tests 1 (two spheres), 2 (sphere on plane), elastic, and 3 (restitution): "
+                 f"model hertz, {n:.0f} steps per contact, series dumped every step", fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+def tests78_figure(table, path):
+    """Test 7: rebound spin and tangential velocity against the initial spin (theory: unchanged, zero); test 8 on
+    the normalised axes of tests 5/6 with the rigid two-sphere limit."""
+    fig, axes = plt.subplots(1, 4, figsize=(21, 5))
+    t7 = table[table["test"] == 7]
+    colours = {}
+    for (material, setting), part in t7.groupby(["material", "setting"], sort=True):
+        c = colours.setdefault(("7", material), f"C{len(colours)}")
+        part = part.sort_values("spin0")
+        for ax, q in zip(axes[:2], ("spin", "v_t")):
+            ax.plot(part["spin0"], part[f"{q}_liggghts"], SETTING_MARKERS.get(setting, "^"), color=c,
+                    mfc="none" if setting == "textbook" else c, ms=6, label=f"LIGGGHTS, {material}, {setting}")
+            ax.plot(part["spin0"], part[f"{q}_replica"], "+", color="k", ms=5)
+    if len(t7):
+        grid = np.linspace(0.0, float(t7["spin0"].max()), 50)
+        axes[0].plot(grid, grid, "-", color="grey", lw=1, label="theory: no slip, spin unchanged")
+        axes[1].plot(grid, 0 * grid, "-", color="grey", lw=1, label="theory: 0")
+    axes[0].set_xlabel("initial spin omega_0 [rad/s]")
+    axes[0].set_ylabel("rebound spin omega' [rad/s]")
+    axes[1].set_xlabel("initial spin omega_0 [rad/s]")
+    axes[1].set_ylabel("rebound tangential centre velocity [m/s]")
+    axes[0].set_title("test 7: identical spheres, equal and opposite spins", fontsize=9)
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7)
+    t8 = table[table["test"] == 8]
+    for (material, setting), part in t8.groupby(["material", "setting"], sort=True):
+        c = colours.setdefault(("8", material), f"C{len(colours)}")
+        sign = np.sign(part["psi_in"])
+        for ax, q in zip(axes[2:], ("psi_out", "spin_change")):
+            ax.plot(np.abs(part["psi_in"]), sign * part[f"{q}_liggghts"], SETTING_MARKERS.get(setting, "^"),
+                    color=c, mfc="none" if setting == "textbook" else c, ms=6,
+                    label=f"LIGGGHTS, {material}, {setting}")
+            ax.plot(np.abs(part["psi_in"]), sign * part[f"{q}_replica"], "+", color="k", ms=5)
+            part = part.assign(x=np.abs(part["psi_in"])).sort_values("x")
+            ax.plot(part["x"], np.sign(part["psi_in"]) * part[f"{q}_theory"], "--" if setting == "textbook" else "-",
+                    color="grey", lw=1, label=f"rigid two-sphere limit, own e_n ({setting})"
+                    if material == t8["material"].min() else None)
+    for ax in axes[2:]:
+        ax.set_xlabel("psi_in = |u_0| / (mu v_n0)")
+        ax.set_xscale("symlog", linthresh=1.0)
+    axes[2].set_ylabel("psi_out = u' / (mu v_n')")
+    axes[3].set_ylabel("R (omega' - omega_0) / (mu v_n0)")
+    axes[2].set_title("test 8: small sphere, spin only, onto a large heavy one", fontsize=9)
+    axes[2].legend(fontsize=7)
+    fig.suptitle("Chung & Ooi (2011) tests 7 and 8 (two spheres, oblique_spheres scene): model hertz, tangential "
+                 "history; markers LIGGGHTS, crosses replica, lines theory", fontsize=10)
     fig.tight_layout()
     _save(fig, path)

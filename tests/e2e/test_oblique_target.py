@@ -1,4 +1,5 @@
-"""End to end: Chung & Ooi's tests 4-6 through the registry's oblique_wall scene on the real LIGGGHTS.
+"""End to end: Chung & Ooi's tests 4-6 through the registry's oblique_wall scene on the real LIGGGHTS (tests
+1-3, 7, 8: test_chung_ooi_1to8.py).
 
 The library path of ``snakemake --cores 2 oblique`` (plan, LIGGGHTS per batch,
 replica, table) at 200 steps per contact (the target runs 1000), and the
@@ -33,7 +34,8 @@ def _require_liggghts():
 def table(tmp_path_factory):
     _require_liggghts()
     work = tmp_path_factory.mktemp("oblique")
-    plan = plan_impacts(load_config(REPO / "config" / "chung_ooi_2011.yaml"), steps_per_contact=N)
+    plan = plan_impacts(load_config(REPO / "config" / "chung_ooi_2011.yaml"), steps_per_contact=N,
+                        tests=(4, 5, 6))  # tests 1-3, 7, 8: tests/e2e/test_chung_ooi_1to8.py
     path = work / "plan.csv"
     plan.to_csv(path, index=False)
     plan = pd.read_csv(path)  # as the workflow reads it back: the CSV round trip keeps every double
@@ -92,6 +94,8 @@ def test_snakemake_target_is_wired(tmp_path):
     for rule in ("oblique_plan", "oblique_batch", "oblique_replica", "oblique_table", "oblique_figures",
                  "oblique_convergence"):
         assert rule in out.stdout
+    for figure in ("oblique_test4.png", "oblique_tests56.png", "oblique_tests123.png", "oblique_tests78.png"):
+        assert figure in out.stdout
 
 
 def test_liggghts_threshold_below_the_rigid_one(table):

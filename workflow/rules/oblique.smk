@@ -1,5 +1,5 @@
-# Chung & Ooi's (2011) impact-level tests 4-6 on LIGGGHTS: snakemake --cores 2 oblique
-# The cases are rows of the registry's scene oblique_wall (mastercurve.models.oblique) with
+# Chung & Ooi's (2011) impact-level tests 1-8 on LIGGGHTS: snakemake --cores 2 oblique
+# The cases are rows of the registry's scenes oblique_wall and oblique_spheres (mastercurve.models.oblique) with
 # model hertz and tangential history; the batches run through the same LIGGGHTS entry point as
 # the master curve's (scripts/simulate_batch.py).  docs/oblique.md.
 from mastercurve.studies.chung_ooi import (
@@ -16,6 +16,8 @@ rule oblique:
         "results/oblique.csv",
         "results/oblique_test4.png",
         "results/oblique_tests56.png",
+        "results/oblique_tests123.png",
+        "results/oblique_tests78.png",
         "results/oblique_convergence.csv",
         "results/oblique_convergence.json",
         "results/oblique_convergence.png",
@@ -94,6 +96,16 @@ rule oblique_figures:
         tests56=report(
             "results/oblique_tests56.png",
             caption="../report/oblique_tests56.rst",
+            category="Oblique impacts",
+        ),
+        tests123=report(
+            "results/oblique_tests123.png",
+            caption="../report/oblique_tests123.rst",
+            category="Oblique impacts",
+        ),
+        tests78=report(
+            "results/oblique_tests78.png",
+            caption="../report/oblique_tests78.rst",
             category="Oblique impacts",
         ),
     log:
