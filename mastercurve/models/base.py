@@ -216,6 +216,9 @@ class Scene:
     keys: Mapping[str, Bound] = field(default_factory=dict)  # config keys (= plan columns) the scene adds
     gravity_free: bool = False  # no gravity in the scene: its groups give impact_speed (planner)
     plannable: bool = True  # config groups may name it (``scene:``); False: its study builds its rows
+    # (rows, frames of the segment's time-series dump) -> {column: array in the rows' order}: per-case contact
+    # peaks; None: the scene has no time series (plan column series_every)
+    series: Callable | None = None
 
     @property
     def state_columns(self):
