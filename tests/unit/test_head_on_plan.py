@@ -43,8 +43,9 @@ def test_scene_columns_are_appended_to_plan_and_cases():
     ({"impact_speed": None}, r"scene head_on needs impact_speed"),
     ({"rho_j": None}, r"model hooke/stiffness on scene head_on needs \['rho_j'\]"),
     ({"scene": None}, r"\['rho_j', 'diameter_j'\] are keys of scene head_on, not of scene contact"),
-    ({"scene": "oblique_wall"}, r"scene = 'oblique_wall' \(its study builds its cases\): valid are contact, head_on"),
-    ({"scene": "pairs"}, r"scene = 'pairs': valid are contact, head_on"),
+    ({"scene": "oblique_wall"},
+     r"scene = 'oblique_wall' \(its study builds its cases\): valid are contact, mesh_contact, head_on"),
+    ({"scene": "pairs"}, r"scene = 'pairs': valid are contact, mesh_contact, head_on"),
     ({"full_drop": True}, r"full_drop needs gravity > 0"),
 ])
 def test_refusals_name_the_value_and_what_is_valid(changes, message):
