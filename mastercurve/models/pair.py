@@ -113,7 +113,7 @@ def deck_values(rows, dump_file, contact_deck, tangential_deck):
 
 
 def state_of_frame(rows, columns):
-    """The reduced state ``z = R* + gap``, ``vz = vx_j - vx_i`` of each pair, from atoms ``2k-1`` (type k) and ``2k``."""
+    """The reduced state ``z = R* + gap``, ``vz = vx_j - vx_i`` of each pair (atoms ``2k-1``, type k, and ``2k``)."""
     rows = rows.sort_values("sphere")
     n = len(rows)
     types = columns["type"].astype(np.int64)

@@ -66,7 +66,8 @@ def test_the_deck_is_a_pair_contact_of_the_law(tmp_path):
     assert "fix wall" not in deck and "fix gravity" not in deck
     assert (tmp_path / "place_pairs.in").exists()
     rows = p[p["segment"] == sorted(p["segment"].unique())[0]].sort_values("sphere")
-    xj = [float(v) for v in next(line for line in deck.splitlines() if line.startswith("variable xj0s")).split('"')[1].split()]
+    line = next(line for line in deck.splitlines() if line.startswith("variable xj0s"))
+    xj = [float(v) for v in line.split('"')[1].split()]
     expected = rows["diameter"] / 2 + rows["diameter_j"] / 2 + (rows["z0"] - rows["radius"])
     assert xj == expected.tolist()  # 17 digits: the same doubles
 
