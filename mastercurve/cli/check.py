@@ -23,18 +23,20 @@ LIGGGHTS does (``law.from_deck``).  Then, the same way for every law:
 from __future__ import annotations
 
 import math
+import tempfile
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 import pandas as pd
 
+from ..io.batch import simulate_plans
 from ..io.deckread import read_deck
 from ..models import LAWS, LawInputError
 from ..models.base import ERROR_TARGET, DeckLookup
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
 from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s, youngs_modulus_eff_Pa
-from .measure import SceneCase, measure_restitution
+from .measure import SceneCase, plan_restitution, restitution_results
 
 DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
 OVERLAP_WARNING = 0.1  # peak overlap / radius beyond which the contact is suspect
@@ -346,8 +348,8 @@ def _evaluate(law, rows, g, dt, reports, error_target):
                      f"at {rep.impact_speed_m_per_s:g} m/s")
 
 
-def measure_contacts(deck, reports, binary=None, workdir=None):
-    """LIGGGHTS' e for every evaluated contact of the deck, all in one LIGGGHTS process (in place).
+def contacts_to_measure(deck, reports):
+    """``[(report index, SceneCase)]`` of every contact LIGGGHTS can measure; the others get their reason (in place).
 
     Particle-wall contacts run at the deck's dt and impact speed with the
     gravity they feel into their wall (none: started at the impact speed,
@@ -377,10 +379,40 @@ def measure_contacts(deck, reports, binary=None, workdir=None):
                                    diameter_m=2.0 * rep.radius_m[0], impact_speed_m_per_s=rep.impact_speed_m_per_s,
                                    gravity_m_per_s2=rep.gravity_normal_m_per_s2, dt_s=deck.timestep_s,
                                    limit_force=rep.limit_force, partner=partner, scene=scene)))
-    for (k, case), meas in zip(items, measure_restitution([c for _, c in items], binary=binary, workdir=workdir)):
+    return items
+
+
+def _record(reports, items, measurements):
+    for (k, case), meas in zip(items, measurements):
         reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
         reports[k].liggghts_reason = meas.reason
         reports[k].liggghts_scene = "head_on" if case.partner is not None else case.scene
+
+
+def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_target=DEFAULT_ERROR_TARGET):
+    """Every LIGGGHTS measurement of the deck in one LIGGGHTS process (in place).
+
+    The normal contacts (:func:`contacts_to_measure`) and the tangential
+    tables (``tangential``: the ``(tables, plans)`` of
+    :func:`mastercurve.cli.friction.tangential_tables`) are planned apart and
+    run together (:func:`mastercurve.io.batch.simulate_plans`), so a deck with
+    30 distinct contacts costs one LIGGGHTS start-up, not 30.
+    """
+    from .friction import fill_tangential, tangential_plan
+
+    items = contacts_to_measure(deck, reports)
+    plan, results, index_of_group = plan_restitution([c for _, c in items])
+    tables, tangential_plans = tangential
+    rows = tangential_plan(tangential_plans)
+    plans = [p for p in (plan, rows) if p is not None]
+    if plans:
+        with tempfile.TemporaryDirectory(prefix="mastercurve-check-") as tmp:
+            states = simulate_plans(plans, workdir or tmp, binary=binary, label="mastercurve check")
+        if plan is not None:
+            results = restitution_results(plan, states.pop(0), results, index_of_group)
+        if rows is not None:
+            fill_tangential(tables, tangential_plans, states.pop(0), error_target)
+    _record(reports, items, results)
 
 
 def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGET, run_liggghts=True, binary=None,
@@ -415,15 +447,16 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
                      "R* = R_i R_j / (R_i + R_j); overlap over the smaller radius; measured by LIGGGHTS on the two "
                      "spheres meeting head-on")
     reports = analyse_contacts(deck, v, error_target)
+    from .friction import tangential_tables  # it reads the deck through this module's deck_lookup
+
+    tables, tangential_plans = tangential_tables(deck, reports)
     if run_liggghts:
-        measure_contacts(deck, reports, binary=binary, workdir=workdir)
+        measure_deck(deck, reports, (tables, tangential_plans), binary=binary, workdir=workdir,
+                     error_target=error_target)
     else:
         for rep in reports:
             rep.liggghts_status, rep.liggghts_reason = "not run", "--no-liggghts"
-    from .friction import tangential_check  # it reads the deck through this module's deck_lookup
-
-    tangential = tangential_check(deck, reports, binary=binary, workdir=None if workdir is None else
-                                  f"{workdir}/tangential", run_liggghts=run_liggghts, error_target=error_target)
+    tangential = tables
     return CheckReport(deck=str(path), units=deck.units, timestep_s=deck.timestep_s,
                        gravity_m_per_s2=deck.gravity_m_per_s2, impact_speed_m_per_s=v, impact_speed_source=source,
                        error_target=error_target, contacts=reports, issues=deck.issues, notes=notes,

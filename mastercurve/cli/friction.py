@@ -5,7 +5,8 @@ For each particle-wall contact of a deck whose wall line reads ``tangential
 law is verified on, LIGGGHTS runs the registry's ``oblique_wall`` scene
 (:mod:`mastercurve.models.oblique`) with the deck's materials, friction,
 switches and time step, at the check's impact speed over ``ANGLES_DEG``
-(incidence from the normal, no spin), all contacts in one process.  Each row
+(incidence from the normal, no spin), in the same LIGGGHTS process as the
+deck's normal-contact measurements.  Each row
 gives LIGGGHTS' ``e_t``, rebound spin and contact-point rebound angle beside
 the rigid-body limit with Coulomb friction at LIGGGHTS' own ``e_n``
 (:func:`mastercurve.models.oblique.theory`); the table states the rigid
@@ -15,9 +16,11 @@ compared bit for bit.  A warning is raised where, in the sliding regime,
 LIGGGHTS' ``e_t`` is further from the limit than the error target, naming the
 switches that cause it (``docs/friction3d.md``: behaviours (a) and (b)).
 
-The one call for ``cli/check.py``: :func:`tangential_check` after
-``analyse_contacts``, then :func:`format_tangential` for the text output
-(``dataclasses.asdict`` of each table for ``--json``).
+The calls for ``cli/check.py``: :func:`tangential_tables` after
+``analyse_contacts``, :func:`tangential_plan` into the deck's one LIGGGHTS
+process, :func:`fill_tangential` from its states (or :func:`tangential_check`,
+all three with a process of its own), then :func:`format_tangential` for the
+text output (``dataclasses.asdict`` of each table for ``--json``).
 """
 
 from __future__ import annotations
@@ -121,8 +124,26 @@ def tangential_check(deck, reports, binary=None, workdir=None, angles_deg=ANGLES
     the :class:`~mastercurve.cli.check.ContactReport` list of
     ``analyse_contacts`` (their keys, radius, mass and impact speed are used).
     Contacts with another tangential model are returned with status
-    ``not interpreted`` and the line that names it.
+    ``not interpreted`` and the line that names it.  (``check`` itself runs
+    :func:`tangential_tables`, :func:`tangential_plan` and :func:`fill_tangential`
+    around one LIGGGHTS process shared with its normal-contact measurements.)
     """
+    tables, plans = tangential_tables(deck, reports, angles_deg)
+    if run_liggghts and plans:
+        rows = tangential_plan(plans)
+        workdir = Path(workdir or tempfile.mkdtemp(prefix="check_tangential_"))
+        states = simulate_batch(rows, workdir, binary=binary, label="check tangential")
+        fill_tangential(tables, plans, states, error_target)
+    return tables
+
+
+def tangential_plan(plans):
+    """The ``oblique_wall`` plan rows of all tables of :func:`tangential_tables` (one segment per table)."""
+    return pd.concat([r for _, r in plans], ignore_index=True) if plans else None
+
+
+def tangential_tables(deck, reports, angles_deg=ANGLES_DEG):
+    """``(tables, plans)``: every :class:`TangentialTable` (not yet measured) and ``(table index, plan rows)``."""
     tables, plans = [], []
     for rep in reports:
         if rep.kind != "wall":
@@ -159,16 +180,13 @@ def tangential_check(deck, reports, binary=None, workdir=None, angles_deg=ANGLES
                         friction, law.kt_over_kn(rows.iloc[:1])[0], e))))
         tables.append(TangentialTable(**base))
         plans.append((len(tables) - 1, rows))
-    if run_liggghts and plans:
-        _measure(tables, plans, binary, workdir, error_target)
-    return tables
+    return tables, plans
 
 
-def _measure(tables, plans, binary, workdir, error_target):
+def fill_tangential(tables, plans, states, error_target=ERROR_TARGET):
+    """Fill ``tables`` (in place) from LIGGGHTS' final ``states`` of the rows of :func:`tangential_plan`."""
     scene = SCENES[SCENE]
-    rows = pd.concat([r for _, r in plans], ignore_index=True)
-    workdir = Path(workdir or tempfile.mkdtemp(prefix="check_tangential_"))
-    states = simulate_batch(rows, workdir, binary=binary, label="check tangential").set_index("case_id")
+    states = states.set_index("case_id")
     for k, part in plans:
         lig = states.loc[part["case_id"]].reset_index()
         rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])

@@ -78,18 +78,13 @@ def _group(case, index):
     return group | {k: float(v) for k, v in case.keys.items()}
 
 
-def measure_restitution(cases, binary=None, workdir=None):
-    """Run LIGGGHTS once on all ``cases`` (each with its own gravity) and return one :class:`Measurement` per case.
+def plan_restitution(cases):
+    """The plan of all ``cases`` that the planner accepts, and a :class:`Measurement` for each it refuses.
 
-    Each case is first planned alone, so a case the planner refuses (too few
-    steps per contact, unstable dt, a value out of range) is reported with the
-    planner's message instead of stopping the others.  ``workdir`` keeps the
-    decks, dump and log (a temporary directory otherwise).
-
-    Raises
-    ------
-    mastercurve.io.runner.LiggghtsError
-        If LIGGGHTS is missing or fails.
+    Returns ``(plan or None, results, index_of_group)``: ``results[k]`` is set
+    for a refused case k (with the planner's message), ``index_of_group[g]`` is
+    the case of the plan's group ``g``.  Each case is first planned alone, so
+    one refused case does not stop the others.
     """
     results = [None] * len(cases)
     groups, index_of_group = [], []
@@ -103,13 +98,12 @@ def measure_restitution(cases, binary=None, workdir=None):
         groups.append(_group(case, k))
         index_of_group.append(k)
     if not groups:
-        return results
-    plan = plan_cases({"groups": groups, "batch_size": ONE_BATCH, "min_batches": 1})
-    if workdir is None:
-        with tempfile.TemporaryDirectory(prefix="mastercurve-") as tmp:
-            states = simulate_batch(plan, tmp, binary=binary, label="mastercurve measure")
-    else:
-        states = simulate_batch(plan, workdir, binary=binary, label="mastercurve measure")
+        return None, results, index_of_group
+    return plan_cases({"groups": groups, "batch_size": ONE_BATCH, "min_batches": 1}), results, index_of_group
+
+
+def restitution_results(plan, states, results, index_of_group):
+    """Fill ``results`` (of :func:`plan_restitution`) from LIGGGHTS' final ``states`` of ``plan``; return them."""
     merged = plan.merge(states, on="case_id", validate="one_to_one").sort_values("case_id")
     for (scene, rows) in merged.groupby("scene", sort=False):
         e, in_contact = SCENES[scene].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows,
@@ -125,3 +119,27 @@ def measure_restitution(cases, binary=None, workdir=None):
             results[k] = Measurement(float(e_k), float(row.dt), float(row.steps_per_contact), int(row.n_steps),
                                      status, reason)
     return results
+
+
+def measure_restitution(cases, binary=None, workdir=None):
+    """Run LIGGGHTS once on all ``cases`` (each with its own gravity) and return one :class:`Measurement` per case.
+
+    A case the planner refuses (too few steps per contact, unstable dt, a
+    value out of range) is reported with the planner's message instead of
+    stopping the others.  ``workdir`` keeps the decks, dump and log (a
+    temporary directory otherwise).
+
+    Raises
+    ------
+    mastercurve.io.runner.LiggghtsError
+        If LIGGGHTS is missing or fails.
+    """
+    plan, results, index_of_group = plan_restitution(cases)
+    if plan is None:
+        return results
+    if workdir is None:
+        with tempfile.TemporaryDirectory(prefix="mastercurve-") as tmp:
+            states = simulate_batch(plan, tmp, binary=binary, label="mastercurve measure")
+    else:
+        states = simulate_batch(plan, workdir, binary=binary, label="mastercurve measure")
+    return restitution_results(plan, states, results, index_of_group)

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..models import SCENES
 from .deck import TEMPLATE_DIR, render_batch, segment_scene
 from .deckvalues import series_file_name
 from .dump import DumpError, read_frames, read_last_frame
@@ -77,6 +78,32 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
         timings.update(render=t_render - clock, liggghts=t_run - t_render, parse=time.perf_counter() - t_run,
                        stepping=loop_seconds(log_path))
     return result
+
+
+def simulate_plans(plans, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch"):
+    """Several plans (of any scenes) in one LIGGGHTS process: one :func:`simulate_batch` of them all.
+
+    Each plan keeps its own ``case_id`` and ``segment`` numbering: they are
+    offset for the run and given back, so the states of plan k come back with
+    plan k's case ids.  Returns the list of state tables, in the order of ``plans``.
+    """
+    parts, case_offset, segment_offset = [], 0, 0
+    for plan in plans:
+        parts.append(plan.assign(case_id=plan["case_id"] + case_offset, segment=plan["segment"] + segment_offset,
+                                 batch=0))
+        case_offset += int(plan["case_id"].max()) + 1
+        segment_offset += int(plan["segment"].max()) + 1
+    states = simulate_batch(pd.concat(parts, ignore_index=True), workdir, binary=binary, template_dir=template_dir,
+                            label=label)
+    out, start = [], 0
+    for plan in plans:
+        ids = plan["case_id"].to_numpy()
+        mine = states[states["case_id"].isin(ids + start)].copy()
+        mine["case_id"] -= start
+        columns = dict.fromkeys(c for name in plan["scene"].unique() for c in SCENES[name].state_columns)
+        out.append(mine[["case_id", *columns, "timestep"]].reset_index(drop=True))
+        start += int(ids.max()) + 1
+    return out
 
 
 SERIES_COLUMNS = ("id", "type", "x", "y", "z", "fx", "fy", "fz")  # of a scene's time-series dump
