@@ -262,6 +262,18 @@ def by_criterion(cases, rebound_of):
     return Rebound(**fields)
 
 
+def pair_rows_checked(rows, columns):
+    """A pair scene's segment rows sorted by ``sphere``, after checking the frame's atoms: ``2k-1`` of type k
+    (sphere i of case k), ``2k`` of the partner type (the last); ``ValueError`` naming the types otherwise."""
+    rows = rows.sort_values("sphere")
+    n = len(rows)
+    types = columns["type"].astype(np.int64)
+    expected = np.column_stack([rows["sphere"].to_numpy(), np.full(n, n + 1)]).ravel()
+    if not np.array_equal(types, expected):
+        raise ValueError(f"atom types {types.tolist()[:6]}... do not match the pairs of the segment")
+    return rows
+
+
 def column(cases, name):
     """A plan column as a float array."""
     return cases[name].to_numpy(dtype=float)

@@ -65,7 +65,7 @@ from ..physics import verlet3d
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.sliding import rigid_pair_rebound, rigid_rebound
 from . import wall
-from .base import LawInputError, Scene, column
+from .base import LawInputError, Scene, column, pair_rows_checked
 
 TEMPLATE = "oblique_wall.in"
 DUMP_COLUMNS = ("id", "type", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
@@ -328,12 +328,7 @@ def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
 
 def pair_state_of_frame(rows, columns):
     """Atoms ``2k-1`` (type k) and ``2k`` (the partner type) of the dump as the state of case k."""
-    rows = rows.sort_values("sphere")
-    n = len(rows)
-    types = columns["type"].astype(np.int64)
-    expected = np.column_stack([rows["sphere"].to_numpy(), np.full(n, n + 1)]).ravel()
-    if not np.array_equal(types, expected):
-        raise ValueError(f"atom types {types.tolist()[:6]}... do not match the pairs of the segment")
+    pair_rows_checked(rows, columns)
     return {f"{c}_{s}": columns[c][k::2] for s, k in (("i", 0), ("j", 1)) for c in _AXES}
 
 

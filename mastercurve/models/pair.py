@@ -41,7 +41,7 @@ import numpy as np
 from ..io.deckvalues import FileName, Table
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
-from .base import POSITIVE, LawInputError, Scene, column
+from .base import POSITIVE, LawInputError, Scene, column, pair_rows_checked
 from .wall import _contact_run_s, observe
 
 TEMPLATE = "head_on.in"
@@ -114,12 +114,7 @@ def deck_values(rows, dump_file, contact_deck, tangential_deck):
 
 def state_of_frame(rows, columns):
     """The reduced state ``z = R* + gap``, ``vz = vx_j - vx_i`` of each pair (atoms ``2k-1``, type k, and ``2k``)."""
-    rows = rows.sort_values("sphere")
-    n = len(rows)
-    types = columns["type"].astype(np.int64)
-    expected = np.column_stack([rows["sphere"].to_numpy(), np.full(n, n + 1)]).ravel()
-    if not np.array_equal(types, expected):
-        raise ValueError(f"atom types {types.tolist()[:6]}... do not match the pairs of the segment")
+    rows = pair_rows_checked(rows, columns)
     x, vx = np.asarray(columns["x"], dtype=float), np.asarray(columns["vx"], dtype=float)
     gap = x[1::2] - x[0::2] - (0.5 * column(rows, "diameter") + 0.5 * column(rows, "diameter_j"))
     return {"z": column(rows, "radius") + gap, "vz": vx[1::2] - vx[0::2]}

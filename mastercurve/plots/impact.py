@@ -78,17 +78,21 @@ def tests56_figure(table, path):
         psi_out, spin = normalised_rebound(grid, e)
         axes[0].plot(grid, psi_out, "-", color=c, lw=1, label=f"rigid limit, e = {e:g} (test {test})")
         axes[1].plot(grid, spin, "-", color=c, lw=1)
-    axes[0].set_xlabel("psi_in = |u_0| / (mu v_n0)")
-    axes[0].set_ylabel("psi_out = u' / (mu v_n')  (contact-point recoil)")
-    axes[1].set_xlabel("psi_in = |u_0| / (mu v_n0)")
-    axes[1].set_ylabel("R (omega' - omega_0) / (mu v_n0)")
-    axes[0].set_xscale("symlog", linthresh=1.0)
-    axes[1].set_xscale("symlog", linthresh=1.0)
+    _normalised_axes(axes[0], axes[1], "  (contact-point recoil)")
     axes[0].legend(fontsize=7)
     fig.suptitle("Chung & Ooi (2011) tests 5 (tangential speed varied) and 6 (spin only): model hertz, "
                  "tangential history", fontsize=10)
     fig.tight_layout()
     _save(fig, path)
+
+
+def _normalised_axes(ax_psi, ax_spin, psi_note=""):
+    """Chung & Ooi's normalised axes: psi_in against psi_out (``ax_psi``) and the normalised spin change."""
+    for ax in (ax_psi, ax_spin):
+        ax.set_xlabel("psi_in = |u_0| / (mu v_n0)")
+        ax.set_xscale("symlog", linthresh=1.0)
+    ax_psi.set_ylabel("psi_out = u' / (mu v_n')" + psi_note)
+    ax_spin.set_ylabel("R (omega' - omega_0) / (mu v_n0)")
 
 
 def convergence_figure(records, summary, path):
@@ -203,11 +207,7 @@ def tests78_figure(table, path):
             ax.plot(part["x"], np.sign(part["psi_in"]) * part[f"{q}_theory"], "--" if setting == "textbook" else "-",
                     color="grey", lw=1, label=f"rigid two-sphere limit, own e_n ({setting})"
                     if material == t8["material"].min() else None)
-    for ax in axes[2:]:
-        ax.set_xlabel("psi_in = |u_0| / (mu v_n0)")
-        ax.set_xscale("symlog", linthresh=1.0)
-    axes[2].set_ylabel("psi_out = u' / (mu v_n')")
-    axes[3].set_ylabel("R (omega' - omega_0) / (mu v_n0)")
+    _normalised_axes(axes[2], axes[3])
     axes[2].set_title("test 8: small sphere, spin only, onto a large heavy one", fontsize=9)
     axes[2].legend(fontsize=7)
     fig.suptitle("Chung & Ooi (2011) tests 7 and 8 (two spheres, oblique_spheres scene): model hertz, tangential "
