@@ -308,3 +308,26 @@ def test_check_measures_every_contact_of_a_production_deck():
         assert c["liggghts_status"] == "ok", c["contact"]
         c_hooke = LAWS["hooke"].scheme_error_coefficient
         assert abs(c["e_liggghts"] - c["e_exact"]) <= 1.5 * c_hooke / c["steps_per_contact"], c["contact"]
+
+
+def test_every_contact_of_the_test_decks_is_measured_within_its_error_law():
+    """Issue 13's bar over every test deck: >= 95 % of the distinct contacts measured by LIGGGHTS (measured:
+    72 of 72), each within its law's error law C / N of the reference (measured: 0.93 C / N at most), plus
+    the reference's own error for an RK4 reference (3e-6)."""
+    from mastercurve.cli.check import check_deck
+
+    total, measured = 0, 0
+    for deck in sorted(DECKS.glob("*.in")):
+        if deck.name in ("hostile.in", "ranges_materials.in"):  # no contact: a hostile deck, an included table file
+            continue
+        report = check_deck(deck)
+        for c in report.contacts:
+            total += 1
+            if c.liggghts_status != "ok":
+                continue
+            measured += 1
+            law = LAWS[c.model]
+            reference_error = 0.0 if law.closed_form else 3e-6
+            assert abs(c.e_liggghts - c.e_exact) <= law.expected_error(c.steps_per_contact) + reference_error, \
+                (deck.name, c.contact)
+    assert total >= 70 and measured >= 0.95 * total
