@@ -16,6 +16,11 @@ BINARY_ENV = "MASTERCURVE_LIGGGHTS"  # overrides the config's binary, e.g. in a 
 # batch is one serial process, so LIGGGHTS runs without them, as an MPI singleton.
 STEP_VARIABLES = ("SLURM_STEP_ID", "SLURM_STEPID")
 STEP_PREFIXES = ("PMI_", "PMIX_")
+# Open MPI settings for a one-rank LIGGGHTS (every run here is one): no orted daemon for the
+# singleton, and no UCX probing.  Debian's Open MPI 4.1 spends about 0.3 s of wall time in
+# MPI_Init without them, 0.04 s with them (README "Speed").  A variable the user has set wins.
+SINGLETON_MCA = {"OMPI_MCA_ess_singleton_isolated": "1", "OMPI_MCA_pml": "ob1", "OMPI_MCA_osc": "^ucx",
+                 "OMPI_MCA_btl": "self"}
 
 
 class LiggghtsError(RuntimeError):
@@ -62,6 +67,11 @@ def singleton_env(environ=None):
             if key not in STEP_VARIABLES and not key.startswith(STEP_PREFIXES)}
 
 
+def liggghts_env(environ=None):
+    """The environment LIGGGHTS runs in: :func:`singleton_env`, with ``SINGLETON_MCA`` where unset."""
+    return {**SINGLETON_MCA, **singleton_env(environ)}
+
+
 def screen_path(log_path):
     """Where :func:`run_liggghts` sends LIGGGHTS' screen output: beside the log, suffix ``.screen``."""
     return Path(log_path).with_suffix(".screen")
@@ -92,7 +102,7 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
            "-nocite"]
     try:
         proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env=singleton_env())
+                              env=liggghts_env())
     except OSError as err:  # found but not executable, not a program, ...
         raise LiggghtsError(f"{label}: cannot run LIGGGHTS {exe!r}: {err}; log: {log_path} (not written)") from None
     error = first_error_line(log_path)
@@ -121,7 +131,8 @@ def liggghts_version(binary=None):
     """
     exe = resolve_binary(binary)
     with tempfile.TemporaryDirectory() as scratch:
-        proc = subprocess.run([exe, "-h"], cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        proc = subprocess.run([exe, "-h"], cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              env=liggghts_env())
     for line in proc.stdout.splitlines():
         if line.startswith("LIGGGHTS (Version"):
             return {"binary": exe, "version": line.strip()}

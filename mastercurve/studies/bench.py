@@ -13,8 +13,9 @@
    and what the grid's sphere-steps would cost at that floor on 2 cores;
 6. where the pipeline's wall time goes (``wall_breakdown``): Snakemake's start-up,
    parse and DAG with the plan computed at parse time (``snakemake -n``), the plan
-   alone, the Python start-up of one job, and the run's timeline from its output
-   files' modification times (plan written, batches and references done, tail);
+   alone, the Python start-up of one script job (the LIGGGHTS batches; the plan, the
+   references and the tail run inside Snakemake's process), and the run's timeline from
+   its output files' modification times (plan written, batches and references done, tail);
 7. scaling: the grid at 1x, 2x and 4x its cases (``SCALES``: the grid's Pi values
    multiplied), wall time and peak memory of each run.
 
@@ -82,7 +83,9 @@ def _measured_run(cmd):
     """``(wall s, CPU s, peak RSS MB of the largest process)`` of ``cmd``, run on its own."""
     epoch = time.time()
     start = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-c", _MEASURE, *cmd], capture_output=True, text=True, check=True)
+    # from the repository, so that Snakemake reads its profiles/default (and no other directory's)
+    proc = subprocess.run([sys.executable, "-c", _MEASURE, *cmd], capture_output=True, text=True, check=True,
+                          cwd=REPO)
     wall = time.perf_counter() - start
     usage = json.loads(proc.stdout.strip().splitlines()[-1])
     if usage["code"] != 0:
@@ -93,7 +96,8 @@ def _measured_run(cmd):
 def pipeline(workdir, repeats, log, configfile=PAPER_CONFIG, timeline=True):
     """Wall, CPU and peak RSS of ``snakemake --cores 2`` on ``configfile``, from an empty directory."""
     cmd = _pipeline_cmd(configfile)
-    subprocess.run(cmd + ["--directory", str(workdir / "warmup"), "--dry-run"], check=True, capture_output=True)
+    subprocess.run(cmd + ["--directory", str(workdir / "warmup"), "--dry-run"], check=True, capture_output=True,
+                   cwd=REPO)
     best = None
     for k in range(repeats):
         run_dir = workdir / f"pipeline{k}"
@@ -133,14 +137,14 @@ def start_up(workdir, repeats):
     from ..pipeline.config import load_schema, validated_config
 
     cmd = _pipeline_cmd(PAPER_CONFIG) + ["--directory", str(workdir / "dry"), "--dry-run"]
-    subprocess.run(cmd, check=True, capture_output=True)  # warm-up
+    subprocess.run(cmd, check=True, capture_output=True, cwd=REPO)  # warm-up
     dry = plan = job = np.inf
     schema = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
     with open(REPO / "config" / "config.yaml") as f:
         default = coerce_numbers(yaml.safe_load(f))
     for _ in range(repeats):
         start = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True)
+        subprocess.run(cmd, check=True, capture_output=True, cwd=REPO)
         dry = min(dry, time.perf_counter() - start)
         start = time.perf_counter()
         plan_cases(validated_config(dict(default, **_grid_config()), schema))
@@ -194,7 +198,9 @@ def _breakdown(run_dir, configfile=PAPER_CONFIG):
     with open(configfile) as f:
         plan = plan_cases(coerce_numbers(yaml.safe_load(f)))
     jobs = len(list((results / "logs").rglob("*.log")))  # every job but the target rule writes one
+    # the batches are the only jobs that start a Python of their own (the others are run: jobs)
     return {"cases": cases, "batches": len(batch_logs), "sphere_steps": int(plan["n_steps"].sum()), "jobs": jobs,
+            "script_jobs": len(batch_logs),
             "breakdown_s": {"render_decks": render, "liggghts_process": liggghts, "liggghts_stepping": stepping,
                             "liggghts_startup_setup_and_dump": liggghts - stepping, "parse_dumps": parse,
                             "references_numpy_and_exact": references}}
@@ -320,7 +326,7 @@ def run(out, repeats=2, log=sys.stdout):
         "tail_cases_fit_figures": tl["tail_after_batches_and_references"],
         "references_job": pipe["breakdown_s"]["references_numpy_and_exact"],
         "python_job_startup_one_job": fixed["python_job_startup_s"],
-        "python_job_startup_all_jobs_cpu": fixed["python_job_startup_s"] * pipe["jobs"],
+        "python_job_startup_all_script_jobs_cpu": fixed["python_job_startup_s"] * pipe["script_jobs"],
         "liggghts_stepping_on_2_cores": pipe["breakdown_s"]["liggghts_stepping"] / 2.0,
         "stepping_floor_on_2_cores": floor_grid / 2.0,
     }

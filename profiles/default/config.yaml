@@ -4,3 +4,6 @@
 # of stopping (every output is written atomically, so none is ever half written).
 # The Slurm profile is workflow/profiles/slurm (README, "On a cluster").
 rerun-incomplete: true
+# Jobs with a `run:` block (writing the plan, the references, the tail) run inside this
+# Snakemake process instead of a new one each; the LIGGGHTS batches stay script jobs.
+force-use-threads: true

@@ -1,6 +1,6 @@
 """Running LIGGGHTS: the environment it gets inside a Slurm job step."""
 
-from mastercurve.io.runner import singleton_env
+from mastercurve.io.runner import SINGLETON_MCA, liggghts_env, singleton_env
 
 
 def test_singleton_env_drops_job_step_and_pmi():
@@ -19,3 +19,12 @@ def test_singleton_env_defaults_to_process_environment(monkeypatch):
     monkeypatch.setenv("MASTERCURVE_TEST_MARK", "kept")
     env = singleton_env()
     assert "SLURM_STEP_ID" not in env and env["MASTERCURVE_TEST_MARK"] == "kept"
+
+
+def test_liggghts_env_adds_singleton_settings_the_user_has_not_set():
+    env = liggghts_env({"PATH": "/usr/bin", "SLURM_STEP_ID": "0", "OMPI_MCA_btl": "self,vader"})
+    assert env["OMPI_MCA_btl"] == "self,vader"  # the user's value wins
+    assert "SLURM_STEP_ID" not in env and env["PATH"] == "/usr/bin"
+    for key, value in SINGLETON_MCA.items():
+        if key != "OMPI_MCA_btl":
+            assert env[key] == value

@@ -1,20 +1,26 @@
 # References, the case table, the fit and the figures.
+# These jobs run inside the Snakemake process (`run:`, with force-use-threads in
+# profiles/default), so none pays a Python start-up (README "Speed").
+from mastercurve.pipeline.steps import (
+    draw_figures,
+    write_case_table,
+    write_fit,
+    write_references,
+)
 
 
 rule references:
     input:
         plan="results/plan.csv",
     output:
-        "results/references.csv",
+        references="results/references.csv",
     log:
         "results/logs/references.log",
     # start it first, beside the first LIGGGHTS batch: it is the longest single job
     priority: 10
     localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/references.py"
+    run:
+        write_references(input.plan, output.references, log[0])
 
 
 rule cases:
@@ -23,84 +29,54 @@ rule cases:
         states=batch_states,
         references="results/references.csv",
     output:
-        "results/cases.csv",
+        cases="results/cases.csv",
     log:
         "results/logs/cases.log",
     localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/cases.py"
+    run:
+        write_case_table(
+            input.plan, input.states, input.references, output.cases, log[0]
+        )
 
 
 rule fit:
     input:
         cases="results/cases.csv",
     output:
-        "results/fit.json",
+        fit="results/fit.json",
     log:
         "results/logs/fit.log",
     localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/fit.py"
+    run:
+        write_fit(input.cases, output.fit, log[0])
 
 
-rule plot_master_curve:
+# the three figures in one job: pyplot is not thread-safe, and these jobs share a process
+rule plots:
     input:
         cases="results/cases.csv",
         fit="results/fit.json",
     output:
-        report(
+        master_curve=report(
             "results/master_curve.png",
             caption="../report/master_curve.rst",
             category="Master curve",
         ),
-    log:
-        "results/logs/plot_master_curve.log",
-    localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/plot_master_curve.py"
-
-
-rule plot_sweeps:
-    input:
-        cases="results/cases.csv",
-    output:
-        report(
+        sweeps=report(
             "results/sweeps.png",
             caption="../report/sweeps.rst",
             category="Master curve",
         ),
-    log:
-        "results/logs/plot_sweeps.log",
-    localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    params:
-        groups=config.get("sweep_groups", []),
-    script:
-        "../../scripts/plot_sweeps.py"
-
-
-rule plot_parity:
-    input:
-        cases="results/cases.csv",
-        fit="results/fit.json",
-    output:
-        figure=report(
+        parity=report(
             "results/parity.png",
             caption="../report/parity.rst",
             category="Master curve",
         ),
-        summary="results/parity.json",
+        parity_summary="results/parity.json",
     log:
-        "results/logs/plot_parity.log",
+        "results/logs/plots.log",
     localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/plot_parity.py"
+    params:
+        groups=config.get("sweep_groups", []),
+    run:
+        draw_figures(input.cases, input.fit, params.groups, output, log[0])

@@ -1,18 +1,17 @@
 # Plan, then one LIGGGHTS process per batch.
+# The plan was made at parse time (PLAN, common.smk); this job only writes it, inside the
+# Snakemake process (`run:`), so that a dry run writes nothing.
+from mastercurve.pipeline.steps import write_plan
 
 
 rule plan:
     output:
-        "results/plan.csv",
+        plan="results/plan.csv",
     log:
         "results/logs/plan.log",
     localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    params:
-        config=config,
-    script:
-        "../../scripts/plan.py"
+    run:
+        write_plan(PLAN, output.plan, log[0])
 
 
 rule simulate_batch:
