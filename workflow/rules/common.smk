@@ -1,6 +1,7 @@
 # Validate the config, then plan: the batches are known before any job runs.
 import glob
 import os
+import threading
 
 from mastercurve.pipeline.config import ConfigError, load_schema, validated_config
 from mastercurve.pipeline.plan import batch_names, plan_cases
@@ -22,3 +23,24 @@ TEMPLATES = sorted(
 
 def batch_states(wildcards):
     return expand("results/batches/{batch}/states.csv", batch=BATCHES)
+
+
+def end_without_waiting():
+    """Cancel the timers Snakemake's job rate limiter leaves behind.
+
+    After each scheduling round the scheduler starts a threading.Timer of the
+    --max-jobs-per-timespan timespan (1 s by default) to wake itself; Python
+    waits for such a thread at exit, so every run ended about 1 s after its
+    last job.  Once the workflow is done, nothing needs waking.
+    """
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
+onsuccess:
+    end_without_waiting()
+
+
+onerror:
+    end_without_waiting()
