@@ -24,6 +24,10 @@ gravity (a free pair feels none in its relative motion).  Its plan rows hold
 stability and dt work on the reduced problem unchanged, and the start state
 (``z0 = R*``, ``vz0 = -v0``) is the reduced problem's.
 
+A law's Pi column of a ``head_on`` row (and ``eta`` from a given ``Pi``) is the
+law's group of sphere i (its ``rho`` and ``diameter``), not of the reduced
+problem; the master-curve fit and its figures take the ``contact`` scene only.
+
 State of a final frame (:func:`state_of_frame`): the reduced coordinates
 ``z = R* + gap`` (m; ``gap = x_j - x_i - R_i - R_j``, the surface gap) and
 ``vz = vx_j - vx_i`` (m/s, the rate of separation), so the observable is the
