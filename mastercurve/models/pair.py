@@ -22,7 +22,7 @@ mass ``m* = m_i m_j / (m_i + m_j)`` and radius ``R* = R_i R_j / (R_i + R_j)``
 gravity (a free pair feels none in its relative motion).  Its plan rows hold
 ``mass = m*`` and ``radius = R*``, so the law's ``derive``, ``reference``,
 stability and dt work on the reduced problem unchanged, and the start state
-(``z0 = R*``, ``vz0 = -v0``) is the reduced problem's.
+(``z0 = R* + v0 dt / 2``, ``vz0 = -v0``) is the reduced problem's.
 
 A law's Pi column of a ``head_on`` row (and ``eta`` from a given ``Pi``) is the
 law's group of sphere i (its ``rho`` and ``diameter``), not of the reduced
@@ -35,7 +35,7 @@ wall scene's without gravity, ``e = vz / v0`` (:func:`mastercurve.models.wall.ob
 and the 1-D replica of :mod:`mastercurve.pipeline.references` replays the
 reduced problem.  That replica updates one relative velocity with ``F / m*``
 where LIGGGHTS updates two with ``F / m_i`` and ``F / m_j``, so the two agree
-to round-off, not bit for bit (``tests/e2e/test_head_on.py`` states the figure).
+to round-off, not bit for bit (measured: 4e-13 at most; ``tests/e2e/test_every_law.py``).
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ from ..io.deckvalues import FileName, Table
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
 from .base import POSITIVE, LawInputError, Scene, column, pair_rows_checked
-from .wall import _contact_run_s, observe
+from .wall import contact_run_s, observe
 
 TEMPLATE = "head_on.in"
 DUMP_COLUMNS = ("id", "type", "x", "vx")
@@ -74,7 +74,7 @@ def start(cases, rebound, gravity_m_per_s2):
     """
     v0, dt = column(cases, "impact_speed"), column(cases, "dt")
     return {"z0": column(cases, "radius") + 0.5 * v0 * dt, "vz0": -v0,
-            "t_run": _contact_run_s(cases, rebound) + 0.5 * dt}
+            "t_run": contact_run_s(cases, rebound) + 0.5 * dt}
 
 
 def _segment_rows(rows):

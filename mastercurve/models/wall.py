@@ -42,7 +42,7 @@ MESH_FILE = "plane.stl"  # one triangle in z = 0 (ASCII STL, liggghts_templates/
 DUMP_COLUMNS = ("id", "type", "z", "vz")
 
 
-def _contact_run_s(cases, rebound):
+def contact_run_s(cases, rebound):
     """Run length of the contact itself: to the reference separation (or t_contact if stuck), plus the margin."""
     return np.where(rebound.leaves, rebound.t_separation_s, column(cases, "t_contact")) * (1.0 + RUN_MARGIN)
 
@@ -50,7 +50,7 @@ def _contact_run_s(cases, rebound):
 def start_contact(cases, rebound, gravity_m_per_s2):
     """``z0``, ``vz0``, ``t_run``: touching the wall at the impact speed."""
     return {"z0": column(cases, "radius"), "vz0": -column(cases, "impact_speed"),
-            "t_run": _contact_run_s(cases, rebound)}
+            "t_run": contact_run_s(cases, rebound)}
 
 
 def start_full_drop(cases, rebound, gravity_m_per_s2):
@@ -58,7 +58,7 @@ def start_full_drop(cases, rebound, gravity_m_per_s2):
     h0 = column(cases, "h0")
     t_fall = np.sqrt(2.0 * h0 / gravity_m_per_s2)
     t_rise = rebound.e * column(cases, "impact_speed") / gravity_m_per_s2  # to the apex of the rebound
-    t_run = t_fall + _contact_run_s(cases, rebound) + np.where(rebound.leaves, t_rise, 0.0)
+    t_run = t_fall + contact_run_s(cases, rebound) + np.where(rebound.leaves, t_rise, 0.0)
     return {"z0": column(cases, "radius") + h0, "vz0": np.zeros(len(cases)), "t_run": t_run}
 
 
