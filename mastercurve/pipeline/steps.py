@@ -11,13 +11,17 @@ from __future__ import annotations
 
 import json
 import time
+import traceback
+from pathlib import Path
 
 import pandas as pd
 
+from ..io.batch import simulate_batch_logged, write_states
 from ..io.files import write_csv, write_text
 from ..studies.master_curve import COEFFICIENT_NAMES, fit_summary
 from ..studies.parity import parity_summary, parity_table
 from .cases import assemble_cases, read_cases
+from .plan import batch_name
 from .references import compute_references
 
 
@@ -30,6 +34,25 @@ def write_plan(plan, path, log_path):
     write_csv(plan, path)
     with open(log_path, "w") as log:
         print(f"{len(plan)} cases, {plan['segment'].nunique()} segments, {plan['batch'].nunique()} batches", file=log)
+
+
+def simulate_batch_job(plan_path, batch, template_paths, states_path, log_path, binary=None):
+    """One batch of a plan file (``batch``: its name, ``b000``) -> LIGGGHTS -> its states CSV.
+
+    Progress and where the time went go to ``log_path``; an error is written
+    there too (with its traceback) and raised again, so Snakemake reports it.
+    """
+    with open(log_path, "w") as log:
+        try:
+            plan = pd.read_csv(plan_path)
+            rows = plan[plan["batch"].map(batch_name) == batch]
+            states = simulate_batch_logged(rows, Path(states_path).parent, log, binary=binary,
+                                           template_dir=Path(template_paths[0]).parent, label=f"batch {batch}")
+            write_states(states, states_path)
+        except Exception as err:
+            traceback.print_exc(file=log)
+            print(f"ERROR: {err}", file=log)
+            raise
 
 
 def write_references(plan_path, path, log_path):

@@ -55,7 +55,10 @@ PAPER_METHOD_SAMPLE = 4  # cases run the paper's way
 PAPER_METHOD_STEPS = 2_000_000  # steps measured per sampled case (of about 9e7 for a whole drop)
 ONE_PROCESS_SAMPLE = 16  # cases run one LIGGGHTS process each with our scene
 FLOOR_SPHERES = 512
-FLOOR_STEPS = 20_000
+# The floor segment runs as the pipeline runs its spheres: to the contact end (plus the planner's margin), so
+# ~96 % of its sphere-steps are in contact, as the grid's are.  FREE_FLIGHT_STEPS runs it 3x longer, most
+# steps in free flight (no contact force), only to show how much cheaper those are (not a floor of the grid).
+FREE_FLIGHT_STEPS = 20_000
 SEED = 20080101
 SCALES = (1, 2, 4)  # the grid's number of Pi values multiplied by these for the scaling table
 # Runs a command and prints its children's CPU seconds and peak RSS (KiB) as JSON, so each
@@ -283,17 +286,23 @@ def references(repeats):
     return out
 
 
-def stepping_floor(workdir, repeats):
-    """Seconds per sphere-step of LIGGGHTS' own loop in one segment of ``FLOOR_SPHERES`` spheres."""
+def stepping_floor(workdir, repeats, n_steps=None):
+    """Seconds per sphere-step of LIGGGHTS' own loop in one segment of ``FLOOR_SPHERES`` spheres.
+
+    ``n_steps=None``: the segment's own run length, as the planner sets it
+    (the longest sphere's contact plus the margin), so the steps are contact
+    steps like the grid's; a number runs that many steps instead.
+    """
     plan = plan_cases({"groups": [{"name": "floor", "kappa": 1e4, "rho": 2500.0, "diameter": 1e-3,
                                    "Pi": {"start": 0.0, "stop": 0.5, "num": FLOOR_SPHERES}}], "min_batches": 1})
-    plan = plan.assign(segment=0, sphere=np.arange(1, len(plan) + 1), n_steps=FLOOR_STEPS, batch=0)
+    steps = int(plan["n_steps"].max()) if n_steps is None else int(n_steps)
+    plan = plan.assign(segment=0, sphere=np.arange(1, len(plan) + 1), n_steps=steps, batch=0)
     best = np.inf
     for k in range(repeats + 1):
         simulate_batch(plan, workdir / "floor")
         if k:
             best = min(best, loop_seconds(workdir / "floor" / "liggghts.log"))
-    return best / (FLOOR_SPHERES * FLOOR_STEPS)
+    return best / (FLOOR_SPHERES * steps)
 
 
 def run(out, repeats=2, log=sys.stdout):
@@ -304,7 +313,9 @@ def run(out, repeats=2, log=sys.stdout):
         startup = liggghts_startup(workdir, repeats)
         print(f"LIGGGHTS start-up: {startup:.3f} s", file=log, flush=True)
         floor = stepping_floor(workdir, repeats)
-        print(f"stepping floor: {floor * 1e9:.1f} ns per sphere-step", file=log, flush=True)
+        free_flight = stepping_floor(workdir, repeats, FREE_FLIGHT_STEPS)
+        print(f"stepping floor: {floor * 1e9:.1f} ns per sphere-step in contact ({free_flight * 1e9:.1f} with 2/3 "
+              "of the steps in free flight)", file=log, flush=True)
         refs = references(repeats)
         fixed = start_up(workdir, repeats)
         print(f"snakemake -n on the paper grid: {fixed['snakemake_dry_run_s']:.2f} s; plan {fixed['plan_s']:.2f} s; "
@@ -346,7 +357,11 @@ def run(out, repeats=2, log=sys.stdout):
         "one_process_per_case": single,
         "references": refs,
         "stepping_floor": {"seconds_per_sphere_step": floor, "grid_sphere_steps": pipe["sphere_steps"],
-                           "grid_at_floor_s": floor_grid, "grid_at_floor_s_on_2_cores": floor_grid / 2.0},
+                           "grid_at_floor_s": floor_grid, "grid_at_floor_s_on_2_cores": floor_grid / 2.0,
+                           "what": f"one segment of {FLOOR_SPHERES} spheres run to their contact end, as the "
+                                   "pipeline runs them (its steps are contact steps, as the grid's are)",
+                           "seconds_per_sphere_step_mostly_free_flight": free_flight,
+                           "mostly_free_flight_steps": FREE_FLIGHT_STEPS},
         "ratios": {
             "paper_method_over_pipeline": paper["projected_grid_s"] / pipe["wall_s"],
             "one_process_per_case_over_pipeline": single["projected_grid_s_on_2_cores"] / pipe["wall_s"],

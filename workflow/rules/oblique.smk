@@ -1,7 +1,7 @@
 # Chung & Ooi's (2011) impact-level tests 1-8 on LIGGGHTS: snakemake --cores 2 oblique
 # The cases are rows of the registry's scenes oblique_wall and oblique_spheres (mastercurve.models.oblique) with
 # model hertz and tangential history; the batches run through the same LIGGGHTS entry point as
-# the master curve's (scripts/simulate_batch.py).  docs/oblique.md.
+# the master curve's (mastercurve.pipeline.steps.simulate_batch_job).  docs/oblique.md.
 from mastercurve.studies.chung_ooi import (
     load_config as _load_impact_config,
     plan_impacts as _plan_impacts,
@@ -45,12 +45,17 @@ rule oblique_batch:
         states="results/oblique/batches/{batch}/states.csv",
     log:
         "results/logs/oblique_batch/{batch}.log",
-    conda:
-        "../envs/mastercurve.yaml"
     message:
         "LIGGGHTS oblique batch {wildcards.batch} (progress in {log})"
-    script:
-        "../../scripts/simulate_batch.py"
+    run:
+        simulate_batch_job(
+            input.plan,
+            wildcards.batch,
+            input.templates,
+            output.states,
+            log[0],
+            binary=config.get("liggghts"),
+        )
 
 
 rule oblique_replica:

@@ -1,7 +1,8 @@
-# Plan, then one LIGGGHTS process per batch.
+# Plan, then one LIGGGHTS process per batch (a `run:` job: inside Snakemake's process locally,
+# one cluster job each on Slurm).
 # The plan was made at parse time (PLAN, common.smk); this job only writes it, inside the
 # Snakemake process (`run:`), so that a dry run writes nothing.
-from mastercurve.pipeline.steps import write_plan
+from mastercurve.pipeline.steps import simulate_batch_job, write_plan
 
 
 rule plan:
@@ -22,9 +23,14 @@ rule simulate_batch:
         states="results/batches/{batch}/states.csv",
     log:
         "results/logs/simulate_batch/{batch}.log",
-    conda:
-        "../envs/mastercurve.yaml"
     message:
         "LIGGGHTS batch {wildcards.batch} (progress in {log})"
-    script:
-        "../../scripts/simulate_batch.py"
+    run:
+        simulate_batch_job(
+            input.plan,
+            wildcards.batch,
+            input.templates,
+            output.states,
+            log[0],
+            binary=config.get("liggghts"),
+        )
