@@ -54,10 +54,11 @@ PAPER_CONFIG = REPO / "config" / "paper.yaml"
 PAPER_METHOD_SAMPLE = 4  # cases run the paper's way
 PAPER_METHOD_STEPS = 2_000_000  # steps measured per sampled case (of about 9e7 for a whole drop)
 ONE_PROCESS_SAMPLE = 16  # cases run one LIGGGHTS process each with our scene
-FLOOR_SPHERES = 512
-# The floor segment runs as the pipeline runs its spheres: to the contact end (plus the planner's margin), so
-# ~96 % of its sphere-steps are in contact, as the grid's are.  FREE_FLIGHT_STEPS runs it 3x longer, most
-# steps in free flight (no contact force), only to show how much cheaper those are (not a floor of the grid).
+FLOOR_SPHERES = (64, 128, 256, 512)  # segment sizes tried for the floor: the fastest per sphere-step is the floor
+# A floor segment runs as the pipeline runs its spheres: to the contact end (plus the planner's margin), so
+# ~96 % of its sphere-steps are in contact, as the grid's are.  FREE_FLIGHT_STEPS runs 512 spheres 3x longer,
+# most steps in free flight (no contact force): the floor of earlier versions, kept beside it (it is cheaper
+# than any step the grid needs, so it is not the grid's floor).
 FREE_FLIGHT_STEPS = 20_000
 SEED = 20080101
 SCALES = (1, 2, 4)  # the grid's number of Pi values multiplied by these for the scaling table
@@ -201,9 +202,9 @@ def _breakdown(run_dir, configfile=PAPER_CONFIG):
     with open(configfile) as f:
         plan = plan_cases(coerce_numbers(yaml.safe_load(f)))
     jobs = len(list((results / "logs").rglob("*.log")))  # every job but the target rule writes one
-    # the batches are the only jobs that start a Python of their own (the others are run: jobs)
+    # every job of the pipeline is a run: job (inside Snakemake's process): none starts a Python of its own
     return {"cases": cases, "batches": len(batch_logs), "sphere_steps": int(plan["n_steps"].sum()), "jobs": jobs,
-            "script_jobs": len(batch_logs),
+            "script_jobs": 0,
             "breakdown_s": {"render_decks": render, "liggghts_process": liggghts, "liggghts_stepping": stepping,
                             "liggghts_startup_setup_and_dump": liggghts - stepping, "parse_dumps": parse,
                             "references_numpy_and_exact": references}}
@@ -286,15 +287,15 @@ def references(repeats):
     return out
 
 
-def stepping_floor(workdir, repeats, n_steps=None):
-    """Seconds per sphere-step of LIGGGHTS' own loop in one segment of ``FLOOR_SPHERES`` spheres.
+def stepping_floor(workdir, repeats, n_spheres, n_steps=None):
+    """Seconds per sphere-step of LIGGGHTS' own loop in one segment of ``n_spheres`` spheres (minimum of repeats).
 
     ``n_steps=None``: the segment's own run length, as the planner sets it
     (the longest sphere's contact plus the margin), so the steps are contact
     steps like the grid's; a number runs that many steps instead.
     """
     plan = plan_cases({"groups": [{"name": "floor", "kappa": 1e4, "rho": 2500.0, "diameter": 1e-3,
-                                   "Pi": {"start": 0.0, "stop": 0.5, "num": FLOOR_SPHERES}}], "min_batches": 1})
+                                   "Pi": {"start": 0.0, "stop": 0.5, "num": n_spheres}}], "min_batches": 1})
     steps = int(plan["n_steps"].max()) if n_steps is None else int(n_steps)
     plan = plan.assign(segment=0, sphere=np.arange(1, len(plan) + 1), n_steps=steps, batch=0)
     best = np.inf
@@ -302,7 +303,7 @@ def stepping_floor(workdir, repeats, n_steps=None):
         simulate_batch(plan, workdir / "floor")
         if k:
             best = min(best, loop_seconds(workdir / "floor" / "liggghts.log"))
-    return best / (FLOOR_SPHERES * steps)
+    return best / (n_spheres * steps)
 
 
 def run(out, repeats=2, log=sys.stdout):
@@ -312,10 +313,12 @@ def run(out, repeats=2, log=sys.stdout):
     try:
         startup = liggghts_startup(workdir, repeats)
         print(f"LIGGGHTS start-up: {startup:.3f} s", file=log, flush=True)
-        floor = stepping_floor(workdir, repeats)
-        free_flight = stepping_floor(workdir, repeats, FREE_FLIGHT_STEPS)
-        print(f"stepping floor: {floor * 1e9:.1f} ns per sphere-step in contact ({free_flight * 1e9:.1f} with 2/3 "
-              "of the steps in free flight)", file=log, flush=True)
+        by_size = {n: stepping_floor(workdir, repeats, n) for n in FLOOR_SPHERES}
+        floor = min(by_size.values())
+        free_flight = stepping_floor(workdir, repeats, FLOOR_SPHERES[-1], FREE_FLIGHT_STEPS)
+        print("stepping floor: " + ", ".join(f"{n} spheres {t * 1e9:.1f}" for n, t in by_size.items())
+              + f" ns per sphere-step in contact (512 spheres with 2/3 of the steps in free flight: "
+              f"{free_flight * 1e9:.1f})", file=log, flush=True)
         refs = references(repeats)
         fixed = start_up(workdir, repeats)
         print(f"snakemake -n on the paper grid: {fixed['snakemake_dry_run_s']:.2f} s; plan {fixed['plan_s']:.2f} s; "
@@ -358,8 +361,9 @@ def run(out, repeats=2, log=sys.stdout):
         "references": refs,
         "stepping_floor": {"seconds_per_sphere_step": floor, "grid_sphere_steps": pipe["sphere_steps"],
                            "grid_at_floor_s": floor_grid, "grid_at_floor_s_on_2_cores": floor_grid / 2.0,
-                           "what": f"one segment of {FLOOR_SPHERES} spheres run to their contact end, as the "
-                                   "pipeline runs them (its steps are contact steps, as the grid's are)",
+                           "what": "the fastest of one segment of 64, 128, 256 or 512 spheres run to their contact "
+                                   "end, as the pipeline runs them (contact steps, as the grid's are)",
+                           "seconds_per_sphere_step_by_segment_size": {str(n): t for n, t in by_size.items()},
                            "seconds_per_sphere_step_mostly_free_flight": free_flight,
                            "mostly_free_flight_steps": FREE_FLIGHT_STEPS},
         "ratios": {
