@@ -386,7 +386,8 @@ def _record(reports, items, measurements):
     for (k, case), meas in zip(items, measurements):
         reports[k].e_liggghts, reports[k].liggghts_status = meas.e, meas.status
         reports[k].liggghts_reason = meas.reason
-        reports[k].liggghts_scene = "head_on" if case.partner is not None else case.scene
+        if meas.status in ("ok", "stuck"):
+            reports[k].liggghts_scene = "head_on" if case.partner is not None else case.scene
 
 
 def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_target=DEFAULT_ERROR_TARGET):
