@@ -417,6 +417,14 @@ def _cases(n_steps, n):
     return steps
 
 
+def _textbook_options(textbook):
+    """``textbook`` as a frozenset, checked against ``TEXTBOOK_OPTIONS``."""
+    textbook = frozenset(textbook)
+    if not textbook <= TEXTBOOK_OPTIONS:
+        raise ValueError(f"unknown textbook options {sorted(textbook - TEXTBOOK_OPTIONS)}")
+    return textbook
+
+
 def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s, n_steps, *,
                 gravity_m_per_s2=0.0, textbook=(), record=False):
     """Run ``fix nve/sphere`` with ``fix wall/gran ... primitive zplane 0.0`` for every case at once.
@@ -443,9 +451,7 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
     -------
     ImpactState
     """
-    textbook = frozenset(textbook)
-    if not textbook <= TEXTBOOK_OPTIONS:
-        raise ValueError(f"unknown textbook options {sorted(textbook - TEXTBOOK_OPTIONS)}")
+    textbook = _textbook_options(textbook)
     x = np.array(x0_m, dtype=float, ndmin=2)
     n = x.shape[0]
     v = np.array(np.broadcast_to(v0_m_per_s, (n, 3)), dtype=float)
@@ -470,9 +476,7 @@ def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad
     Shapes as in :func:`wall_impact`; returns ``(ImpactState_i, ImpactState_j)``
     (the diagnostics are those of the contact, the same in both).
     """
-    textbook = frozenset(textbook)
-    if not textbook <= TEXTBOOK_OPTIONS:
-        raise ValueError(f"unknown textbook options {sorted(textbook - TEXTBOOK_OPTIONS)}")
+    textbook = _textbook_options(textbook)
     xi = np.array(x0_i_m, dtype=float, ndmin=2)
     n = xi.shape[0]
     xj = np.array(np.broadcast_to(x0_j_m, (n, 3)), dtype=float)
