@@ -93,6 +93,46 @@ def _flight_jump(m, r, z, vz, dt, steps, g):
     return k_skip
 
 
+class _StepBuffers:
+    """Scratch arrays of :func:`_step` for ``n`` cases, so that a step allocates only in the law's force."""
+
+    def __init__(self, n):
+        self.tmp, self.overlap, self.en_z = np.empty(n), np.empty(n), np.empty(n)
+        self.contact = np.empty(n, dtype=bool)
+
+
+def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_force, normal_force, work):
+    """One step of ``fix nve/sphere`` with the wall force and gravity, in place on ``z, vz, f, overlap_max``.
+
+    The same IEEE operations on the same doubles as :func:`_wall_force_z` and the
+    updates around it (each written into a scratch array of ``work`` instead of a
+    new one), so the replica stays LIGGGHTS' bits.  Out of contact the wall force
+    is 0 and ``f`` is gravity alone (``0 + F_g`` is ``F_g`` exactly); the overlap
+    there is negative, so ``overlap_max`` (>= 0) keeps its value without masking.
+    """
+    tmp, overlap, en_z, contact = work.tmp, work.overlap, work.en_z, work.contact
+    np.multiply(dtf_m, f, out=tmp)
+    vz += tmp
+    np.multiply(dt, vz, out=tmp)
+    z += tmp
+    np.abs(z, out=tmp)
+    np.subtract(r, tmp, out=overlap)
+    np.greater_equal(overlap, 0.0, out=contact)
+    np.subtract(r, overlap, out=tmp)
+    np.divide(1.0, tmp, out=tmp)
+    np.multiply(z, tmp, out=en_z)
+    np.multiply(vz, en_z, out=tmp)  # vn
+    fn = normal_force(overlap, tmp, p1, p2, r, m)
+    if limit_force:
+        np.maximum(fn, 0.0, out=fn)
+    fn *= en_z
+    np.copyto(f, gravity_force)
+    np.add(fn, gravity_force, out=f, where=contact)
+    np.multiply(dtf_m, f, out=tmp)
+    vz += tmp
+    np.maximum(overlap_max, overlap, out=overlap_max)
+
+
 def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
                     dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
                     replay=False, normal_force=hooke_stiffness_wall_force):
@@ -147,26 +187,23 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
     alive = np.flatnonzero(steps_left > 0)
     state = [a[alive] for a in (m, r, p1, p2, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
                                 steps_left)]
-    while alive.size:
-        m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
-        chunk = int(min(left_.min(), _CHUNK_STEPS))
-        for _ in range(chunk):
-            vz_ += dtf_m_ * f_
-            z_ += dt_ * vz_
-            f_wall, ov = _wall_force_z(z_, vz_, r_, p1_, p2_, limit_force, m_, normal_force)
-            f_ = f_wall + fg_
-            vz_ += dtf_m_ * f_
-            np.maximum(ovmax_, ov, out=ovmax_)
-        left_ -= chunk
-        touched_ |= ovmax_ > 0.0
-        done = left_ <= 0
-        if not replay:
-            done |= touched_ & (np.abs(z_) - r_ > 0.0) & (vz_ > 0.0)
-        finished = alive[done]
-        out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
-        keep = ~done
-        alive = alive[keep]
-        state = [a[keep] for a in (m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
+    with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked in _step
+        while alive.size:
+            m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
+            chunk = int(min(left_.min(), _CHUNK_STEPS))
+            work = _StepBuffers(alive.size)
+            for _ in range(chunk):
+                _step(z_, vz_, f_, ovmax_, m_, r_, p1_, p2_, dt_, dtf_m_, fg_, limit_force, normal_force, work)
+            left_ -= chunk
+            touched_ |= ovmax_ > 0.0
+            done = left_ <= 0
+            if not replay:
+                done |= touched_ & (np.abs(z_) - r_ > 0.0) & (vz_ > 0.0)
+            finished = alive[done]
+            out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
+            keep = ~done
+            alive = alive[keep]
+            state = [a[keep] for a in (m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_)]
     shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
                       overlap_max_m=out_overlap.reshape(shape))

@@ -4,6 +4,6 @@
 # of stopping (every output is written atomically, so none is ever half written).
 # The Slurm profile is workflow/profiles/slurm (README, "On a cluster").
 rerun-incomplete: true
-# Jobs with a `run:` block (writing the plan, the references, the tail) run inside this
-# Snakemake process instead of a new one each; the LIGGGHTS batches stay script jobs.
+# Jobs with a `run:` block (every job of the pipeline: the plan, the LIGGGHTS batches, the
+# references, the tail) run inside this Snakemake process instead of a new one each.
 force-use-threads: true

@@ -1,4 +1,5 @@
 # Validate the config, then plan: the batches are known before any job runs.
+import gc
 import glob
 import os
 import threading
@@ -25,17 +26,37 @@ def batch_states(wildcards):
     return expand("results/batches/{batch}/states.csv", batch=BATCHES)
 
 
-def end_without_waiting():
-    """Cancel the timers Snakemake's job rate limiter leaves behind.
+def start_running():
+    """onstart (a real run, not a dry run): stop the garbage collector walking the parse's objects.
 
-    After each scheduling round the scheduler starts a threading.Timer of the
-    --max-jobs-per-timespan timespan (1 s by default) to wake itself; Python
-    waits for such a thread at exit, so every run ended about 1 s after its
-    last job.  Once the workflow is done, nothing needs waking.
+    The parse leaves ~180,000 tracked objects (Snakemake, pandas, the plan, the DAG);
+    every full collection during the run would walk them all again. ``gc.freeze``
+    moves them to the permanent generation: they are still freed by reference
+    counting, only no longer scanned for cycles.
+    """
+    gc.freeze()
+
+
+def end_without_waiting():
+    """onsuccess/onerror: end the process as soon as the workflow is done.
+
+    * Cancel the timers Snakemake's job rate limiter leaves behind.  After each
+      scheduling round the scheduler starts a threading.Timer of the
+      --max-jobs-per-timespan timespan (1 s by default) to wake itself; Python
+      waits for such a thread at exit, so every run ended about 1 s after its
+      last job.  Once the workflow is done, nothing needs waking.
+    * Freeze the garbage collector's objects: Python's exit collects them
+      (0.4 s for the paper grid's process) only to hand the memory back to the
+      OS, which takes it anyway.  Every output was written and closed before.
     """
     for thread in threading.enumerate():
         if isinstance(thread, threading.Timer):
             thread.cancel()
+    gc.freeze()
+
+
+onstart:
+    start_running()
 
 
 onsuccess:
