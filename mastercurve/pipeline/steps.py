@@ -90,8 +90,11 @@ def _fitted(fit_path):
 def draw_figures(cases_path, fit_path, sweep_groups, out, log_path):
     """Fig. 2 (``out.master_curve``), Fig. 1 (``out.sweeps``), Fig. 3 (``out.parity``) and its
     offsets (``out.parity_summary``), one after another (pyplot is not thread-safe)."""
+    from ..plots import warm
     from ..plots.master_curve import master_curve_figure, sweep_figure  # matplotlib only where drawn
     from ..plots.parity import parity_figure
+
+    warm.wait()  # matplotlib loaded in the background (onstart) must be loaded before anything is drawn
 
     with open(log_path, "w") as log:
         start = time.perf_counter()

@@ -16,6 +16,7 @@ from ..physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E4
 from ..studies.precision import COST_SLOPE_MIN_STEPS, cost_slope  # noqa: E402
 
 PI_AXIS_MAX = 1.6  # past critical damping (1.447); beyond it every case is stuck at e = 0
+MASTER_CURVE_MARGINS = {"left": 0.06, "right": 0.985, "bottom": 0.11, "top": 0.935, "wspace": 0.13}
 SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diameter": ("D", "m")}
 
 
@@ -39,7 +40,8 @@ def master_curve_figure(cases, fit_coefficients, path):
     invalid = contact[contact["status"] == "invalid"]
     limited = contact[(contact["status"] == "ok") & lf]
     pi_max = PI_AXIS_MAX
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5), constrained_layout=True)
+    # fixed margins: constrained layout measured every tick label again, 0.2 s of the run's last stretch
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw=MASTER_CURVE_MARGINS)
     for ax, log in zip(axes, (False, True)):
         _curves(ax, pi_max, fit_coefficients)
         ax.plot(ok["Pi"], ok["e_liggghts"], "o", mfc="none", mec="C0", ms=5, label=f"LIGGGHTS ({len(ok)} ok)")

@@ -11,6 +11,7 @@ from ..io.files import atomic_path  # noqa: E402
 from ..studies.parity import E_RANGES, PREDICTORS  # noqa: E402
 
 # colour, marker, size per predictor; the paper's two correlations drawn largest
+MARGINS = {"left": 0.06, "right": 0.99, "bottom": 0.09, "top": 0.9, "wspace": 0.12}
 STYLE = {"e_eq11": ("C1", "o", 5), "e_eq14": ("C2", "s", 4), "e_fit": ("C3", "^", 3), "e_exact": ("k", ".", 2)}
 
 
@@ -20,7 +21,8 @@ def parity_figure(table, summary, path):
     ``table`` and ``summary`` are `mastercurve.studies.parity.parity_table` and
     `parity_summary`; the figure is written atomically to ``path``.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.6), constrained_layout=True)
+    # fixed margins: constrained layout measured every tick label again, 0.1 s of the run's last stretch
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.6), gridspec_kw=MARGINS)
     for ax, (label, (low, high)) in zip(axes, E_RANGES.items()):
         stats = summary["ranges"][label]
         margin = 0.02 * (high - low)

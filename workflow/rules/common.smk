@@ -6,6 +6,7 @@ import threading
 
 from mastercurve.pipeline.config import ConfigError, load_schema, validated_config
 from mastercurve.pipeline.plan import batch_names, plan_cases
+from mastercurve.plots import warm as warm_plotting
 
 SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
 try:
@@ -27,14 +28,19 @@ def batch_states(wildcards):
 
 
 def start_running():
-    """onstart (a real run, not a dry run): stop the garbage collector walking the parse's objects.
+    """onstart (a real run, not a dry run).
 
-    The parse leaves ~180,000 tracked objects (Snakemake, pandas, the plan, the DAG);
-    every full collection during the run would walk them all again. ``gc.freeze``
-    moves them to the permanent generation: they are still freed by reference
-    counting, only no longer scanned for cycles.
+    * Stop the garbage collector walking the parse's objects.  The parse leaves
+      ~180,000 tracked objects (Snakemake, pandas, the plan, the DAG); every full
+      collection during the run would walk them all again. ``gc.freeze`` moves
+      them to the permanent generation: they are still freed by reference
+      counting, only no longer scanned for cycles.
+    * If the figures will be drawn, load matplotlib while LIGGGHTS runs
+      (mastercurve.plots.warm), off the run's last, single-core stretch.
     """
     gc.freeze()
+    if any(job.rule.name == "plots" for job in workflow.dag.needrun_jobs()):
+        warm_plotting.start()
 
 
 def end_without_waiting():
