@@ -88,39 +88,95 @@ def _flag(name, value):
     raise DeckError(f"{name} = {value!r}: must be true or false")
 
 
+_SHARED_COLUMNS = ("dt", "n_steps", "vz0", "gravity", "impact_speed", "limit_force")  # by the spheres of a segment
+
+
+def check_segments(cases):
+    """Refuse plan rows that may not become decks; ``cases``: the rows of one or many segments.
+
+    Every segment: one scene and one law of the registry, one value of the law's
+    ``segment_columns`` (the wall's material) and a true boolean ``limit_force``.
+    The segments of the scenes rendered from plan columns (no ``deck_values`` of
+    their own, :func:`segment_values`): sphere numbers 1..n, one value of each
+    shared column, finite numbers in every column that becomes a deck value and
+    true booleans in every row's ``limit_force``.  Whole columns are checked at
+    once (a batch holds ~4,000 rows).
+
+    Raises
+    ------
+    DeckError
+        Naming the segment, the column and what would be valid.
+    """
+    cases = cases.sort_values(["segment", "sphere"], kind="stable")
+    if ("model" not in cases or not cases["model"].isin(list(LAWS)).all()
+            or not cases["scene"].isin(list(SCENES)).all()):
+        for _, rows in cases.groupby("segment", sort=True):
+            segment_law(rows), segment_scene(rows)  # raises, naming the first segment off the registry
+    laws = {name: LAWS[name] for name in cases["model"].unique()}
+    law_shared = sorted({c for law in laws.values() for c in law.segment_columns})
+    _check_shared(cases, ["model", "scene"] + law_shared)
+    for value in cases.groupby("segment", sort=True)["limit_force"].first():
+        _flag("limit_force", value)
+    own = {name for name in cases["scene"].unique() if SCENES[name].deck_values is None}
+    cases = cases[cases["scene"].isin(own)] if len(own) < cases["scene"].nunique() else cases
+    if cases.empty:
+        return
+    sphere = cases["sphere"].to_numpy()
+    expected = cases.groupby("segment", sort=True).cumcount().to_numpy() + 1
+    if not np.array_equal(sphere, expected):
+        segment = cases["segment"].to_numpy()[np.flatnonzero(sphere != expected)[0]]
+        numbers = cases.loc[cases["segment"] == segment, "sphere"].tolist()
+        raise DeckError(f"segment {segment}: sphere numbers must be 1..{len(numbers)}, got {numbers}")
+    _check_shared(cases, list(_SHARED_COLUMNS))
+    for name in cases["model"].unique():
+        law = LAWS[name]
+        rows = cases[cases["model"] == name] if len(laws) > 1 else cases
+        for column in _NUMERIC_COLUMNS + tuple(law.columns) + tuple(law.force_columns):
+            values = rows[column]  # every row, not only the first: a plan may come from a CSV
+            if (not pd.api.types.is_numeric_dtype(values) or pd.api.types.is_bool_dtype(values)
+                    or not np.isfinite(values.to_numpy(dtype=float)).all()):
+                raise DeckError(f"segment {rows['segment'].iloc[0]}: plan column {column} must hold finite numbers, "
+                                f"got {values.tolist()[:3]}")
+    if not pd.api.types.is_bool_dtype(cases["limit_force"]):
+        for value in cases["limit_force"]:
+            _flag("limit_force", value)
+
+
+def _check_shared(cases, columns):
+    """Refuse a segment whose spheres hold more than one value of any of ``columns``."""
+    counts = cases.groupby("segment", sort=True)[columns].nunique(dropna=False)
+    for column in columns:
+        several = (counts[column] != 1).to_numpy()
+        if several.any():
+            raise DeckError(f"segment {counts.index[several][0]}: spheres of a segment must share {column}")
+
+
 def segment_values(segment_cases, dump_file, contact_deck):
     """Template values of one segment from its plan rows (they share dt, run length, scene and law).
 
     Sphere ``k`` (atom type ``k``) gets the ``k``-th diameter, density and start
     height, in the order of the plan's ``sphere`` column; ``contact_deck`` is
     the file name of the segment's contact deck (:func:`contact_values`).
+    Checked by :func:`check_segments`.
     """
     rows = segment_cases.sort_values("sphere")
-    first = rows.iloc[0]
+    check_segments(rows)
+    return _segment_values(rows, dump_file, contact_deck)
+
+
+def _segment_values(rows, dump_file, contact_deck):
+    """:func:`segment_values` of checked rows, sorted by sphere."""
     n = len(rows)
-    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
-        raise DeckError(f"segment {first['segment']}: sphere numbers must be 1..{n}, got {rows['sphere'].tolist()}")
-    for column in ("dt", "n_steps", "vz0", "gravity", "impact_speed", "limit_force"):
-        if rows[column].nunique(dropna=False) != 1:
-            raise DeckError(f"segment {first['segment']}: spheres of a segment must share {column}")
-    law = segment_law(rows)
-    for column in _NUMERIC_COLUMNS + tuple(law.columns) + tuple(law.force_columns):
-        # every row, not only the first: a plan may come from a CSV
-        values = rows[column]
-        if (not pd.api.types.is_numeric_dtype(values) or pd.api.types.is_bool_dtype(values)
-                or not np.isfinite(values.to_numpy(dtype=float)).all()):
-            raise DeckError(f"segment {first['segment']}: plan column {column} must hold finite numbers, got "
-                            f"{values.tolist()[:3]}")
-    for value in rows["limit_force"]:
-        _flag("limit_force", value)
     n_types = n + 1
     diameter = rows["diameter"].to_numpy(dtype=float)
     z0 = rows["z0"].to_numpy(dtype=float)
     d_max = float(diameter.max())
-    t_run = float(first["n_steps"]) * float(first["dt"])
+    dt, n_steps = float(rows["dt"].iat[0]), int(rows["n_steps"].iat[0])
+    vz0, impact_speed = float(rows["vz0"].iat[0]), float(rows["impact_speed"].iat[0])
+    t_run = n_steps * dt
     # furthest any sphere can travel: at most its impact speed (or the speed of a
     # fall from h0), and again as much for a sphere pushed through the wall
-    speed = abs(float(first["vz0"])) + float(first["impact_speed"])
+    speed = abs(vz0) + impact_speed
     travel = speed * t_run
     common = {
         "n_spheres": n,
@@ -128,10 +184,10 @@ def segment_values(segment_cases, dump_file, contact_deck):
         "sphere_diameters": Table(diameter),
         "sphere_densities": Table(rows["rho"].to_numpy(dtype=float)),
         "sphere_z0s": Table(z0),
-        "vz0": float(first["vz0"]),
-        "gravity": float(first["gravity"]),
-        "dt": float(first["dt"]),
-        "n_steps": int(first["n_steps"]),
+        "vz0": vz0,
+        "gravity": float(rows["gravity"].iat[0]),
+        "dt": dt,
+        "n_steps": n_steps,
         "spacing": SPACING_PER_DIAMETER * d_max,
         "box_x": SPACING_PER_DIAMETER * d_max * n,
         "box_y": SPACING_PER_DIAMETER * d_max,
@@ -146,14 +202,18 @@ def segment_values(segment_cases, dump_file, contact_deck):
 
 
 def contact_values(segment_cases):
-    """Values of a segment's contact deck (the law's fragment): its tables and ``limit_force``."""
+    """Values of a segment's contact deck (the law's fragment): its tables and ``limit_force``.
+
+    Checked by :func:`check_segments`.
+    """
     rows = segment_cases.sort_values("sphere")
-    law = segment_law(rows)
-    for column in law.segment_columns:
-        if rows[column].nunique(dropna=False) != 1:
-            raise DeckError(f"segment {rows.iloc[0]['segment']}: spheres of a segment must share {column} "
-                            f"(model {law.name})")
-    return dict(law.deck_values(rows, len(rows) + 1), limit_force=_flag("limit_force", rows.iloc[0]["limit_force"]))
+    check_segments(rows)
+    return _contact_values(rows, LAWS[rows["model"].iat[0]])
+
+
+def _contact_values(rows, law):
+    """:func:`contact_values` of checked rows of ``law``, sorted by sphere."""
+    return dict(law.deck_values(rows, len(rows) + 1), limit_force=bool(rows["limit_force"].iat[0]))
 
 
 def segment_law(rows):
@@ -204,25 +264,32 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
-    segments = sorted(batch_cases["segment"].unique())
-    names = segment_file_names(len(segments))
+    batch_cases = batch_cases.sort_values(["segment", "sphere"], kind="stable")
+    check_segments(batch_cases)  # every segment before any deck is written
+    by_segment = batch_cases.groupby("segment", sort=True)
+    names = segment_file_names(by_segment.ngroups)
     dumps = []
-    by_segment = dict(tuple(batch_cases.groupby("segment")))
     included = set()
-    for segment, (deck_name, dump_name, contact_name) in zip(segments, names):
-        rows = by_segment[segment]
-        law, scene = segment_law(rows), segment_scene(rows)
+    templates = {}  # each template read once
+
+    def template(name):
+        if name not in templates:
+            templates[name] = read_template(name, template_dir)
+        return templates[name]
+
+    for (segment, rows), (deck_name, dump_name, contact_name) in zip(by_segment, names):
+        law, scene = LAWS[rows["model"].iat[0]], SCENES[rows["scene"].iat[0]]
         tangential = segment_tangential(rows) if scene.tangential else None  # validated before any rendering
-        contact = render(read_template(law.template, template_dir), contact_values(rows))
+        contact = render(template(law.template), _contact_values(rows, law))
         if scene.deck_values is None:
-            values = segment_values(rows, dump_name, contact_name)
+            values = _segment_values(rows, dump_name, contact_name)
         else:
             tangential_name = contact_name.replace("_contact.in", "_tangential.in")
             if tangential is not None:
-                (workdir / tangential_name).write_text(render(read_template(tangential.template, template_dir),
+                (workdir / tangential_name).write_text(render(template(tangential.template),
                                                               tangential.deck_values(rows, len(rows) + 1)))
             values = scene.deck_values(rows, dump_name, contact_name, tangential_name)
-        deck = render(read_template(scene.template, template_dir), values)
+        deck = render(template(scene.template), values)
         (workdir / contact_name).write_text(contact)
         (workdir / deck_name).write_text(deck)
         dumps.append((int(segment), workdir / dump_name))
@@ -230,5 +297,5 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     for name in sorted(included):
         (workdir / name).write_text(read_template(name, template_dir))
     driver = workdir / "batch.in"
-    driver.write_text(render(read_template(BATCH_TEMPLATE, template_dir), {"n_segments": len(segments)}))
+    driver.write_text(render(read_template(BATCH_TEMPLATE, template_dir), {"n_segments": by_segment.ngroups}))
     return driver, dumps
