@@ -46,8 +46,12 @@ class FinalState(NamedTuple):
 
 
 def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
-    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``)."""
-    return -eta * vn + kappa * overlap
+    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``).
+
+    LIGGGHTS forms ``-gamman*vn + kn*overlap``; ``kn*overlap - gamman*vn`` is the
+    same double (negation is exact, addition commutes) in one array operation fewer.
+    """
+    return kappa * overlap - eta * vn
 
 
 def _wall_force_z(z, vz, radius, p1, p2, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):
@@ -94,11 +98,18 @@ def _flight_jump(m, r, z, vz, dt, steps, g):
 
 
 class _StepBuffers:
-    """Scratch arrays of :func:`_step` for ``n`` cases, so that a step allocates only in the law's force."""
+    """Scratch arrays of :func:`_step` for ``n`` cases, so that a step allocates only in the law's force.
 
-    def __init__(self, n):
+    ``kick`` is ``dtf/m * f`` of the last force: the half kick that ends a step
+    and the one that starts the next use the same force, so the product is
+    formed once for both (the same double either way).
+    """
+
+    def __init__(self, dtf_m, f):
+        n = f.size
         self.tmp, self.overlap, self.en_z = np.empty(n), np.empty(n), np.empty(n)
         self.contact = np.empty(n, dtype=bool)
+        self.kick = dtf_m * f
 
 
 def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_force, normal_force, work):
@@ -110,9 +121,8 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
     is 0 and ``f`` is gravity alone (``0 + F_g`` is ``F_g`` exactly); the overlap
     there is negative, so ``overlap_max`` (>= 0) keeps its value without masking.
     """
-    tmp, overlap, en_z, contact = work.tmp, work.overlap, work.en_z, work.contact
-    np.multiply(dtf_m, f, out=tmp)
-    vz += tmp
+    tmp, overlap, en_z, contact, kick = work.tmp, work.overlap, work.en_z, work.contact, work.kick
+    vz += kick  # v += dtf/m f (initial_integrate)
     np.multiply(dt, vz, out=tmp)
     z += tmp
     np.abs(z, out=tmp)
@@ -128,8 +138,8 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
     fn *= en_z
     np.copyto(f, gravity_force)
     np.add(fn, gravity_force, out=f, where=contact)
-    np.multiply(dtf_m, f, out=tmp)
-    vz += tmp
+    np.multiply(dtf_m, f, out=kick)
+    vz += kick  # v += dtf/m f (final_integrate)
     np.maximum(overlap_max, overlap, out=overlap_max)
 
 
@@ -191,7 +201,7 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
         while alive.size:
             m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
             chunk = int(min(left_.min(), _CHUNK_STEPS))
-            work = _StepBuffers(alive.size)
+            work = _StepBuffers(dtf_m_, f_)
             for _ in range(chunk):
                 _step(z_, vz_, f_, ovmax_, m_, r_, p1_, p2_, dt_, dtf_m_, fg_, limit_force, normal_force, work)
             left_ -= chunk
