@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..io.batch import simulate_batch_logged, write_states
 from ..io.files import write_csv, write_text
+from ..plots import warm as warm_plotting
 from ..studies.master_curve import COEFFICIENT_NAMES, fit_summary
 from ..studies.parity import parity_summary, parity_table
 from .cases import assemble_cases, read_cases
@@ -49,6 +50,7 @@ def simulate_batch_job(plan_path, batch, template_paths, states_path, log_path, 
             states = simulate_batch_logged(rows, Path(states_path).parent, log, binary=binary,
                                            template_dir=Path(template_paths[0]).parent, label=f"batch {batch}")
             write_states(states, states_path)
+            warm_plotting.start_if_requested()  # the other batches still run: load matplotlib beside them
         except Exception as err:
             traceback.print_exc(file=log)
             print(f"ERROR: {err}", file=log)
@@ -90,11 +92,10 @@ def _fitted(fit_path):
 def draw_figures(cases_path, fit_path, sweep_groups, out, log_path):
     """Fig. 2 (``out.master_curve``), Fig. 1 (``out.sweeps``), Fig. 3 (``out.parity``) and its
     offsets (``out.parity_summary``), one after another (pyplot is not thread-safe)."""
-    from ..plots import warm
     from ..plots.master_curve import master_curve_figure, sweep_figure  # matplotlib only where drawn
     from ..plots.parity import parity_figure
 
-    warm.wait()  # matplotlib loaded in the background (onstart) must be loaded before anything is drawn
+    warm_plotting.wait()  # matplotlib, loaded in the background beside the batches, must be loaded before drawing
 
     with open(log_path, "w") as log:
         start = time.perf_counter()

@@ -3,17 +3,20 @@
 The figures job runs last, on one core, after the final LIGGGHTS batch.  Its
 first figure used to pay, on that critical path, for importing matplotlib and
 the figure modules, loading the fonts and building the mathtext parser (about
-0.4-0.7 s).  :func:`start` does that work in a daemon thread of the Snakemake
-process while the batches run; :func:`wait`, called by the figures job before it
-draws, joins that thread, so the two never touch matplotlib at the same time
-(its fonts are shared objects and not thread-safe).
+0.3-0.5 s).  The run asks for that work at its start (:func:`request`, from
+Snakemake's ``onstart`` when the figures will be drawn); the first LIGGGHTS
+batch to finish starts it (:func:`start_if_requested`), in a daemon thread of
+the Snakemake process, while the other batches run: started any earlier, it
+would hold the interpreter lock while the plan is written, the one stretch where
+nothing else can run.  :func:`wait`, called by the figures job before it draws,
+joins that thread, so the two never touch matplotlib at the same time (its fonts
+are shared objects and not thread-safe).
 """
-
-from __future__ import annotations
 
 import io
 import threading
 
+_requested = False
 _thread = None
 
 
@@ -29,15 +32,21 @@ def _load():
     fig.savefig(io.BytesIO(), format="png")
 
 
-def start():
-    """Start loading the plotting machinery in a daemon thread (once per process)."""
+def request():
+    """Ask for the plotting machinery to be loaded once a LIGGGHTS batch is done."""
+    global _requested
+    _requested = True
+
+
+def start_if_requested():
+    """Start loading the plotting machinery in a daemon thread, if asked for and not started yet."""
     global _thread
-    if _thread is None:
+    if _requested and _thread is None:
         _thread = threading.Thread(target=_load, name="load-plotting", daemon=True)
         _thread.start()
 
 
 def wait():
-    """Return once the loading started by :func:`start` is over (at once if it never started)."""
+    """Return once the loading started by :func:`start_if_requested` is over (at once if it never started)."""
     if _thread is not None:
         _thread.join()

@@ -9,8 +9,9 @@
    grid from its measured time per time step and per process start;
 3. one LIGGGHTS process per case with our short scene (what batching buys);
 4. the NumPy replica of LIGGGHTS' scheme and the exact closed form over the grid;
-5. LIGGGHTS' stepping floor: seconds per sphere-step in one large segment,
-   and what the grid's sphere-steps would cost at that floor on 2 cores;
+5. LIGGGHTS' stepping floor: seconds per sphere-step in one segment (the fastest
+   of four sizes, measured before and after the pipeline's runs: the machine is
+   shared), and what the grid's sphere-steps would cost at that floor on 2 cores;
 6. where the pipeline's wall time goes (``wall_breakdown``): Snakemake's start-up,
    parse and DAG with the plan computed at parse time (``snakemake -n``), the plan
    alone, the Python start-up of one script job (the LIGGGHTS batches; the plan, the
@@ -306,7 +307,7 @@ def stepping_floor(workdir, repeats, n_spheres, n_steps=None):
     return best / (n_spheres * steps)
 
 
-def run(out, repeats=2, log=sys.stdout):
+def run(out, repeats=3, log=sys.stdout):
     """Run every measurement and write ``out`` (JSON); return the record."""
     workdir = Path(tempfile.mkdtemp(prefix="mastercurve-bench-"))
     load_before = os.getloadavg()
@@ -314,7 +315,6 @@ def run(out, repeats=2, log=sys.stdout):
         startup = liggghts_startup(workdir, repeats)
         print(f"LIGGGHTS start-up: {startup:.3f} s", file=log, flush=True)
         by_size = {n: stepping_floor(workdir, repeats, n) for n in FLOOR_SPHERES}
-        floor = min(by_size.values())
         free_flight = stepping_floor(workdir, repeats, FLOOR_SPHERES[-1], FREE_FLIGHT_STEPS)
         print("stepping floor: " + ", ".join(f"{n} spheres {t * 1e9:.1f}" for n, t in by_size.items())
               + f" ns per sphere-step in contact (512 spheres with 2/3 of the steps in free flight: "
@@ -324,6 +324,11 @@ def run(out, repeats=2, log=sys.stdout):
         print(f"snakemake -n on the paper grid: {fixed['snakemake_dry_run_s']:.2f} s; plan {fixed['plan_s']:.2f} s; "
               f"one job's Python start-up {fixed['python_job_startup_s']:.2f} s", file=log, flush=True)
         pipe = pipeline(workdir, repeats, log)
+        # the floor again after the pipeline's runs: the machine is shared, and the floor is the fastest it stepped
+        by_size = {n: min(t, stepping_floor(workdir, repeats, n)) for n, t in by_size.items()}
+        floor = min(by_size.values())
+        print("stepping floor after the pipeline runs, fastest of both: " + ", ".join(
+            f"{n} spheres {t * 1e9:.1f}" for n, t in by_size.items()) + " ns per sphere-step", file=log, flush=True)
         scale_rows = scaling(workdir, pipe, log)
         paper = paper_method(workdir, startup, log)
         single = one_process_per_case(workdir, log)
@@ -408,7 +413,7 @@ def report(record):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="results/bench.json")
-    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args(argv)
     print(report(run(args.out, args.repeats)))
 

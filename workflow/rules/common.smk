@@ -35,12 +35,12 @@ def start_running():
       collection during the run would walk them all again. ``gc.freeze`` moves
       them to the permanent generation: they are still freed by reference
       counting, only no longer scanned for cycles.
-    * If the figures will be drawn, load matplotlib while LIGGGHTS runs
+    * If the figures will be drawn, have matplotlib loaded while LIGGGHTS runs
       (mastercurve.plots.warm), off the run's last, single-core stretch.
     """
     gc.freeze()
     if any(job.rule.name == "plots" for job in workflow.dag.needrun_jobs()):
-        warm_plotting.start()
+        warm_plotting.request()
 
 
 def end_without_waiting():
