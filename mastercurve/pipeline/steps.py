@@ -98,12 +98,21 @@ def draw_figures(cases_path, fit_path, sweep_groups, out, log_path):
     warm_plotting.wait()  # matplotlib, loaded in the background beside the batches, must be loaded before drawing
 
     with open(log_path, "w") as log:
-        start = time.perf_counter()
+        clock = [time.perf_counter()]
+
+        def lap():
+            clock.append(time.perf_counter())
+            return f"{clock[-1] - clock[-2]:.2f} s"
+
         cases, coefficients = read_cases(cases_path), _fitted(fit_path)
         table = parity_table(cases, coefficients)
         summary = parity_summary(table)
         write_text(_json_text(summary), out.parity_summary)
+        laps = [f"tables {lap()}"]
         master_curve_figure(cases, coefficients, out.master_curve)
+        laps.append(f"Fig. 2 {lap()}")
         sweep_figure(cases, sweep_groups, out.sweeps)
+        laps.append(f"Fig. 1 {lap()}")
         parity_figure(table, summary, out.parity)
-        print(f"three figures in {time.perf_counter() - start:.2f} s", file=log)
+        laps.append(f"Fig. 3 {lap()}")
+        print(f"three figures in {clock[-1] - clock[0]:.2f} s ({', '.join(laps)})", file=log)

@@ -40,7 +40,7 @@ def master_curve_figure(cases, fit_coefficients, path):
     invalid = contact[contact["status"] == "invalid"]
     limited = contact[(contact["status"] == "ok") & lf]
     pi_max = PI_AXIS_MAX
-    # fixed margins: constrained layout measured every tick label again, 0.2 s of the run's last stretch
+    # fixed margins: constrained layout measured every tick label again, 0.2 s on the run's last stretch
     fig, axes = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw=MASTER_CURVE_MARGINS)
     for ax, log in zip(axes, (False, True)):
         _curves(ax, pi_max, fit_coefficients)
@@ -74,8 +74,11 @@ def master_curve_figure(cases, fit_coefficients, path):
 def sweep_figure(cases, sweep_groups, path):
     """e against eta for each sweep group (one panel each), LIGGGHTS points over the exact curve."""
     groups = [g for g in sweep_groups if (cases["group"] == g).any()]
-    fig, axes = plt.subplots(1, max(len(groups), 1), figsize=(5 * max(len(groups), 1), 4.5),
-                             constrained_layout=True, squeeze=False)
+    width_in, height_in = 5.0 * max(len(groups), 1), 4.5
+    # fixed margins (in inches, so any number of panels fits): constrained layout took 0.2 s on the last stretch
+    fig, axes = plt.subplots(1, max(len(groups), 1), figsize=(width_in, height_in), squeeze=False,
+                             gridspec_kw={"left": 0.6 / width_in, "right": 1.0 - 0.15 / width_in, "wspace": 0.22,
+                                          "bottom": 0.55 / height_in, "top": 1.0 - 0.7 / height_in})
     for ax, group in zip(axes[0], groups):
         rows = cases[(cases["group"] == group) & (cases["scene"] == "contact")]
         varying = [c for c in SWEEP_PARAMETERS if rows[c].nunique() > 1]

@@ -21,7 +21,7 @@ def parity_figure(table, summary, path):
     ``table`` and ``summary`` are `mastercurve.studies.parity.parity_table` and
     `parity_summary`; the figure is written atomically to ``path``.
     """
-    # fixed margins: constrained layout measured every tick label again, 0.1 s of the run's last stretch
+    # fixed margins: constrained layout measured every tick label again, 0.1 s on the run's last stretch
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.6), gridspec_kw=MARGINS)
     for ax, (label, (low, high)) in zip(axes, E_RANGES.items()):
         stats = summary["ranges"][label]
