@@ -105,11 +105,12 @@ class _StepBuffers:
     formed once for both (the same double either way).
     """
 
-    def __init__(self, dtf_m, f):
+    def __init__(self, dtf_m, f, gravity_force):
         n = f.size
         self.tmp, self.overlap, self.en_z = np.empty(n), np.empty(n), np.empty(n)
-        self.contact = np.empty(n, dtype=bool)
+        self.off_wall = np.empty(n, dtype=bool)
         self.kick = dtf_m * f
+        self.gravity_off_wall = gravity_force + 0.0  # what 0 + F_g gives: F_g, but +0 for F_g = -0 (g = 0)
 
 
 def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_force, normal_force, work):
@@ -117,17 +118,19 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
 
     The same IEEE operations on the same doubles as :func:`_wall_force_z` and the
     updates around it (each written into a scratch array of ``work`` instead of a
-    new one), so the replica stays LIGGGHTS' bits.  Out of contact the wall force
-    is 0 and ``f`` is gravity alone (``0 + F_g`` is ``F_g`` exactly); the overlap
-    there is negative, so ``overlap_max`` (>= 0) keeps its value without masking.
+    new one), so the replica stays LIGGGHTS' bits.  Off the wall the wall force is
+    0 and ``f`` is what ``0 + F_g`` gives (``F_g``; +0 where ``F_g`` is -0, g = 0),
+    put in place of ``Fn + F_g``; the overlap there is negative, so ``overlap_max``
+    (>= 0) keeps its value without masking.
     """
-    tmp, overlap, en_z, contact, kick = work.tmp, work.overlap, work.en_z, work.contact, work.kick
+    tmp, overlap, en_z, off_wall, kick = work.tmp, work.overlap, work.en_z, work.off_wall, work.kick
     vz += kick  # v += dtf/m f (initial_integrate)
     np.multiply(dt, vz, out=tmp)
     z += tmp
     np.abs(z, out=tmp)
     np.subtract(r, tmp, out=overlap)
-    np.greater_equal(overlap, 0.0, out=contact)
+    np.greater_equal(overlap, 0.0, out=off_wall)  # in contact (LIGGGHTS: gap <= 0) ...
+    np.logical_not(off_wall, out=off_wall)  # ... and not (NaN included, as np.where(contact, ...) had it)
     np.subtract(r, overlap, out=tmp)
     np.divide(1.0, tmp, out=tmp)
     np.multiply(z, tmp, out=en_z)
@@ -136,8 +139,8 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
     if limit_force:
         np.maximum(fn, 0.0, out=fn)
     fn *= en_z
-    np.copyto(f, gravity_force)
-    np.add(fn, gravity_force, out=f, where=contact)
+    np.add(fn, gravity_force, out=f)
+    np.putmask(f, off_wall, work.gravity_off_wall)  # off the wall: no wall force, gravity alone
     np.multiply(dtf_m, f, out=kick)
     vz += kick  # v += dtf/m f (final_integrate)
     np.maximum(overlap_max, overlap, out=overlap_max)
@@ -201,7 +204,7 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
         while alive.size:
             m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_ = state
             chunk = int(min(left_.min(), _CHUNK_STEPS))
-            work = _StepBuffers(dtf_m_, f_)
+            work = _StepBuffers(dtf_m_, f_, fg_)
             for _ in range(chunk):
                 _step(z_, vz_, f_, ovmax_, m_, r_, p1_, p2_, dt_, dtf_m_, fg_, limit_force, normal_force, work)
             left_ -= chunk
