@@ -20,15 +20,23 @@ MASTER_CURVE_MARGINS = {"left": 0.06, "right": 0.985, "bottom": 0.11, "top": 0.9
 SWEEP_PARAMETERS = {"kappa": ("kappa", "N/m"), "rho": ("rho", "kg/m^3"), "diameter": ("D", "m")}
 
 
-def _curves(ax, pi_max, fit_coefficients=None):
+def _curve_values(pi_max, fit_coefficients=None):
+    """``(Pi, [(e, style, width, label), ...])``: the closed-form curves of Fig. 2, computed once for both panels."""
     pi = np.linspace(0.0, pi_max, 801)
-    ax.plot(pi, restitution_of_damping_ratio(pi / PI_CRITICAL), "k-", lw=1.2, label="exact, no gravity (Tsuji)")
-    ax.plot(pi, restitution_limit_force_of_damping_ratio(pi / PI_CRITICAL), "C5-", lw=1.0,
-            label="exact, no gravity, limitForce on")
-    ax.plot(pi, restitution_eq11(pi), "C1--", lw=1.2, label="paper eq 11")
-    ax.plot(pi, restitution_eq14_of_pi(pi), "C2:", lw=1.5, label="paper eq 14")
+    curves = [(restitution_of_damping_ratio(pi / PI_CRITICAL), "k-", 1.2, "exact, no gravity (Tsuji)"),
+              (restitution_limit_force_of_damping_ratio(pi / PI_CRITICAL), "C5-", 1.0,
+               "exact, no gravity, limitForce on"),
+              (restitution_eq11(pi), "C1--", 1.2, "paper eq 11"),
+              (restitution_eq14_of_pi(pi), "C2:", 1.5, "paper eq 14")]
     if fit_coefficients is not None:
-        ax.plot(pi, restitution_eq11(pi, fit_coefficients), "C3-.", lw=1.0, label="cubic fitted to LIGGGHTS")
+        curves.append((restitution_eq11(pi, fit_coefficients), "C3-.", 1.0, "cubic fitted to LIGGGHTS"))
+    return pi, curves
+
+
+def _curves(ax, curve_values):
+    pi, curves = curve_values
+    for e, style, width, label in curves:
+        ax.plot(pi, e, style, lw=width, label=label)
 
 
 def master_curve_figure(cases, fit_coefficients, path):
@@ -42,8 +50,9 @@ def master_curve_figure(cases, fit_coefficients, path):
     pi_max = PI_AXIS_MAX
     # fixed margins: constrained layout measured every tick label again, 0.2 s on the run's last stretch
     fig, axes = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw=MASTER_CURVE_MARGINS)
+    curve_values = _curve_values(pi_max, fit_coefficients)
     for ax, log in zip(axes, (False, True)):
-        _curves(ax, pi_max, fit_coefficients)
+        _curves(ax, curve_values)
         ax.plot(ok["Pi"], ok["e_liggghts"], "o", mfc="none", mec="C0", ms=5, label=f"LIGGGHTS ({len(ok)} ok)")
         ax.plot(ok["Pi"], ok["e_numpy"], "+", color="C4", ms=4, label="NumPy replica of LIGGGHTS")
         ax.plot(ok["Pi"], ok["e_exact"], ".", color="k", ms=2, label="exact with gravity")
