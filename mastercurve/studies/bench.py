@@ -98,34 +98,21 @@ def _measured_run(cmd):
     return wall, usage["cpu_s"], usage["maxrss_kb"] / 1024.0, epoch
 
 
-def pipeline(workdir, repeats, log, configfile=PAPER_CONFIG, timeline=True, floor_before=None):
-    """Wall, CPU and peak RSS of ``snakemake --cores 2`` on ``configfile``, from an empty directory.
-
-    ``floor_before``: a callable measuring the stepping floor (seconds per
-    sphere-step); if given, it runs just before each pipeline run, and the
-    record's ``paired_runs`` hold each run's wall time beside the floor measured
-    right before it (the machine is shared: a pair sees the same conditions).
-    """
+def pipeline(workdir, repeats, log, configfile=PAPER_CONFIG, timeline=True):
+    """Wall, CPU and peak RSS of ``snakemake --cores 2`` on ``configfile``, from an empty directory."""
     cmd = _pipeline_cmd(configfile)
     subprocess.run(cmd + ["--directory", str(workdir / "warmup"), "--dry-run"], check=True, capture_output=True,
                    cwd=REPO)
-    best, pairs = None, []
+    best = None
     for k in range(repeats):
         run_dir = workdir / f"pipeline{k}"
         shutil.rmtree(run_dir, ignore_errors=True)
-        floor = floor_before() if floor_before is not None else None
         wall, cpu, maxrss_mb, epoch = _measured_run(cmd + ["--directory", str(run_dir)])
         print(f"pipeline run {k} ({Path(configfile).name}): {wall:.1f} s wall, {cpu:.1f} s CPU, "
-              f"peak RSS {maxrss_mb:.0f} MB" + ("" if floor is None else
-                                                f"; floor just before: {floor * 1e9:.1f} ns per sphere-step"),
-              file=log, flush=True)
-        if floor is not None:
-            pairs.append({"wall_s": wall, "cpu_s": cpu, "floor_seconds_per_sphere_step": floor})
+              f"peak RSS {maxrss_mb:.0f} MB", file=log, flush=True)
         if best is None or wall < best["wall_s"]:
             best = {"wall_s": wall, "cpu_s": cpu, "peak_rss_mb_largest_process": maxrss_mb, "dir": run_dir,
                     "epoch": epoch}
-    if pairs:
-        best["paired_runs"] = pairs
     run_dir, epoch = best.pop("dir"), best.pop("epoch")
     best.update(_breakdown(run_dir, configfile))
     if timeline:
@@ -336,8 +323,7 @@ def run(out, repeats=3, log=sys.stdout):
         fixed = start_up(workdir, repeats)
         print(f"snakemake -n on the paper grid: {fixed['snakemake_dry_run_s']:.2f} s; plan {fixed['plan_s']:.2f} s; "
               f"one job's Python start-up {fixed['python_job_startup_s']:.2f} s", file=log, flush=True)
-        fastest = min(by_size, key=by_size.get)
-        pipe = pipeline(workdir, repeats, log, floor_before=lambda: stepping_floor(workdir, repeats, fastest))
+        pipe = pipeline(workdir, repeats, log)
         # the floor again after the pipeline's runs: the machine is shared, and the floor is the fastest it stepped
         by_size = {n: min(t, stepping_floor(workdir, repeats, n)) for n, t in by_size.items()}
         floor = min(by_size.values())
@@ -349,10 +335,6 @@ def run(out, repeats=3, log=sys.stdout):
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     floor_grid = pipe["sphere_steps"] * floor
-    for pair in pipe["paired_runs"]:
-        pair["over_floor_on_2_cores"] = pair["wall_s"] / (pipe["sphere_steps"] * pair["floor_seconds_per_sphere_step"]
-                                                          / 2.0)
-    paired = [pair["over_floor_on_2_cores"] for pair in pipe["paired_runs"]]
     tl = pipe["timeline_s"]
     wall_breakdown = {
         "what": "seconds of the pipeline's wall time (the best run); stages overlap, so they do not add up",
@@ -392,11 +374,7 @@ def run(out, repeats=3, log=sys.stdout):
         "ratios": {
             "paper_method_over_pipeline": paper["projected_grid_s"] / pipe["wall_s"],
             "one_process_per_case_over_pipeline": single["projected_grid_s_on_2_cores"] / pipe["wall_s"],
-            # each run against the floor measured just before it (same machine conditions), the best pair ...
-            "pipeline_over_floor_on_2_cores": min(paired),
-            "pipeline_over_floor_on_2_cores_median_of_pairs": float(np.median(paired)),
-            # ... and the fastest run against the fastest floor of the whole bench
-            "pipeline_over_floor_on_2_cores_unpaired": pipe["wall_s"] / (floor_grid / 2.0),
+            "pipeline_over_floor_on_2_cores": pipe["wall_s"] / (floor_grid / 2.0),
             # CPU against the floor's CPU: less sensitive than wall time to other work on the machine
             "pipeline_cpu_over_floor": pipe["cpu_s"] / floor_grid,
             "pipeline_stepping_over_floor": pipe["breakdown_s"]["liggghts_stepping"] / floor_grid,
@@ -421,10 +399,8 @@ def report(record):
         f"= {r['one_process_per_case_over_pipeline']:.1f} x our wall time",
         f"stepping floor: {record['stepping_floor']['seconds_per_sphere_step'] * 1e9:.1f} ns/sphere-step; "
         f"grid at the floor on 2 cores {record['stepping_floor']['grid_at_floor_s_on_2_cores']:.1f} s; "
-        f"pipeline = {r['pipeline_over_floor_on_2_cores']:.2f} x floor, each run against the floor measured just "
-        f"before it (runs: " + ", ".join(f"{q['over_floor_on_2_cores']:.2f}" for q in p["paired_runs"])
-        + f"; fastest run against fastest floor: {r['pipeline_over_floor_on_2_cores_unpaired']:.2f}; its "
-        f"stepping: {r['pipeline_stepping_over_floor']:.2f} x floor)",
+        f"pipeline = {r['pipeline_over_floor_on_2_cores']:.2f} x floor (its stepping: "
+        f"{r['pipeline_stepping_over_floor']:.2f} x floor)",
         f"NumPy replica over the grid: {record['references']['numpy_replica']['grid_s']:.2f} s; exact closed form: "
         f"{record['references']['exact_closed_form']['grid_s']:.3f} s",
         "wall time: " + ", ".join(f"{k} {v:.2f} s" for k, v in record["wall_breakdown"].items() if k != "what"),
