@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import contextlib
-import csv
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -54,8 +54,19 @@ def _csv_fields(column):
                     fields[i] = ""
                 else:
                     return None
+            elif _CSV_SPECIAL.search(value):
+                fields[i] = _csv_quoted(value)
         return fields
     return None
+
+
+# to_csv's csv dialect: delimiter ",", quotechar '"' (doubled inside a field), line terminator "\n", minimal
+# quoting, which quotes a field holding any of the three (tests/unit/test_files.py compares the bytes)
+_CSV_SPECIAL = re.compile('[,"\n]')
+
+
+def _csv_quoted(text):
+    return '"' + text.replace('"', '""') + '"'
 
 
 def write_csv(table, path):
@@ -64,21 +75,20 @@ def write_csv(table, path):
     ``to_csv`` formats each float through NumPy's ``astype(str)``: 0.5 s for the
     paper grid's plan (19,800 rows, 41 columns), on the run's critical path.  The
     columns of our tables (float64, integers, booleans, strings) are formatted here
-    with ``float.__repr__``, the same shortest round-trip text, and written by the
-    same ``csv`` writer and dialect as ``to_csv``'s (``tests/unit/test_files.py``
-    compares the bytes); any other table goes through ``to_csv``.
+    with ``float.__repr__``, the same shortest round-trip text, each distinct value
+    once, and quoted as ``to_csv``'s ``csv`` dialect quotes (``tests/unit/test_files.py``
+    compares the bytes); any other table, and a one-column one, goes through ``to_csv``.
     """
     fields = [_csv_fields(table[name]) for name in table.columns] if all(
         isinstance(name, str) for name in table.columns) and table.columns.is_unique and len(table.columns) else [None]
     with atomic_path(path) as tmp:
-        if any(f is None for f in fields):
+        if any(f is None for f in fields) or len(fields) < 2:  # one column: csv writes an empty field as ""
             table.to_csv(tmp, index=False)
             return
+        header = ",".join(_csv_quoted(n) if _CSV_SPECIAL.search(n) else n for n in table.columns)
         with open(tmp, "w", newline="", encoding="utf-8") as f:
-            writer = csv.writer(f, lineterminator="\n", delimiter=",", quoting=csv.QUOTE_MINIMAL, doublequote=True,
-                                escapechar=None, quotechar='"')
-            writer.writerow(list(table.columns))
-            writer.writerows(zip(*fields))
+            f.write(header + "\n")
+            f.writelines(",".join(row) + "\n" for row in zip(*fields))
 
 
 def write_text(text, path):

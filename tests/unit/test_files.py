@@ -33,6 +33,7 @@ def test_columns_of_every_kind_our_tables_hold(tmp_path):
         "limit_force": [True, False, True, True, False],
         "model": ["hooke/stiffness", "hertz", "hooke", "hertz/stiffness", "hooke"],  # pandas' string dtype
         "reason": np.array(["", "a, b", 'say "x"', "line\nbreak", np.nan], dtype=object),
+        "note, quoted": ["carriage\rreturn", " leading space", "tab\there", '"', ","],
         "e": [0.5, np.nan, 1e-300, -0.0, 0.1 + 0.2],
         "tangential": pd.Series(["history", None, "history", np.nan, ""], dtype=object),
     })
