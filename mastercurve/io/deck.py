@@ -115,7 +115,7 @@ def check_segments(cases):
     laws = {name: LAWS[name] for name in cases["model"].unique()}
     law_shared = sorted({c for law in laws.values() for c in law.segment_columns})
     _check_shared(cases, ["model", "scene"] + law_shared)
-    for value in cases.groupby("segment", sort=True)["limit_force"].first():
+    for value in cases.groupby("segment", sort=True).head(1)["limit_force"]:  # each segment's first row
         _flag("limit_force", value)
     own = {name for name in cases["scene"].unique() if SCENES[name].deck_values is None}
     cases = cases[cases["scene"].isin(own)] if len(own) < cases["scene"].nunique() else cases
@@ -132,14 +132,31 @@ def check_segments(cases):
         law = LAWS[name]
         rows = cases[cases["model"] == name] if len(laws) > 1 else cases
         for column in _NUMERIC_COLUMNS + tuple(law.columns) + tuple(law.force_columns):
-            values = rows[column]  # every row, not only the first: a plan may come from a CSV
-            if (not pd.api.types.is_numeric_dtype(values) or pd.api.types.is_bool_dtype(values)
-                    or not np.isfinite(values.to_numpy(dtype=float)).all()):
-                raise DeckError(f"segment {rows['segment'].iloc[0]}: plan column {column} must hold finite numbers, "
-                                f"got {values.tolist()[:3]}")
+            bad = _not_finite_numbers(rows[column])  # every row, not only the first: a plan may come from a CSV
+            if bad is not None:
+                segment = rows["segment"].to_numpy()[bad]
+                values = rows.loc[rows["segment"] == segment, column]
+                raise DeckError(f"segment {segment}: plan column {column} must hold finite numbers, got "
+                                f"{values.tolist()[:3]}")
     if not pd.api.types.is_bool_dtype(cases["limit_force"]):
         for value in cases["limit_force"]:
             _flag("limit_force", value)
+
+
+def _not_finite_numbers(values):
+    """Position of the first value that is not a finite number (a boolean is not one), or None.
+
+    A column of any dtype but a numeric one is refused whole (a plan read back from
+    CSV with text in it); its first non-number is named, else its first row.
+    """
+    if pd.api.types.is_numeric_dtype(values) and not pd.api.types.is_bool_dtype(values):
+        bad = np.flatnonzero(~np.isfinite(values.to_numpy(dtype=float)))
+        return int(bad[0]) if bad.size else None
+    for k, value in enumerate(values.tolist()):
+        if (isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real)
+                or not math.isfinite(float(value))):
+            return k
+    return 0
 
 
 def _check_shared(cases, columns):

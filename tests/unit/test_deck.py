@@ -3,7 +3,7 @@
 import pytest
 
 from mastercurve.io.deck import (DeckError, FileName, Table, contact_values, format_value, pair_table, read_template,
-                                 render, segment_values)
+                                 render, render_batch, segment_values)
 from mastercurve.models import LAWS
 from mastercurve.pipeline.plan import plan_cases
 
@@ -54,3 +54,24 @@ def test_segment_deck_renders_every_value():
     assert f"{float(plan['kappa'].iloc[0])!r}" in contact
     assert f"variable dt               string {float(plan['dt'].iloc[0])!r}" in deck
     assert "units           si" in deck
+
+
+@pytest.mark.parametrize("column, value, whole, message", [
+    ("eta", float("nan"), False, r"segment 1: plan column eta must hold finite numbers, got \[.*nan"),
+    ("eta", "shell", False, r"segment 1: plan column eta must hold finite numbers, got \[.*'shell'"),
+    ("dt", 1e-9, False, "segment 1: spheres of a segment must share dt"),
+    ("limit_force", float("nan"), False, "segment 1: spheres of a segment must share limit_force"),
+    ("limit_force", "yes", True, "limit_force = 'yes': must be true or false"),
+    ("model", "hooke_stiffness", True, "segment 1: model 'hooke_stiffness': valid are"),
+])
+def test_a_bad_segment_of_a_batch_is_refused_before_any_deck_is_written(tmp_path, column, value, whole, message):
+    config = dict(CONFIG, groups=[CONFIG["groups"][0], dict(CONFIG["groups"][0], name="h", kappa=2000.0)])
+    plan = plan_cases(config)
+    assert sorted(plan["segment"].unique()) == [0, 1]  # two segments: g's and h's
+    if isinstance(value, str) or plan[column].dtype == bool:
+        plan[column] = plan[column].astype(object)
+    second = plan.index[plan["segment"] == 1]
+    plan.loc[second if whole else second[:1], column] = value  # the second segment, or its first sphere
+    with pytest.raises(DeckError, match=message):
+        render_batch(plan, tmp_path)
+    assert not list(tmp_path.glob("*.in"))  # not even the first segment's decks
