@@ -129,8 +129,8 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
     z += tmp
     np.abs(z, out=tmp)
     np.subtract(r, tmp, out=overlap)
-    np.greater_equal(overlap, 0.0, out=off_wall)  # in contact (LIGGGHTS: gap <= 0) ...
-    np.logical_not(off_wall, out=off_wall)  # ... and not (NaN included, as np.where(contact, ...) had it)
+    np.greater_equal(overlap, 0.0, out=off_wall)  # in contact (LIGGGHTS: gap <= 0), then
+    np.logical_not(off_wall, out=off_wall)  # off the wall: the others, NaN included, as before
     np.subtract(r, overlap, out=tmp)
     np.divide(1.0, tmp, out=tmp)
     np.multiply(z, tmp, out=en_z)

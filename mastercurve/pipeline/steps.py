@@ -92,10 +92,9 @@ def _fitted(fit_path):
 def draw_figures(cases_path, fit_path, sweep_groups, out, log_path):
     """Fig. 2 (``out.master_curve``), Fig. 1 (``out.sweeps``), Fig. 3 (``out.parity``) and its
     offsets (``out.parity_summary``), one after another (pyplot is not thread-safe)."""
+    warm_plotting.wait()  # matplotlib, loading in the background beside the batches: let it finish first
     from ..plots.master_curve import master_curve_figure, sweep_figure  # matplotlib only where drawn
     from ..plots.parity import parity_figure
-
-    warm_plotting.wait()  # matplotlib, loaded in the background beside the batches, must be loaded before drawing
 
     with open(log_path, "w") as log:
         clock = [time.perf_counter()]

@@ -39,7 +39,12 @@ def start_running():
       (mastercurve.plots.warm), off the run's last, single-core stretch.
     """
     gc.freeze()
-    if any(job.rule.name == "plots" for job in workflow.dag.needrun_jobs()):
+    # a Snakemake without this DAG call: no early loading, the figures job loads matplotlib itself
+    try:
+        jobs = list(workflow.dag.needrun_jobs())
+    except AttributeError:
+        jobs = []
+    if any(job.rule.name == "plots" for job in jobs):
         warm_plotting.request()
 
 
