@@ -88,19 +88,16 @@ def _flag(name, value):
     raise DeckError(f"{name} = {value!r}: must be true or false")
 
 
-_SHARED_COLUMNS = ("dt", "n_steps", "vz0", "gravity", "impact_speed", "limit_force")  # by the spheres of a segment
-
-
 def check_segments(cases):
     """Refuse plan rows that may not become decks; ``cases``: the rows of one or many segments.
 
-    Every segment: one scene and one law of the registry, one value of the law's
-    ``segment_columns`` (the wall's material) and a true boolean ``limit_force``.
+    Every segment: one scene and one law of the registry, sphere numbers 1..n, one
+    value of each of its scene's ``segment_shared`` columns and of its law's
+    ``segment_columns`` (the wall's material), and a true boolean ``limit_force``.
     The segments of the scenes rendered from plan columns (no ``deck_values`` of
-    their own, :func:`segment_values`): sphere numbers 1..n, one value of each
-    shared column, finite numbers in every column that becomes a deck value and
-    true booleans in every row's ``limit_force``.  Whole columns are checked at
-    once (a batch holds ~4,000 rows).
+    their own, :func:`segment_values`) also: finite numbers in every column that
+    becomes a deck value, true booleans in every row's ``limit_force``.  Whole
+    columns are checked at once (a batch holds ~4,000 rows).
 
     Raises
     ------
@@ -115,19 +112,21 @@ def check_segments(cases):
     laws = {name: LAWS[name] for name in cases["model"].unique()}
     law_shared = sorted({c for law in laws.values() for c in law.segment_columns})
     _check_shared(cases, ["model", "scene"] + law_shared)
-    for value in cases.groupby("segment", sort=True).head(1)["limit_force"]:  # each segment's first row
-        _flag("limit_force", value)
-    own = {name for name in cases["scene"].unique() if SCENES[name].deck_values is None}
-    cases = cases[cases["scene"].isin(own)] if len(own) < cases["scene"].nunique() else cases
-    if cases.empty:
-        return
     sphere = cases["sphere"].to_numpy()
     expected = cases.groupby("segment", sort=True).cumcount().to_numpy() + 1
     if not np.array_equal(sphere, expected):
         segment = cases["segment"].to_numpy()[np.flatnonzero(sphere != expected)[0]]
         numbers = cases.loc[cases["segment"] == segment, "sphere"].tolist()
         raise DeckError(f"segment {segment}: sphere numbers must be 1..{len(numbers)}, got {numbers}")
-    _check_shared(cases, list(_SHARED_COLUMNS))
+    scenes = cases["scene"].unique()
+    for name in scenes:
+        _check_shared(cases[cases["scene"] == name] if len(scenes) > 1 else cases, list(SCENES[name].segment_shared))
+    for value in cases.groupby("segment", sort=True).head(1)["limit_force"]:  # each segment's first row
+        _flag("limit_force", value)
+    own = {name for name in scenes if SCENES[name].deck_values is None}
+    cases = cases[cases["scene"].isin(own)] if len(own) < len(scenes) else cases
+    if cases.empty:
+        return
     for name in cases["model"].unique():
         law = LAWS[name]
         rows = cases[cases["model"] == name] if len(laws) > 1 else cases

@@ -214,6 +214,8 @@ class Scene:
     state_of_frame: Callable | None = None
     state_names: tuple = ()  # the state columns when state_of_frame builds them
     keys: Mapping[str, Bound] = field(default_factory=dict)  # config keys (= plan columns) the scene adds
+    # plan columns the cases of one segment share (one value in its deck; io.deck.check_segments)
+    segment_shared: tuple = ("dt", "n_steps", "vz0", "gravity", "impact_speed", "limit_force")
     gravity_free: bool = False  # no gravity in the scene: its groups give impact_speed (planner)
     plannable: bool = True  # config groups may name it (``scene:``); False: its study builds its rows
     # (rows, frames of the segment's time-series dump) -> {column: array in the rows' order}: per-case contact

@@ -101,16 +101,7 @@ def _vectors(rows, prefix):
     return np.column_stack([column(rows, f"{prefix}{a}0") for a in "xyz"])
 
 
-def _segment_rows(rows, what):
-    """A segment's rows sorted by ``sphere`` (1..n), checked to share ``dt`` and ``n_steps``."""
-    rows = rows.sort_values("sphere")
-    n = len(rows)
-    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
-        raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
-    for name in ("dt", "n_steps"):
-        if rows[name].nunique() != 1:
-            raise LawInputError(f"segment {rows.iloc[0]['segment']}: {what} of a segment must share {name}")
-    return rows
+SEGMENT_SHARED = ("dt", "n_steps", "limit_force")  # the impacts of a segment share these (io.deck.check_segments)
 
 
 def series_every(rows):
@@ -176,7 +167,7 @@ def wall_series(rows, frames):
 
 def deck_values(rows, dump_file, contact_deck, tangential_deck):
     """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
-    rows = _segment_rows(rows, "spheres")
+    rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
     x0, v0, w0 = positions(rows), _vectors(rows, "v"), _vectors(rows, "w")
     d = column(rows, "diameter")
@@ -299,7 +290,7 @@ def _pair_vectors(rows, prefix, which):
 
 def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
     """Values of ``oblique_spheres.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
-    rows = _segment_rows(rows, "pairs")
+    rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
     xi, xj = pair_positions(rows)
     vi, vj = _pair_vectors(rows, "v", "i"), _pair_vectors(rows, "v", "j")
@@ -458,13 +449,14 @@ OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres collid
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
                         observables=pair_observables, replica=pair_replica, theory=pair_theory, tangential=True,
                         atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
-                        series=pair_series, plannable=False)
+                        series=pair_series, plannable=False, segment_shared=SEGMENT_SHARED)
 
 
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
                      template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
                      reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
-                     theory=theory, tangential=True, series=wall_series, plannable=False)
+                     theory=theory, tangential=True, series=wall_series, plannable=False,
+                     segment_shared=SEGMENT_SHARED)
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)

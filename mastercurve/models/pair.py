@@ -45,14 +45,15 @@ import numpy as np
 from ..io.deckvalues import FileName, Table
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
-from .base import POSITIVE, LawInputError, Scene, column, pair_rows_checked
+from .base import POSITIVE, Scene, column, pair_rows_checked
 from .wall import contact_run_s, observe
 
 TEMPLATE = "head_on.in"
 DUMP_COLUMNS = ("id", "type", "x", "vx")
 PAIR_SPACING_PER_DIAMETER = 4.0  # rows of pairs this many (largest) diameters apart along y
 SKIN_PER_DIAMETER = 0.5  # neighbour-list skin, of the smallest diameter
-KEYS = {"rho_j": POSITIVE, "diameter_j": POSITIVE}  # the partner sphere j (config keys = plan columns)
+KEYS = {"rho_j": POSITIVE, "diameter_j": POSITIVE}
+SEGMENT_SHARED = ("dt", "n_steps", "impact_speed", "limit_force")  # the pairs of a segment share these  # the partner sphere j (config keys = plan columns)
 
 
 def reduce(cases):
@@ -77,20 +78,9 @@ def start(cases, rebound, gravity_m_per_s2):
             "t_run": contact_run_s(cases, rebound) + 0.5 * dt}
 
 
-def _segment_rows(rows):
-    rows = rows.sort_values("sphere")
-    n = len(rows)
-    if not np.array_equal(rows["sphere"].to_numpy(), np.arange(1, n + 1)):
-        raise LawInputError(f"segment {rows.iloc[0]['segment']}: sphere numbers must be 1..{n}")
-    for name in ("dt", "n_steps", "impact_speed"):
-        if rows[name].nunique() != 1:
-            raise LawInputError(f"segment {rows.iloc[0]['segment']}: pairs of a segment must share {name}")
-    return rows
-
-
 def deck_values(rows, dump_file, contact_deck, tangential_deck):
     """Values of ``head_on.in`` for one segment's rows (they share ``dt``, ``n_steps`` and the impact speed)."""
-    rows = _segment_rows(rows)
+    rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
     d_i, d_j = column(rows, "diameter"), column(rows, "diameter_j")
     d_max = float(max(d_i.max(), d_j.max()))
@@ -127,5 +117,6 @@ def state_of_frame(rows, columns):
 HEAD_ON = Scene(name="head_on", summary="two spheres meeting head-on without gravity (a particle-particle contact)",
                 template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=observe, reduce=reduce,
                 replay=True, deck_values=deck_values, included_decks=("place_pairs.in",), atoms_per_case=2,
-                state_of_frame=state_of_frame, state_names=("z", "vz"), keys=KEYS, gravity_free=True)
+                state_of_frame=state_of_frame, state_names=("z", "vz"), keys=KEYS, gravity_free=True,
+                segment_shared=SEGMENT_SHARED)
 SCENES = (HEAD_ON,)
