@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..models import SCENES
 from .deck import TEMPLATE_DIR, render_batch, segment_scene
-from .deckvalues import series_file_name
+from ..models.deckvalues import series_file_name
 from .dump import DumpError, read_frames, read_last_frame
 from .files import write_csv
 from .liggghts_log import stepping_seconds

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ..models import LAWS, SCENES, TANGENTIAL_LAWS
-from .deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
+from ..models.deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
 BATCH_TEMPLATE = "batch.in"

@@ -38,6 +38,17 @@ def scene_named(name, where="scene"):
     raise LawInputError(f"{where} = {name!r}: valid are {', '.join(SCENES)}")
 
 
+def scene_serving(kind, tangential=False):
+    """The scene that stands for a deck's contact of ``kind`` (one of ``base.CONTACT_KINDS``), with friction
+    (``tangential``) or its normal part only; :class:`LawInputError` if no scene serves it."""
+    for scene in SCENES.values():
+        if kind in scene.serves and scene.tangential == bool(tangential):
+            return scene
+    what = "with friction" if tangential else "normal"
+    raise LawInputError(f"no scene serves a {kind} contact ({what}); kinds served: "
+                        f"{sorted({k for s in SCENES.values() for k in s.serves})}")
+
+
 def scene_columns():
     """Every plannable scene's own plan columns (its config keys), in registry order, each once."""
     return list(dict.fromkeys(k for scene in SCENES.values() if scene.plannable for k in scene.keys))

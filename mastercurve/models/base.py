@@ -188,6 +188,14 @@ class ContactLaw:
         return self.scheme_error_coefficient / float(error_target)
 
 
+# The kinds of contact a deck holds, as ``check`` finds them: a sphere on a primitive wall, on a mesh wall, or on
+# another sphere.  A scene's ``serves`` names those it stands for (``models.scene_serving``).
+PRIMITIVE_WALL = "primitive wall"
+MESH_WALL = "mesh wall"
+PAIR = "pair"
+CONTACT_KINDS = (PRIMITIVE_WALL, MESH_WALL, PAIR)
+
+
 @dataclass(frozen=True)
 class Scene:
     """One arrangement of spheres that a LIGGGHTS segment simulates (see the module docstring)."""
@@ -221,6 +229,14 @@ class Scene:
     # (rows, frames of the segment's time-series dump) -> {column: array in the rows' order}: per-case contact
     # peaks; None: the scene has no time series (plan column series_every)
     series: Callable | None = None
+    # the contacts of a user's deck this scene stands for in ``check`` and ``calibrate`` (CONTACT_KINDS); with
+    # ``tangential`` it serves them with friction, without it their normal part
+    serves: tuple = ()
+
+    @property
+    def pair(self):
+        """Whether a case is two free spheres (a particle-particle contact) rather than a sphere and a wall."""
+        return PAIR in self.serves or self.atoms_per_case == 2
 
     @property
     def state_columns(self):

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ..io.deckvalues import pair_table, per_type_list
+from .deckvalues import pair_table, per_type_list
 from ..physics.hertz import (TSUJI_EXPONENT, coefficient_restitution_for, gravity_group, hertz_parameters_from_material,
                              hertz_wall_force)
 from .base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, YOUNGS_MODULUS_SI_RANGE_PA, ContactLaw, checked, column,

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.deckvalues import pair_table
+from .deckvalues import pair_table
 from ..physics.hertz import VISCOELASTIC_EXPONENT, damping_group, hertz_stiffness_parameters, hertz_stiffness_wall_force
 from ..physics.inverse import invert_decreasing
 from .base import NON_NEGATIVE, POSITIVE, ContactLaw, column

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.deckvalues import Table, pair_table, per_type_list
+from .deckvalues import Table, pair_table, per_type_list
 from ..physics.hertz import effective_youngs_modulus_Pa
 from ..physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m
 from ..physics.integrator import hooke_stiffness_wall_force

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.deckvalues import pair_table
+from .deckvalues import pair_table
 from ..physics.hooke import hooke_stiffness_gamman_N_s_per_m
 from ..physics.integrator import hooke_stiffness_wall_force
 from ..physics.inverse import eta_exact, eta_no_gravity, pi_eq11, pi_eq14

@@ -60,12 +60,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..io.deckvalues import FileName, Table, series_file_name
+from .deckvalues import FileName, Table, series_file_name
 from ..physics import verlet3d
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.sliding import rigid_pair_rebound, rigid_rebound
 from . import wall
-from .base import LawInputError, Scene, column, pair_rows_checked
+from .base import PAIR, PRIMITIVE_WALL, LawInputError, Scene, column, pair_rows_checked
 
 TEMPLATE = "oblique_wall.in"
 DUMP_COLUMNS = ("id", "type", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
@@ -449,7 +449,7 @@ OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres collid
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
                         observables=pair_observables, replica=pair_replica, theory=pair_theory, tangential=True,
                         atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
-                        series=pair_series, plannable=False, segment_shared=SEGMENT_SHARED)
+                        series=pair_series, plannable=False, segment_shared=SEGMENT_SHARED, serves=(PAIR,))
 
 
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
@@ -457,6 +457,6 @@ OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane 
                      reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
                      theory=theory, tangential=True, series=wall_series, plannable=False,
-                     segment_shared=SEGMENT_SHARED)
+                     segment_shared=SEGMENT_SHARED, serves=(PRIMITIVE_WALL,))
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)

@@ -42,10 +42,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.deckvalues import FileName, Table
+from .deckvalues import FileName, Table
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
-from .base import POSITIVE, Scene, column, pair_rows_checked
+from .base import PAIR, POSITIVE, Scene, column, pair_rows_checked
 from .wall import contact_run_s, observe
 
 TEMPLATE = "head_on.in"
@@ -118,5 +118,5 @@ HEAD_ON = Scene(name="head_on", summary="two spheres meeting head-on without gra
                 template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=observe, reduce=reduce,
                 replay=True, deck_values=deck_values, included_decks=("place_pairs.in",), atoms_per_case=2,
                 state_of_frame=state_of_frame, state_names=("z", "vz"), keys=KEYS, gravity_free=True,
-                segment_shared=SEGMENT_SHARED)
+                segment_shared=SEGMENT_SHARED, serves=(PAIR,))
 SCENES = (HEAD_ON,)

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..io.deckvalues import pair_table
+from .deckvalues import pair_table
 from ..physics import verlet3d
 from ..physics.sliding import hertz_kt_over_kn
 from .base import NON_NEGATIVE, SWITCH, LawInputError, TangentialLaw, column

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..physics.integrator import restitution_from_frame
 from ..physics.linear import sphere_mass_kg
-from .base import Scene, column
+from .base import MESH_WALL, PRIMITIVE_WALL, Scene, column
 
 RUN_MARGIN = 0.02  # run past the reference contact end by this fraction of it (the planner adds a few steps)
 TEMPLATE = "drop.in"
@@ -84,11 +84,11 @@ def reduce_to_wall(cases):
 
 CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impact speed", template=TEMPLATE,
                 dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
-                reduce=reduce_to_wall, replay=True)
+                reduce=reduce_to_wall, replay=True, serves=(PRIMITIVE_WALL,))
 FULL_DROP = Scene(name="full_drop", summary="sphere falling from rest through h0, to the apex of the rebound",
                   template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=observe,
                   reduce=reduce_to_wall, own_segment=True, replay=False)
 MESH_CONTACT = Scene(name="mesh_contact", summary="sphere starting on an STL mesh wall at the impact speed",
                      template=MESH_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
-                     reduce=reduce_to_wall, replay=True, included_decks=("place_spheres.in", MESH_FILE))
+                     reduce=reduce_to_wall, replay=True, included_decks=("place_spheres.in", MESH_FILE), serves=(MESH_WALL,))
 SCENES = (CONTACT, FULL_DROP, MESH_CONTACT)

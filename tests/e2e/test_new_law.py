@@ -25,7 +25,7 @@ import pytest
 from mastercurve import models
 from mastercurve.io.batch import simulate_batch
 from mastercurve.io.deck import TEMPLATE_DIR
-from mastercurve.io.deckvalues import pair_table
+from mastercurve.models.deckvalues import pair_table
 from mastercurve.models import hooke_stiffness
 from mastercurve.models.base import NON_NEGATIVE, POSITIVE, column
 from mastercurve.pipeline.cases import assemble_cases, case_columns

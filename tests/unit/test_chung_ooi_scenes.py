@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mastercurve.io.deckvalues import series_file_name
+from mastercurve.models.deckvalues import series_file_name
 from mastercurve.models.oblique import contact_peaks
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.hertz import HERTZ_CONTACT_CONSTANT, hertz_elastic_impact
