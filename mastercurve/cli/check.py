@@ -33,9 +33,9 @@ from ..io.batch import simulate_plans
 from ..io.deckread import read_deck
 from ..models import LAWS, LawInputError
 from ..models.base import ERROR_TARGET, DeckLookup
-from ..physics.effective import effective_mass_kg, effective_radius_m
+from ..physics.effective import effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa
 from ..physics.linear import sphere_mass_kg
-from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s, youngs_modulus_eff_Pa
+from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s
 from .measure import SceneCase, plan_restitution, restitution_results
 
 DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
@@ -259,7 +259,7 @@ def _timestep_fractions(deck, rep, particles):
             y_t, nu_t = float(y.per_type(p.atom_type)), float(nu.per_type(p.atom_type))
             t_r.append(float(rayleigh_time_s(p.radius_m, p.density_kg_per_m3, y_t, nu_t)))
             v_rel = relative_speed_max_m_per_s(rep.impact_speed_m_per_s)
-            t_h.append(float(hertz_time_s(p.radius_m, p.density_kg_per_m3, youngs_modulus_eff_Pa(y_t, nu_t, y_t, nu_t),
+            t_h.append(float(hertz_time_s(p.radius_m, p.density_kg_per_m3, effective_youngs_modulus_Pa(y_t, nu_t, y_t, nu_t),
                                           v_rel)))
     except (IndexError, ValueError, ZeroDivisionError):
         return

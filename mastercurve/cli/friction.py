@@ -189,7 +189,7 @@ def fill_tangential(tables, plans, states, error_target=ERROR_TARGET):
     states = states.set_index("case_id")
     for k, part in plans:
         lig = states.loc[part["case_id"]].reset_index()
-        rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])
+        rep = scene.replica(part)
         obs = scene.observables(part, lig)
         theo = scene.theory(part, obs)
         t = tables[k]

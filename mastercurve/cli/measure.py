@@ -106,8 +106,8 @@ def restitution_results(plan, states, results, index_of_group):
     """Fill ``results`` (of :func:`plan_restitution`) from LIGGGHTS' final ``states`` of ``plan``; return them."""
     merged = plan.merge(states, on="case_id", validate="one_to_one").sort_values("case_id")
     for (scene, rows) in merged.groupby("scene", sort=False):
-        e, in_contact = SCENES[scene].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows,
-                                              rows["gravity"].to_numpy())
+        obs = SCENES[scene].observables(rows, rows)  # the merged rows hold LIGGGHTS' final state (z, vz)
+        e, in_contact = obs["e"], obs["in_contact"]
         for row, e_k, stuck in zip(rows.itertuples(), e, in_contact):
             k = index_of_group[int(row.case_id)]
             status = "stuck" if stuck else "ok"

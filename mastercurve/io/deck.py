@@ -17,7 +17,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..models import LAWS, SCENES, TANGENTIAL_LAWS
+from ..models import LAWS, SCENES, LawInputError
+from ..models.slots import model_of
 from ..models.deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
@@ -252,15 +253,14 @@ def segment_scene(rows):
     return SCENES[scenes[0]]
 
 
-def segment_tangential(rows):
-    """The tangential law of a segment's plan rows (column ``tangential``, from the registry), validated."""
-    names = rows["tangential"].unique() if "tangential" in rows else []
-    if len(names) != 1 or names[0] not in TANGENTIAL_LAWS:
-        raise DeckError(f"segment {rows.iloc[0]['segment']}: one tangential law of {list(TANGENTIAL_LAWS)} per "
-                        f"segment, got {list(names)}")
-    law = TANGENTIAL_LAWS[names[0]]
-    law.validate(rows)
-    return law
+def segment_model(rows, slot_name):
+    """The model of slot ``slot_name`` that a segment's plan rows name (its slot column), validated on them."""
+    try:
+        model = model_of(rows, slot_name)
+    except LawInputError as err:
+        raise DeckError(f"segment {rows.iloc[0]['segment']}: {err}") from None
+    model.validate(rows)
+    return model
 
 
 def segment_file_names(n_segments):
@@ -273,9 +273,11 @@ def segment_file_names(n_segments):
 def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     """Write the decks of one batch into ``workdir``; return ``(driver deck, [(segment id, dump path)])``.
 
-    Each segment is its scene's skeleton ``segment_<k>.in`` and its law's
-    contact deck ``segment_<k>_contact.in``, which the skeleton includes (and,
-    for a scene with a tangential law, that law's ``segment_<k>_tangential.in``).
+    Each segment is its scene's skeleton ``segment_<k>.in`` and its normal law's
+    contact deck ``segment_<k>_contact.in``, which the skeleton includes, and
+    the fragment ``segment_<k>_<slot>.in`` of the model of each further slot the
+    scene's skeleton includes (``Scene.fragment_slots``: ``tangential`` for the
+    oblique scenes).
     The driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
     """
     workdir = Path(workdir)
@@ -295,16 +297,17 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
 
     for (segment, rows), (deck_name, dump_name, contact_name) in zip(by_segment, names):
         law, scene = LAWS[rows["model"].iat[0]], SCENES[rows["scene"].iat[0]]
-        tangential = segment_tangential(rows) if scene.tangential else None  # validated before any rendering
+        slot_models = {name: segment_model(rows, name) for name in scene.fragment_slots}  # validated first
         contact = render(template(law.template), _contact_values(rows, law))
         if scene.deck_values is None:
             values = _segment_values(rows, dump_name, contact_name)
         else:
-            tangential_name = contact_name.replace("_contact.in", "_tangential.in")
-            if tangential is not None:
-                (workdir / tangential_name).write_text(render(template(tangential.template),
-                                                              tangential.deck_values(rows, len(rows) + 1)))
-            values = scene.deck_values(rows, dump_name, contact_name, tangential_name)
+            fragments = {}
+            for name, model in slot_models.items():
+                fragments[name] = contact_name.replace("_contact.in", f"_{name}.in")
+                (workdir / fragments[name]).write_text(render(template(model.template),
+                                                              model.deck_values(rows, len(rows) + 1)))
+            values = scene.deck_values(rows, dump_name, contact_name, fragments)
         deck = render(template(scene.template), values)
         (workdir / contact_name).write_text(contact)
         (workdir / deck_name).write_text(deck)

@@ -1,23 +1,32 @@
-"""The registries: every contact law and every scene the project supports, one module each.
+"""The registries: LIGGGHTS' contact model slots and the scenes, one module each.
 
-``LAWS`` maps LIGGGHTS' own model name to its :class:`~mastercurve.models.base.ContactLaw`;
-``SCENES`` maps a scene name to its :class:`~mastercurve.models.base.Scene`;
-``TANGENTIAL_LAWS`` maps LIGGGHTS' tangential model name (``history``) to its
-:class:`~mastercurve.models.base.TangentialLaw`.
-The contracts are written out in :mod:`mastercurve.models.base`.  Adding a law
-is one module here, one entry below, one deck fragment in
-``liggghts_templates/`` and one branch of the config schema.
+A contact is one model per slot (:mod:`mastercurve.models.slots`: ``normal``,
+``tangential``, ``cohesion``, ``rolling_friction``, each a package of this one
+with a module per model).  ``LAWS`` is the normal slot: LIGGGHTS' own model
+name -> :class:`~mastercurve.models.base.ContactLaw`; ``TANGENTIAL_LAWS`` the
+tangential slot (``history`` -> :class:`~mastercurve.models.base.TangentialLaw`);
+``SCENES`` maps a scene name to its :class:`~mastercurve.models.base.Scene`.
+The contracts are written out in :mod:`mastercurve.models.base`.  Adding a
+model is one module in its slot's package, one entry in that package's
+``MODELS``, one deck fragment in ``liggghts_templates/`` and one branch of
+the config schema.
 """
 
 from __future__ import annotations
 
-from . import hertz, hertz_stiffness, hooke, hooke_stiffness, oblique, pair, tangential_history, wall
+from . import oblique, pair, wall
 from .base import ContactLaw, LawInputError, Scene, TangentialLaw  # noqa: F401 (the contracts)
+from .slots import SLOTS, Slot, slot_of_keyword  # noqa: F401 (the slots)
 
-LAWS = {law.name: law for law in (hooke_stiffness.LAW, hooke.LAW, hertz.LAW, hertz_stiffness.LAW)}
+LAWS = SLOTS["normal"].models
+TANGENTIAL_LAWS = SLOTS["tangential"].models  # LIGGGHTS' `tangential <name>`
 SCENES = {scene.name: scene for scene in wall.SCENES + pair.SCENES + oblique.SCENES}
-TANGENTIAL_LAWS = {law.name: law for law in (tangential_history.LAW,)}  # LIGGGHTS' `tangential <name>`
+REPLICA_3D_LAWS = tuple(name for name, law in LAWS.items() if law.replica_3d is not None)  # 3-D replica's laws
 DEFAULT_LAW = "hooke/stiffness"  # a config group without `model`
+DEFAULT_SCENE = "contact"  # a config group without `scene`
+FITTED_SCENES = tuple(name for name, scene in SCENES.items() if scene.fitted)  # the scenes of the master-curve fit
+# config key of a group -> the scene it adds (full_drop: the whole drop beside the contact)
+COMPANION_SCENES = {scene.companion_key: scene for scene in SCENES.values() if scene.companion_key}
 # spellings of earlier versions (config `model`, plan and cases.csv `model` values)
 OLD_SPELLINGS = {"hooke_stiffness": "hooke/stiffness", "hertz_stiffness": "hertz/stiffness"}
 
@@ -36,6 +45,15 @@ def scene_named(name, where="scene"):
     if name in SCENES:
         return SCENES[name]
     raise LawInputError(f"{where} = {name!r}: valid are {', '.join(SCENES)}")
+
+
+def replica_kernel(name, where="model"):
+    """The 3-D replica's :class:`~mastercurve.physics.verlet3d.NormalKernel` of the normal law ``name``;
+    :class:`LawInputError` naming the laws the replica follows otherwise."""
+    law = law_named(name, where)
+    if law.replica_3d is None:
+        raise LawInputError(f"{where} = {name!r}: the 3-D replica follows {', '.join(REPLICA_3D_LAWS)}")
+    return law.replica_3d.kernel
 
 
 def scene_serving(kind, tangential=False):

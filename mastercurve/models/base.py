@@ -47,22 +47,38 @@ A contact law (:class:`ContactLaw`) must
     LIGGGHTS lines to paste;
 12. ``representative``: a config group (its keys, without ``name`` and
     ``model``) of cases spanning the law's range, on which the studies measure
-    it (:mod:`mastercurve.studies.precision`: ``scheme_error_coefficient``).
+    it (:mod:`mastercurve.studies.precision`: ``scheme_error_coefficient``);
+13. ``replica_3d`` (:class:`Replica3D`, or None where the 3-D replica does not
+    follow the law): the kernel of :mod:`mastercurve.physics.verlet3d`, its
+    ``kt / kn`` and the settings of its own that the tangential slot sets.
 
-A scene (:class:`Scene`) must supply the start state and run length of its
-cases (``start``: a dict of plan columns, ``t_run`` among them), its deck
-skeleton and dump columns, its observable (``observe``: e from a LIGGGHTS or
-replica frame) and its reduction to the reference problem (``reduce``: the
-plan columns ``mass`` = ``m*`` and ``radius`` = ``R*`` of the one sphere on a
-wall that the law's ``derive`` and ``reference`` then see).  A scene the
-planner serves (``plannable``) may add config keys of its own (``keys``, e.g.
-the partner sphere of ``head_on``) and may be ``gravity_free`` (its groups give
-``impact_speed`` and run without gravity).  A 3-D scene (the oblique impacts)
-also names its skeleton's values (``deck_values``), the decks its skeleton
-includes, its observables from a final state (``observables``: a dict of
-arrays), its NumPy replica (``replica``) and its theory (``theory``), and sets
-``tangential``: its rows name a tangential law (:class:`TangentialLaw`) whose
-fragment the skeleton includes after the normal law's.
+A scene (:class:`Scene`), every one of them, must supply
+
+1. the start state and run length of its cases (``start``: a dict of plan
+   columns, ``t_run`` among them), its deck skeleton (``template``, the
+   values of ``deck_values`` or the wall's default, ``included_decks``) and
+   its dump columns;
+2. its reduction to the reference problem (``reduce``: the plan columns
+   ``mass`` = ``m*`` and ``radius`` = ``R*`` of the one sphere on a wall that
+   the normal law's ``derive`` and ``reference`` then see);
+3. its NumPy replica of LIGGGHTS (``replica(rows)``: the final state of each
+   row, a DataFrame of ``state_columns``, with the contact models the rows
+   name in their slot columns) and its observables of a final state,
+   LIGGGHTS' or the replica's (``observables(rows, state)``: a dict of
+   arrays; ``e`` and ``in_contact`` for the 1-D scenes);
+4. its theory where one exists (``theory(rows, observables)``: the
+   rigid-body limits of the oblique impacts; the 1-D scenes' reference is
+   the normal law's own ``reference``);
+5. what it stands for: the deck contacts it ``serves`` in ``check`` and
+   ``calibrate`` (:data:`CONTACT_KINDS`), with friction (``tangential``: its
+   rows name a tangential law whose fragment the skeleton includes after the
+   normal law's) or without.
+
+A scene the planner serves (``plannable``) may add config keys of its own
+(``keys``, e.g. the partner sphere of ``head_on``), may be ``gravity_free``
+(its groups give ``impact_speed`` and run without gravity), may be the one
+the master curve is ``fitted`` on, and may be a companion that a config key
+adds beside a group's scene (``companion_key``: ``full_drop``).
 
 A tangential law (:class:`TangentialLaw`, registry ``TANGENTIAL_LAWS``) is
 LIGGGHTS' ``tangential <name>`` on top of a normal law: its config keys and
@@ -83,6 +99,7 @@ import numpy as np
 
 from ..physics.limits import (MIN_CHARACTERISTIC_VELOCITY_SI, MIN_COEFFICIENT_RESTITUTION,  # noqa: F401 (re-exported)
                               POISSON_RATIO_RANGE, YOUNGS_MODULUS_SI_RANGE_PA)
+from ..physics.verlet3d import NormalKernel
 
 # The accuracy every default of the project aims at: |e_liggghts - e_reference| <= 1e-4 (steps per contact
 # of the pipeline and of `calibrate`, the dt warning of `check`, the precision studies)
@@ -137,6 +154,22 @@ class DeckLookup:
 
 
 @dataclass(frozen=True)
+class Replica3D:
+    """What the 3-D replica (:mod:`mastercurve.physics.verlet3d`) takes from a normal law (contract item 13).
+
+    ``kernel``: its :class:`~mastercurve.physics.verlet3d.NormalKernel`, the ``(kn, kt, gamman, gammat)``
+    LIGGGHTS' normal model forms; ``kt_over_kn(rows)``: ``lambda = kt / kn`` of the rows (the sliding
+    threshold, :func:`mastercurve.physics.sliding.liggghts_sliding_threshold_ratio`); ``settings``: the plan
+    columns of the tangential slot that are settings of this normal model (``kt_to_kn``, LIGGGHTS'
+    ``ktToKnUser``, is registered by ``normal_model_hooke.h`` only).
+    """
+
+    kernel: NormalKernel
+    kt_over_kn: Callable
+    settings: tuple = ()
+
+
+@dataclass(frozen=True)
 class ContactLaw:
     """One LIGGGHTS normal contact model (see the module docstring for the contract)."""
 
@@ -174,6 +207,7 @@ class ContactLaw:
     settings_used: tuple = ("limitForce",)  # on/off settings of the deck line the law interprets
     settings_refused: tuple = ()  # settings that change the force beyond what the law models
     representative: Mapping = field(default_factory=dict)  # config group the studies measure the law on (item 12)
+    replica_3d: "Replica3D | None" = None  # what the 3-D replica takes from the law (item 13); None: not followed
 
     def column_of(self, key):
         """The plan column of config key ``key``."""
@@ -205,16 +239,19 @@ class Scene:
     template: str
     dump_columns: tuple
     start: Callable  # (cases, rebound, gravity) -> {plan column: array}: the start state and "t_run"
-    observe: Callable  # (z, vz, cases, gravity) -> (e, in_contact) from a final frame of the cases (plan rows)
     reduce: Callable  # (cases) -> {"mass": m*, "radius": R*}: the reference problem's sphere, per plan row
+    # (rows) -> final state of each row (DataFrame of state_columns, in the rows' order): the NumPy replica of
+    # LIGGGHTS with the rows' contact models (their slot columns)
+    replica: Callable
+    # (rows, state) -> {name: array}: the observables of final states (LIGGGHTS' or the replica's); every scene
+    # gives "in_contact" or "left", a 1-D scene "e" and "in_contact"
+    observables: Callable
+    theory: Callable | None = None  # (rows, observables) -> {name: array}: the closed-form limit, where one exists
     own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
-    replay: bool = True  # the replica takes every step (bit for bit) or jumps the free flight
-    # (rows, dump_file, contact_deck, tangential_deck) -> skeleton values; None: io.deck.segment_values (the wall)
+    # (rows, dump_file, contact_deck, fragments) -> skeleton values, ``fragments`` the file of each of its
+    # fragment_slots' models ({slot: file name}); None: io.deck.segment_values (the wall)
     deck_values: Callable | None = None
     included_decks: tuple = ("place_spheres.in",)  # copied beside the rendered decks as they are
-    observables: Callable | None = None  # (rows, state) -> {name: array} from a final state (dump columns)
-    replica: Callable | None = None  # (rows, tangential_law) -> final state (DataFrame of state_columns)
-    theory: Callable | None = None  # (rows, observables) -> {name: array}: the closed-form limit
     tangential: bool = False  # its rows name a tangential law whose fragment the skeleton includes
     atoms_per_case: int = 1  # atoms a case puts in the dump (two for a pair of spheres)
     # (rows, frame columns) -> {state column: array in the rows' order}, checking the atoms; None: atom k is
@@ -232,6 +269,14 @@ class Scene:
     # the contacts of a user's deck this scene stands for in ``check`` and ``calibrate`` (CONTACT_KINDS); with
     # ``tangential`` it serves them with friction, without it their normal part
     serves: tuple = ()
+    fitted: bool = False  # its cases are the ones the master curve is fitted on (studies.master_curve)
+    # the config key of a group (a bool) that adds this scene's cases beside those of the group's scene (full_drop)
+    companion_key: str | None = None
+
+    @property
+    def fragment_slots(self):
+        """The slots beyond the normal one whose model's fragment the skeleton includes (its rows name them)."""
+        return ("tangential",) if self.tangential else ()
 
     @property
     def pair(self):
@@ -256,7 +301,7 @@ class TangentialLaw:
     normal_models: tuple  # the normal laws (LAWS keys) it is verified on
     deck_values: Callable  # (rows, n_types) -> fragment values
     validate: Callable  # (rows) -> None, or LawInputError naming the first bad value
-    replica_law: Callable  # (rows) -> mastercurve.physics.verlet3d.ContactLaw, one element per row
+    replica_law: Callable  # (rows) -> mastercurve.physics.verlet3d.MaterialCoefficients, one element per row
     kt_over_kn: Callable  # (rows) -> lambda = kt / kn (sliding.liggghts_sliding_threshold_ratio)
 
 

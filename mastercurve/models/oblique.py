@@ -66,6 +66,7 @@ from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.sliding import rigid_pair_rebound, rigid_rebound
 from . import wall
 from .base import PAIR, PRIMITIVE_WALL, LawInputError, Scene, column, pair_rows_checked
+from .slots import model_of
 
 TEMPLATE = "oblique_wall.in"
 DUMP_COLUMNS = ("id", "type", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
@@ -165,7 +166,7 @@ def wall_series(rows, frames):
     return _wall_peaks(rows, _frames_array(frames, "xyz", atoms), _frames_array(frames, ("fx", "fy", "fz"), atoms))
 
 
-def deck_values(rows, dump_file, contact_deck, tangential_deck):
+def deck_values(rows, dump_file, contact_deck, fragments):
     """Values of ``oblique_wall.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
     rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
@@ -185,11 +186,11 @@ def deck_values(rows, dump_file, contact_deck, tangential_deck):
         "box_zhi": float(x0[:, 2].max()) + 4.0 * d_max + travel,
         "skin": SKIN_PER_DIAMETER * float(d.min()), "zero_table": Table(np.zeros((n + 1) ** 2)),
         "dump_file": FileName(dump_file), "contact_deck": FileName(contact_deck),
-        "tangential_deck": FileName(tangential_deck), **_series_values(rows, dump_file),
+        "tangential_deck": FileName(fragments["tangential"]), **_series_values(rows, dump_file),
     }
 
 
-def replica(rows, tangential_law):
+def replica(rows):
     """The replica's final state of every row (per segment: the positions LIGGGHTS starts from).
 
     Returns a DataFrame with ``case_id``, the state columns and the replica's
@@ -198,7 +199,7 @@ def replica(rows, tangential_law):
     parts = []
     for _, seg in rows.groupby(["segment", "model"], sort=False):
         seg = seg.sort_values("sphere")
-        law = tangential_law.replica_law(seg)
+        law = model_of(seg, "tangential").replica_law(seg)
         every = series_every(seg)
         s = verlet3d.wall_impact(law, column(seg, "radius"), column(seg, "mass"), positions(seg), _vectors(seg, "v"),
                                  _vectors(seg, "w"), column(seg, "dt"), seg["n_steps"].to_numpy(dtype=np.int64),
@@ -258,10 +259,6 @@ def reduce_pair(cases):
             "radius": effective_radius_m(column(cases, "radius_i"), column(cases, "radius_j"))}
 
 
-def _observe_1d(z, vz, radius, h0, gravity):
-    raise LawInputError("oblique_wall has no 1-D observable e = sqrt(h/h0): use Scene.observables")
-
-
 # ---- oblique_spheres: two free spheres -------------------------------------------------------------------------
 PAIR_TEMPLATE = "oblique_spheres.in"
 _AXES = ("vx", "vy", "vz", "omegax", "omegay", "omegaz", "x", "y", "z")
@@ -288,7 +285,7 @@ def _pair_vectors(rows, prefix, which):
     return np.column_stack([column(rows, f"{prefix}{a}0_{which}") for a in "xyz"])
 
 
-def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
+def pair_deck_values(rows, dump_file, contact_deck, fragments):
     """Values of ``oblique_spheres.in`` for one segment's rows (they share ``dt`` and ``n_steps``)."""
     rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
@@ -308,7 +305,7 @@ def pair_deck_values(rows, dump_file, contact_deck, tangential_deck):
               "box_z": float(np.abs(allx[:, 2]).max()) + 4.0 * d_max + travel,
               "skin": SKIN_PER_DIAMETER * float(min(di.min(), dj.min())), "zero_table": Table(np.zeros((n + 1) ** 2)),
               "dump_file": FileName(dump_file), **_series_values(rows, dump_file),
-              "contact_deck": FileName(contact_deck), "tangential_deck": FileName(tangential_deck)}
+              "contact_deck": FileName(contact_deck), "tangential_deck": FileName(fragments["tangential"])}
     for which, x, v, w in (("i", xi, vi, wi), ("j", xj, vj, wj)):
         for k, a in enumerate("xyz"):
             values[f"{a}{which}0s"] = Table(x[:, k])
@@ -337,12 +334,12 @@ def pair_series(rows, frames):
                        _frames_array(frames, ("fx", "fy", "fz"), i))
 
 
-def pair_replica(rows, tangential_law):
+def pair_replica(rows):
     """The replica's final state of both spheres of every row (:func:`mastercurve.physics.verlet3d.sphere_impact`)."""
     parts = []
     for _, seg in rows.groupby(["segment", "model"], sort=False):
         seg = seg.sort_values("sphere")
-        law = tangential_law.replica_law(seg)
+        law = model_of(seg, "tangential").replica_law(seg)
         xi, xj = pair_positions(seg)
         every = series_every(seg)
         si, sj = verlet3d.sphere_impact(law, column(seg, "radius_i"), column(seg, "mass_i"), xi,
@@ -444,8 +441,7 @@ def pair_theory(rows, observed):
 
 
 OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres colliding with speeds and spins",
-                        template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, observe=_observe_1d,
-                        reduce=reduce_pair,
+                        template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, reduce=reduce_pair,
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
                         observables=pair_observables, replica=pair_replica, theory=pair_theory, tangential=True,
                         atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
@@ -453,8 +449,8 @@ OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres collid
 
 
 OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane with normal and tangential speed and spin",
-                     template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=_observe_1d,
-                     reduce=reduce_to_wall, own_segment=False, replay=True, deck_values=deck_values,
+                     template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start,
+                     reduce=reduce_to_wall, own_segment=False, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
                      theory=theory, tangential=True, series=wall_series, plannable=False,
                      segment_shared=SEGMENT_SHARED, serves=(PRIMITIVE_WALL,))

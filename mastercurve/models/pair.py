@@ -32,8 +32,7 @@ State of a final frame (:func:`state_of_frame`): the reduced coordinates
 ``z = R* + gap`` (m; ``gap = x_j - x_i - R_i - R_j``, the surface gap) and
 ``vz = vx_j - vx_i`` (m/s, the rate of separation), so the observable is the
 wall scene's without gravity, ``e = vz / v0`` (:func:`mastercurve.models.wall.observe`),
-and the 1-D replica of :mod:`mastercurve.pipeline.references` replays the
-reduced problem.  That replica updates one relative velocity with ``F / m*``
+and the scene's replica is the wall scene's, on the reduced problem.  That replica updates one relative velocity with ``F / m*``
 where LIGGGHTS updates two with ``F / m_i`` and ``F / m_j``, so the two agree
 to round-off, not bit for bit (measured: 4e-13 at most; ``tests/e2e/test_every_law.py``).
 """
@@ -46,7 +45,7 @@ from .deckvalues import FileName, Table
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.linear import sphere_mass_kg
 from .base import PAIR, POSITIVE, Scene, column, pair_rows_checked
-from .wall import contact_run_s, observe
+from .wall import contact_run_s, observables, replica_every_step
 
 TEMPLATE = "head_on.in"
 DUMP_COLUMNS = ("id", "type", "x", "vx")
@@ -78,7 +77,7 @@ def start(cases, rebound, gravity_m_per_s2):
             "t_run": contact_run_s(cases, rebound) + 0.5 * dt}
 
 
-def deck_values(rows, dump_file, contact_deck, tangential_deck):
+def deck_values(rows, dump_file, contact_deck, fragments):
     """Values of ``head_on.in`` for one segment's rows (they share ``dt``, ``n_steps`` and the impact speed)."""
     rows = rows.sort_values("sphere")  # checked by io.deck.check_segments (SEGMENT_SHARED)
     n = len(rows)
@@ -115,8 +114,8 @@ def state_of_frame(rows, columns):
 
 
 HEAD_ON = Scene(name="head_on", summary="two spheres meeting head-on without gravity (a particle-particle contact)",
-                template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, observe=observe, reduce=reduce,
-                replay=True, deck_values=deck_values, included_decks=("place_pairs.in",), atoms_per_case=2,
+                template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start, reduce=reduce,
+                replica=replica_every_step, observables=observables, deck_values=deck_values, included_decks=("place_pairs.in",), atoms_per_case=2,
                 state_of_frame=state_of_frame, state_names=("z", "vz"), keys=KEYS, gravity_free=True,
                 segment_shared=SEGMENT_SHARED, serves=(PAIR,))
 SCENES = (HEAD_ON,)

@@ -30,10 +30,12 @@ The reference problem is the sphere itself on the wall: ``m* = m``,
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
-from ..physics.integrator import restitution_from_frame
+from ..physics.integrator import liggghts_verlet, restitution_from_frame
 from ..physics.linear import sphere_mass_kg
 from .base import MESH_WALL, PRIMITIVE_WALL, Scene, column
+from .slots import model_of
 
 RUN_MARGIN = 0.02  # run past the reference contact end by this fraction of it (the planner adds a few steps)
 TEMPLATE = "drop.in"
@@ -76,6 +78,40 @@ def observe(z_m, vz_m_per_s, cases, gravity_m_per_s2):
     return np.where(g > 0, e, e_free), in_contact
 
 
+def observables(rows, state):
+    """``{"e", "in_contact"}`` of final states (``state["z"]``, ``state["vz"]``, LIGGGHTS' or the replica's) of
+    ``rows`` (same order): :func:`observe` at each row's gravity."""
+    e, in_contact = observe(np.asarray(state["z"], dtype=float), np.asarray(state["vz"], dtype=float), rows,
+                            column(rows, "gravity"))
+    return {"e": e, "in_contact": in_contact}
+
+
+def _replica(every_step):
+    """The 1-D replica of a scene on the wall (:func:`~mastercurve.physics.integrator.liggghts_verlet`): each
+    row's sphere (or reduced problem) from ``z0``, ``vz0`` for ``n_steps`` steps of ``dt`` with its normal law's
+    force, bit for bit LIGGGHTS' final frame when ``every_step``, else jumping the free flight exactly."""
+
+    def replica(rows):
+        """Final ``z``, ``vz`` of every row (a DataFrame in the rows' order)."""
+        z, vz = np.empty(len(rows)), np.empty(len(rows))
+        for (_, gravity, limit_force), index in rows.groupby(["model", "gravity", "limit_force"],
+                                                             sort=False).indices.items():
+            part = rows.iloc[index]
+            law = model_of(part, "normal")
+            p1, p2 = (part[c] for c in law.force_columns)
+            final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
+                                    part["n_steps"], gravity_m_per_s2=float(gravity), limit_force=bool(limit_force),
+                                    replay=every_step, normal_force=law.liggghts_force)
+            z[index], vz[index] = final.z_m, final.vz_m_per_s
+        return pd.DataFrame({"z": z, "vz": vz})
+
+    return replica
+
+
+replica_every_step = _replica(True)  # the wall scenes that start on the wall: every step, bit for bit
+replica_jumping_flight = _replica(False)  # full_drop: the free fall is exact, only the contact is stepped
+
+
 def reduce_to_wall(cases):
     """The reference problem of a sphere on a wall: the sphere itself (``m = rho pi D^3 / 6``, ``R = D / 2``)."""
     return {"mass": sphere_mass_kg(column(cases, "rho"), column(cases, "diameter")),
@@ -83,12 +119,14 @@ def reduce_to_wall(cases):
 
 
 CONTACT = Scene(name="contact", summary="sphere starting on the wall at the impact speed", template=TEMPLATE,
-                dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
-                reduce=reduce_to_wall, replay=True, serves=(PRIMITIVE_WALL,))
+                dump_columns=DUMP_COLUMNS, start=start_contact, reduce=reduce_to_wall, replica=replica_every_step,
+                observables=observables, serves=(PRIMITIVE_WALL,), fitted=True)
 FULL_DROP = Scene(name="full_drop", summary="sphere falling from rest through h0, to the apex of the rebound",
-                  template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, observe=observe,
-                  reduce=reduce_to_wall, own_segment=True, replay=False)
+                  template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_full_drop, reduce=reduce_to_wall,
+                  replica=replica_jumping_flight, observables=observables, own_segment=True,
+                  companion_key="full_drop")
 MESH_CONTACT = Scene(name="mesh_contact", summary="sphere starting on an STL mesh wall at the impact speed",
-                     template=MESH_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_contact, observe=observe,
-                     reduce=reduce_to_wall, replay=True, included_decks=("place_spheres.in", MESH_FILE), serves=(MESH_WALL,))
+                     template=MESH_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_contact, reduce=reduce_to_wall,
+                     replica=replica_every_step, observables=observables,
+                     included_decks=("place_spheres.in", MESH_FILE), serves=(MESH_WALL,))
 SCENES = (CONTACT, FULL_DROP, MESH_CONTACT)

@@ -1,4 +1,4 @@
-"""Effective quantities of a contact as LIGGGHTS forms them: ``Y*``, ``m*``, ``R*``.
+"""Effective quantities of a contact as LIGGGHTS forms them: ``Y*``, ``G*``, ``m*``, ``R*``, ``ln e``, ``beta``.
 
 One home for each formula; the contact laws of :mod:`mastercurve.models` and
 the physics modules import them from here.
@@ -6,7 +6,11 @@ the physics modules import them from here.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from .libm import libm
 
 
 def effective_youngs_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall):
@@ -17,6 +21,25 @@ def effective_youngs_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall
     """
     y1, n1, y2, n2 = (np.asarray(v, dtype=float) for v in (youngs_Pa, poisson, youngs_wall_Pa, poisson_wall))
     return 1.0 / ((1.0 - n1 * n1) / y1 + (1.0 - n2 * n2) / y2)
+
+
+def effective_shear_modulus_Pa(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall):
+    """``G* = 1 / (2 (2 - nu)(1 + nu)/Y + 2 (2 - nu_w)(1 + nu_w)/Y_w)`` as ``createGeff``
+    (``global_properties.cpp:463``)."""
+    y1, n1, y2, n2 = (np.asarray(v, dtype=float) for v in (youngs_Pa, poisson, youngs_wall_Pa, poisson_wall))
+    return 1.0 / (2.0 * (2.0 - n1) * (1.0 + n1) / y1 + 2.0 * (2.0 - n2) * (1.0 + n2) / y2)
+
+
+def log_restitution(restitution):
+    """``ln e`` of the C library, as ``createCoeffRestLog`` (``global_properties.cpp:516``)."""
+    return libm(math.log, restitution)
+
+
+def beta_of_log_restitution(log_e):
+    """``beta = ln e / sqrt(ln^2 e + pi^2)``, as ``createBetaEff`` (``global_properties.cpp:539``;
+    ``pow(x, 2.)`` there is the correctly rounded ``x*x``)."""
+    log_e = np.asarray(log_e, dtype=float)
+    return log_e / np.sqrt(log_e * log_e + math.pi * math.pi)
 
 
 def _reduced(a, b):

@@ -55,10 +55,11 @@ from typing import NamedTuple
 import numpy as np
 
 from .accurate import accurate_rebound
-from .effective import effective_youngs_modulus_Pa
+from .effective import beta_of_log_restitution, effective_youngs_modulus_Pa, log_restitution
 from .linear import SQRT_PI_OVER_6
 from .laws import HertzDamped
 from .limits import MIN_COEFFICIENT_RESTITUTION
+from .normal_force import spring_dashpot_force
 
 # sqrtFiveOverSix of normal_model_hertz.h, as LIGGGHTS spells it (rounds to the same double)
 SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875
@@ -86,16 +87,38 @@ class HertzParameters(NamedTuple):
     c: np.ndarray
 
 
-def _libm(fn, values):
-    """``fn`` (a :mod:`math` function, i.e. the C library's) applied element by element."""
-    arr = np.asarray(values, dtype=float)
-    return np.array([fn(float(v)) for v in arr.ravel()]).reshape(arr.shape)
-
-
 def beta_from_restitution(e):
     """``beta = ln e / sqrt(ln^2 e + pi^2)`` (``createBetaEff``; ``ln`` of the C library, as LIGGGHTS)."""
-    log_e = _libm(math.log, e)
-    return log_e / np.sqrt(log_e * log_e + math.pi * math.pi)
+    return beta_of_log_restitution(log_restitution(e))
+
+
+def hertz_damping(beta, stiffness, mass_eff_kg):
+    """``-2 sqrt(5/6) beta sqrt(S m*)``: ``gamman`` (``S = Sn``) and ``gammat`` (``S = St``) of
+    ``normal_model_hertz.h:236-238``."""
+    return -2.0 * SQRT_FIVE_OVER_SIX * beta * np.sqrt(stiffness * mass_eff_kg)
+
+
+def hertz_kn_gamman(youngs_effective_Pa, beta, radius_eff_m, mass_eff_kg, overlap_m):
+    """``(kn, gamman, sqrt(R* delta))`` of ``model hertz`` at overlap ``delta`` (``normal_model_hertz.h:221-236``):
+    ``kn = 4/3 Y* sqrt(R* delta)``, ``gamman = -2 sqrt(5/6) beta sqrt(Sn m*)`` with ``Sn = 2 Y* sqrt(R* delta)``."""
+    sqrtval = np.sqrt(radius_eff_m * overlap_m)
+    sn = 2.0 * youngs_effective_Pa * sqrtval
+    kn = 4.0 / 3.0 * youngs_effective_Pa * sqrtval
+    return kn, hertz_damping(beta, sn, mass_eff_kg), sqrtval
+
+
+def hertz_coefficients_3d(material, radius_eff_m, mass_eff_kg, overlap_m):
+    """``(kn, kt, gamman, gammat)`` of ``model hertz`` for the 3-D replica (``normal_model_hertz.h:221-238``).
+
+    ``material`` holds ``youngs_eff_Pa``, ``shear_eff_Pa``, ``beta`` and ``tangential_damping`` per case
+    (:class:`mastercurve.physics.verlet3d.MaterialCoefficients`); ``kt = St = 8 G* sqrt(R* delta)``,
+    ``gammat = -2 sqrt(5/6) beta sqrt(St m*)`` or 0 with ``tangential_damping off``.
+    """
+    kn, gamman, sqrtval = hertz_kn_gamman(material.youngs_eff_Pa, material.beta, radius_eff_m, mass_eff_kg,
+                                          overlap_m)
+    st = 8.0 * material.shear_eff_Pa * sqrtval
+    gammat = np.where(material.tangential_damping, hertz_damping(material.beta, st, mass_eff_kg), 0.0)
+    return kn, st, gamman, gammat
 
 
 def hertz_parameters_from_material(youngs_Pa, poisson, youngs_wall_Pa, poisson_wall, e, mass_kg, radius_m):
@@ -122,7 +145,7 @@ def hertz_parameters_from_material(youngs_Pa, poisson, youngs_wall_Pa, poisson_w
     beta = beta_from_restitution(e)
     sqrt_r = np.sqrt(np.asarray(radius_m, dtype=float))
     k = 4.0 / 3.0 * y_eff * sqrt_r
-    c = -2.0 * SQRT_FIVE_OVER_SIX * beta * np.sqrt(2.0 * y_eff * sqrt_r * mass_kg)
+    c = hertz_damping(beta, 2.0 * y_eff * sqrt_r, mass_kg)
     return HertzParameters(youngs_effective_Pa=y_eff, beta=beta, k_N_per_m1_5=k, c=c)
 
 
@@ -253,11 +276,8 @@ def hertz_wall_force(overlap, vn, youngs_effective_Pa, beta, radius, mass):
 
     ``vn`` is LIGGGHTS' normal relative velocity (negative on approach).
     """
-    sqrtval = np.sqrt(radius * overlap)
-    sn = 2.0 * youngs_effective_Pa * sqrtval
-    kn = 4.0 / 3.0 * youngs_effective_Pa * sqrtval
-    gamman = -2.0 * SQRT_FIVE_OVER_SIX * beta * np.sqrt(sn * mass)
-    return -gamman * vn + kn * overlap
+    kn, gamman, _ = hertz_kn_gamman(youngs_effective_Pa, beta, radius, mass, overlap)
+    return spring_dashpot_force(kn, gamman, overlap, vn)
 
 
 def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass):
@@ -265,7 +285,7 @@ def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass)
     polyhertz = np.sqrt(radius * overlap)
     kn = polyhertz * kn_Pa
     gamman = polyhertz * mass * gamman_per_m_s
-    return -gamman * vn + kn * overlap
+    return spring_dashpot_force(kn, gamman, overlap, vn)
 
 
 _INVERSE_POINTS = 33  # candidates per k-section round of :func:`coefficient_restitution_for`

@@ -29,6 +29,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .linear import STANDARD_GRAVITY_M_PER_S2
+from .normal_force import spring_dashpot_force
 
 _CHUNK_STEPS = 64  # steps between checks for finished cases (then the arrays are compacted)
 
@@ -46,12 +47,9 @@ class FinalState(NamedTuple):
 
 
 def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
-    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``).
-
-    LIGGGHTS forms ``-gamman*vn + kn*overlap``; ``kn*overlap - gamman*vn`` is the
-    same double (negation is exact, addition commutes) in one array operation fewer.
-    """
-    return kappa * overlap - eta * vn
+    """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``):
+    the constant spring ``kappa`` and dashpot ``eta`` (:func:`~mastercurve.physics.normal_force.spring_dashpot_force`)."""
+    return spring_dashpot_force(kappa, eta, overlap, vn)
 
 
 def _wall_force_z(z, vz, radius, p1, p2, limit_force, mass=None, normal_force=hooke_stiffness_wall_force):

@@ -120,6 +120,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .effective import effective_shear_modulus_Pa, effective_youngs_modulus_Pa
+
 SOLID_SPHERE_INERTIA = 0.4  # kappa = I / (m R^2)
 
 
@@ -179,9 +181,8 @@ def hertz_kt_over_kn(poisson, poisson_wall=None, youngs=None, youngs_wall=None):
     nu = np.asarray(poisson, dtype=float)
     if poisson_wall is None:
         return 3.0 * (1.0 - nu) / (2.0 - nu)
-    nw, y, yw = (np.asarray(a, dtype=float) for a in (poisson_wall, youngs, youngs_wall))
-    y_eff = 1.0 / ((1.0 - nu * nu) / y + (1.0 - nw * nw) / yw)
-    g_eff = 1.0 / (2.0 * (2.0 - nu) * (1.0 + nu) / y + 2.0 * (2.0 - nw) * (1.0 + nw) / yw)
+    y_eff = effective_youngs_modulus_Pa(youngs, nu, youngs_wall, poisson_wall)
+    g_eff = effective_shear_modulus_Pa(youngs, nu, youngs_wall, poisson_wall)
     return 8.0 * g_eff / (4.0 / 3.0 * y_eff)
 
 

@@ -47,6 +47,8 @@ import math
 
 import numpy as np
 
+from .effective import effective_youngs_modulus_Pa
+
 RAYLEIGH_NU_SLOPE = 0.1631  # fix_check_timestep_gran.cpp line 262
 RAYLEIGH_NU_OFFSET = 0.8766  # line 262
 HERTZ_PREFACTOR = 2.87  # line 348
@@ -61,12 +63,6 @@ def rayleigh_time_s(radius_m, density_kg_per_m3, youngs_modulus_Pa, poisson_rati
     return math.pi * r * np.sqrt(rho / shear_mod) / (RAYLEIGH_NU_SLOPE * nu + RAYLEIGH_NU_OFFSET)
 
 
-def youngs_modulus_eff_Pa(y_i, nu_i, y_j, nu_j):
-    """``Yeff = 1 / ((1 - pow(nu_i, 2)) / Y_i + (1 - pow(nu_j, 2)) / Y_j)`` (``global_properties.cpp`` line 432)."""
-    y_i, nu_i, y_j, nu_j = (np.asarray(a, dtype=float) for a in (y_i, nu_i, y_j, nu_j))
-    return 1. / ((1. - np.power(nu_i, 2.)) / y_i + (1. - np.power(nu_j, 2.)) / y_j)
-
-
 def relative_speed_max_m_per_s(particle_speed_max, mesh_speed_max=0.0, vmax_keyword=0.0):
     """``max(2 v, v + v_mesh)`` with ``v = max(v_max, vmax keyword)`` (lines 278-279 and 318)."""
     vmax_sqr = float(particle_speed_max) ** 2
@@ -75,14 +71,14 @@ def relative_speed_max_m_per_s(particle_speed_max, mesh_speed_max=0.0, vmax_keyw
     return max(2. * math.sqrt(vmax_sqr), math.sqrt(vmax_sqr) + math.sqrt(float(mesh_speed_max) ** 2))
 
 
-def hertz_time_s(radius_m, density_kg_per_m3, youngs_modulus_eff_Pa_, relative_speed_m_per_s):
+def hertz_time_s(radius_m, density_kg_per_m3, youngs_eff_Pa, relative_speed_m_per_s):
     """``t_H = 2.87 pow(meff^2 / (reff Yeff^2 v_rel), 0.2)``, ``meff = 4 r^3 M_PI / 3 rho``, ``reff = r / 2``.
 
-    Lines 340-348.  ``youngs_modulus_eff_Pa_`` is ``Yeff`` of the particle's type with itself
-    (:func:`youngs_modulus_eff_Pa`).  Returns ``inf`` where ``v_rel`` is 0 (the fix then
+    Lines 340-348.  ``youngs_eff_Pa`` is ``Yeff`` of the particle's type with itself
+    (:func:`~mastercurve.physics.effective.effective_youngs_modulus_Pa`).  Returns ``inf`` where ``v_rel`` is 0 (the fix then
     keeps its start value 1e6 s; :func:`timestep_fractions` does that).
     """
-    r, rho, y_eff, v = (np.asarray(a, dtype=float) for a in (radius_m, density_kg_per_m3, youngs_modulus_eff_Pa_,
+    r, rho, y_eff, v = (np.asarray(a, dtype=float) for a in (radius_m, density_kg_per_m3, youngs_eff_Pa,
                                                              relative_speed_m_per_s))
     meff = 4. * r * r * r * math.pi / 3. * rho
     reff = r / 2.
@@ -123,5 +119,5 @@ def timestep_fractions(dt_s, radius_m, density_kg_per_m3, atom_type, youngs_modu
     v_rel = relative_speed_max_m_per_s(particle_speed_max_m_per_s, mesh_speed_max_m_per_s, vmax_keyword_m_per_s)
     t_h = HERTZ_TIME_START_S
     if v_rel != 0.0:  # compDouble(v_rel, 0.0) with LIGGGHTS' small tolerance; a zero speed is the case that matters
-        t_h = min(t_h, float(np.min(hertz_time_s(r, rho, youngs_modulus_eff_Pa(y, nu, y, nu), v_rel))))
+        t_h = min(t_h, float(np.min(hertz_time_s(r, rho, effective_youngs_modulus_Pa(y, nu, y, nu), v_rel))))
     return dt_s / t_r, dt_s / t_h

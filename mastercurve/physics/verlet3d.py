@@ -6,10 +6,16 @@ Two scenes, each an array of independent cases:
   (:func:`wall_impact`), with any velocity and spin;
 * two free spheres under ``pair_style gran`` (:func:`sphere_impact`).
 
-Contact laws: ``model hooke`` and ``model hertz`` (material based: Young's
-modulus, Poisson's ratio, coefficient of restitution per type pair), each with
-``tangential history`` and ``coefficientFriction``, the switches
-``tangential_damping``, ``limitForce`` and (``hooke`` only) ``ktToKnUser``.
+Contact laws: any normal model that declares a :class:`NormalKernel` (its
+``(kn, kt, gamman, gammat)`` once per contact or at every step from the
+overlap; the registry's ``model hooke`` and ``model hertz``, material based:
+Young's modulus, Poisson's ratio, coefficient of restitution per type pair,
+their kernels in :mod:`mastercurve.physics.hooke` and
+:mod:`mastercurve.physics.hertz`), with ``tangential history`` and
+``coefficientFriction``, the switches ``tangential_damping``, ``limitForce``
+and (``hooke`` only) ``ktToKnUser``.  This module has no table of models: the
+caller passes the kernel the law declares (``ContactLaw.kernel_3d`` in
+:mod:`mastercurve.models`).
 Every operation below is the one of the LIGGGHTS source, in its order, so the
 same doubles go through the same IEEE operations and the final velocities and
 spins agree with LIGGGHTS to the last bit (``tests/e2e/test_verlet3d.py``).
@@ -99,30 +105,46 @@ Di Renzo, A., Di Maio, F. P. (2004). Comparison of contact-force models for the
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
 
+from .effective import beta_of_log_restitution, effective_shear_modulus_Pa, effective_youngs_modulus_Pa, log_restitution
+from .normal_force import spring_dashpot_force
+
 INERTIA = 0.4  # fix_nve_sphere.cpp:68, moment of inertia prefactor of a sphere
-KT_TO_KN_USER = 0.285714286  # normal_model_hooke.h:271, literal used for ktToKnUser on ("2//7")
-SQRT_FIVE_OVER_SIX = 0.91287092917527685576161630466800355658790782499663875  # normal_model_hertz.h:236
 RIGID_WALL_YOUNGS_PA = 1.0e30  # wall modulus that leaves Y* and G* of spheres below 1e13 Pa bit-identical to rigid
 TEXTBOOK_OPTIONS = frozenset({"cap_after_damping", "no_friction_when_attractive", "incremental_stiffness"})
 _CHUNK_STEPS = 256  # steps between compactions of finished cases
 
 
-class ContactLaw(NamedTuple):
-    """Per-case contact law as LIGGGHTS derives it from the materials (SI units, shape ``(n,)``).
+class NormalKernel(NamedTuple):
+    """How a normal model forms ``(kn, kt, gamman, gammat)``: once per contact (``constant(material, reff,
+    meff)``) or at every step from the overlap (``at_overlap(material, reff, meff, deltan)``), shape ``(n,)``.
+
+    ``name`` is LIGGGHTS' model name.  The force is then ``Fn = kn deltan - gamman vn``
+    (:func:`~mastercurve.physics.normal_force.spring_dashpot_force`).
+    """
+
+    name: str
+    constant: object = None
+    at_overlap: object = None
+
+    def __str__(self):
+        return self.name
+
+
+class MaterialCoefficients(NamedTuple):
+    """Per-case coefficients LIGGGHTS derives from the materials (SI units, shape ``(n,)``).
 
     ``youngs_eff_Pa`` is ``Y*``, ``shear_eff_Pa`` is ``G*``, ``log_restitution``
     is ``ln e`` (``coeffRestLog``), ``beta`` is ``betaeff``, ``friction`` is
     ``mu``, ``char_vel_m_per_s`` is ``characteristicVelocity`` (``hooke`` only);
     ``kt_to_kn``, ``tangential_damping``, ``limit_force`` are booleans.
-    ``model`` is the :class:`NormalModel` of all cases (``HOOKE`` or ``HERTZ``).
+    ``kernel`` is the :class:`NormalKernel` of the normal model of all cases.
     """
 
-    model: "NormalModel"
+    kernel: NormalKernel
     youngs_eff_Pa: np.ndarray
     shear_eff_Pa: np.ndarray
     log_restitution: np.ndarray
@@ -134,8 +156,8 @@ class ContactLaw(NamedTuple):
     limit_force: np.ndarray
 
     def take(self, index):
-        """The law of the cases ``index``."""
-        return ContactLaw(self.model, *(a[index] for a in self[1:]))
+        """The coefficients of the cases ``index``."""
+        return MaterialCoefficients(self.kernel, *(a[index] for a in self[1:]))
 
 
 class ImpactState(NamedTuple):
@@ -171,36 +193,14 @@ def _arr(value, n):
     return np.broadcast_to(np.asarray(value, dtype=float), (n,)).astype(float)
 
 
-def youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j):
-    """``Y* = 1 / ((1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j)`` (``global_properties.cpp:432``).
-
-    ``pow(nu, 2.)`` there is the correctly rounded ``nu*nu``.
-    """
-    yi, ni, yj, nj = (np.asarray(v, dtype=float) for v in (youngs_i, poisson_i, youngs_j, poisson_j))
-    return 1.0 / ((1.0 - ni * ni) / yi + (1.0 - nj * nj) / yj)
-
-
-def shear_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j):
-    """``G* = 1 / (2 (2 - nu_i)(1 + nu_i)/Y_i + 2 (2 - nu_j)(1 + nu_j)/Y_j)`` (``global_properties.cpp:463``)."""
-    yi, ni, yj, nj = (np.asarray(v, dtype=float) for v in (youngs_i, poisson_i, youngs_j, poisson_j))
-    return 1.0 / (2.0 * (2.0 - ni) * (1.0 + ni) / yi + 2.0 * (2.0 - nj) * (1.0 + nj) / yj)
-
-
-def _libm(fn, *arrays):
-    """``fn`` of the C library (:mod:`math`) element by element, for bit-identity with LIGGGHTS' ``log``/``pow``."""
-    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in arrays))
-    out = np.array([fn(*map(float, vals)) for vals in zip(*(a.ravel() for a in arrays))], dtype=float)
-    return out.reshape(arrays[0].shape)
-
-
-def contact_law(model, youngs_i, poisson_i, youngs_j, poisson_j, restitution, friction, *,
-                char_vel_m_per_s=1.0, kt_to_kn=False, tangential_damping=True, limit_force=False):
-    """The :class:`ContactLaw` LIGGGHTS builds from a deck's materials, one element per case.
+def material_coefficients(kernel, youngs_i, poisson_i, youngs_j, poisson_j, restitution, friction, *,
+                          char_vel_m_per_s=1.0, kt_to_kn=False, tangential_damping=True, limit_force=False):
+    """The :class:`MaterialCoefficients` LIGGGHTS builds from a deck's materials, one element per case.
 
     Parameters
     ----------
-    model : NormalModel or {"hooke", "hertz"}
-        ``model hooke`` or ``model hertz`` (both with ``tangential history``).
+    kernel : NormalKernel
+        The normal model's kernel (``ContactLaw.kernel_3d`` of the registry: ``model hooke``, ``model hertz``).
     youngs_i, poisson_i, youngs_j, poisson_j : array_like, shape (n,)
         ``youngsModulus`` (Pa) and ``poissonsRatio`` of the two atom types
         (for a wall: the wall's type, e.g. :data:`RIGID_WALL_YOUNGS_PA`).
@@ -211,52 +211,22 @@ def contact_law(model, youngs_i, poisson_i, youngs_j, poisson_j, restitution, fr
     kt_to_kn, tangential_damping, limit_force : bool or array_like of bool
         The model switches ``ktToKnUser`` (``hooke`` only), ``tangential_damping``, ``limitForce``.
     """
-    if isinstance(model, str):
-        if model not in NORMAL_MODELS:
-            raise ValueError(f"model {model!r}: one of {MODELS}")
-        model = NORMAL_MODELS[model]
-    y = youngs_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
+    if not isinstance(kernel, NormalKernel):
+        raise TypeError(f"kernel {kernel!r}: a NormalKernel (the ContactLaw.kernel_3d of a normal law)")
+    y = effective_youngs_modulus_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
     n = np.broadcast_shapes(y.shape, np.shape(restitution), np.shape(friction), np.shape(char_vel_m_per_s),
                             np.shape(kt_to_kn), np.shape(tangential_damping), np.shape(limit_force))
     shape = n if n else (1,)
-    log_e = _libm(math.log, np.broadcast_to(restitution, shape))  # global_properties.cpp:516
-    beta = log_e / np.sqrt(log_e * log_e + math.pi * math.pi)  # :539 (pow(x, 2.) == x*x)
-    g = shear_eff_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
-    return ContactLaw(model, np.broadcast_to(y, shape).astype(float), np.broadcast_to(g, shape).astype(float),
-                      log_e, beta, np.broadcast_to(np.asarray(friction, float), shape).astype(float),
-                      np.broadcast_to(np.asarray(char_vel_m_per_s, float), shape).astype(float),
-                      np.broadcast_to(np.asarray(kt_to_kn, bool), shape).copy(),
-                      np.broadcast_to(np.asarray(tangential_damping, bool), shape).copy(),
-                      np.broadcast_to(np.asarray(limit_force, bool), shape).copy())
-
-
-def hooke_coefficients(law, reff_m, meff_kg):
-    """``(kn, kt, gamman, gammat)`` of ``model hooke`` (``normal_model_hooke.h:244, 269-279``), shape ``(n,)``.
-
-    Constant over a contact (they depend on ``R*``, ``m*`` and the materials
-    only); ``pow`` of the C library as LIGGGHTS.
-    """
-    sqrtval = np.sqrt(np.asarray(reff_m, dtype=float))
-    y, v, m = law.youngs_eff_Pa, law.char_vel_m_per_s, np.asarray(meff_kg, dtype=float)
-    inner = 15.0 * m * v * v / (16.0 * sqrtval * y)
-    kn = 16.0 / 15.0 * sqrtval * y * _libm(math.pow, inner, 0.2)
-    kt = np.where(law.kt_to_kn, kn * KT_TO_KN_USER, kn)
-    lsq = law.log_restitution * law.log_restitution
-    gamman = np.sqrt(4.0 * m * kn * lsq / (lsq + math.pi * math.pi))
-    gammat = np.where(law.tangential_damping, gamman, 0.0)
-    return kn, kt, gamman, gammat  # kn /= nktv2p and kt /= nktv2p: nktv2p = 1 in SI
-
-
-def _hertz_coefficients(law, reff, meff, deltan):
-    """``(kn, kt, gamman, gammat)`` of ``model hertz`` at overlap ``deltan`` (``normal_model_hertz.h:221-238``)."""
-    sqrtval = np.sqrt(reff * deltan)
-    sn = 2.0 * law.youngs_eff_Pa * sqrtval
-    st = 8.0 * law.shear_eff_Pa * sqrtval
-    kn = 4.0 / 3.0 * law.youngs_eff_Pa * sqrtval
-    kt = st
-    gamman = -2.0 * SQRT_FIVE_OVER_SIX * law.beta * np.sqrt(sn * meff)
-    gammat = np.where(law.tangential_damping, -2.0 * SQRT_FIVE_OVER_SIX * law.beta * np.sqrt(st * meff), 0.0)
-    return kn, kt, gamman, gammat
+    log_e = log_restitution(np.broadcast_to(restitution, shape))
+    beta = beta_of_log_restitution(log_e)
+    g = effective_shear_modulus_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
+    return MaterialCoefficients(kernel, np.broadcast_to(y, shape).astype(float),
+                                np.broadcast_to(g, shape).astype(float), log_e, beta,
+                                np.broadcast_to(np.asarray(friction, float), shape).astype(float),
+                                np.broadcast_to(np.asarray(char_vel_m_per_s, float), shape).astype(float),
+                                np.broadcast_to(np.asarray(kt_to_kn, bool), shape).copy(),
+                                np.broadcast_to(np.asarray(tangential_damping, bool), shape).copy(),
+                                np.broadcast_to(np.asarray(limit_force, bool), shape).copy())
 
 
 def _cross_sub(vt, d, wr):
@@ -290,27 +260,9 @@ class _Diag:
         return d
 
 
-class NormalModel(NamedTuple):
-    """How a normal model's ``(kn, kt, gamman, gammat)`` are formed: once per contact (``constant(law,
-    reff, meff)``) or at every step from the overlap (``at_overlap(law, reff, meff, deltan)``)."""
-
-    name: str
-    constant: object = None
-    at_overlap: object = None
-
-    def __str__(self):
-        return self.name
-
-
-HOOKE = NormalModel("hooke", constant=hooke_coefficients)  # normal_model_hooke.h: constant over a contact
-HERTZ = NormalModel("hertz", at_overlap=_hertz_coefficients)  # normal_model_hertz.h: kn, kt ~ sqrt(deltan)
-NORMAL_MODELS = {m.name: m for m in (HOOKE, HERTZ)}  # the normal models replayed, by LIGGGHTS' name
-MODELS = tuple(NORMAL_MODELS)
-
-
 def _constants(law, reff, meff):
     """The per-contact coefficients of a normal model that has them (None: formed at every step)."""
-    return None if law.model.constant is None else law.model.constant(law, reff, meff)
+    return None if law.kernel.constant is None else law.kernel.constant(law, reff, meff)
 
 
 def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, shear, reff, meff, shearupdate,
@@ -328,10 +280,8 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     if consts is not None:
         kn, kt, gamman, gammat = consts
     else:
-        kn, kt, gamman, gammat = law.model.at_overlap(law, reff, meff, deltan_n)
-    fn_damping = -gamman * vn
-    fn_contact = kn * deltan_n
-    fn = fn_damping + fn_contact
+        kn, kt, gamman, gammat = law.kernel.at_overlap(law, reff, meff, deltan_n)
+    fn = spring_dashpot_force(kn, gamman, deltan_n, vn)
     fn = np.where(law.limit_force & (fn < 0.0), 0.0, fn)
     mu = law.friction
     if shearupdate:
@@ -431,8 +381,8 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
 
     Parameters
     ----------
-    law : ContactLaw
-        From :func:`contact_law` with the sphere's and the wall's materials, shape ``(n,)``.
+    law : MaterialCoefficients
+        From :func:`material_coefficients` with the sphere's and the wall's materials, shape ``(n,)``.
     radius_m, mass_kg : array_like, shape (n,)
         Sphere radius and mass (``set density``: :func:`mastercurve.physics.linear.sphere_mass_kg`).
     x0_m, v0_m_per_s, omega0_rad_per_s : array_like, shape (n, 3)

@@ -78,8 +78,8 @@ def assemble_cases(plan, states, references):
     in_contact = np.zeros(len(cases), dtype=bool)
     for name, rows in cases.groupby("scene", sort=False):
         sel = (cases["scene"] == name).to_numpy()
-        e[sel], in_contact[sel] = SCENES[name].observe(rows["z"].to_numpy(), rows["vz"].to_numpy(), rows,
-                                                       rows["gravity"].to_numpy())
+        obs = SCENES[name].observables(rows, rows)  # the merged rows hold LIGGGHTS' final state (z, vz)
+        e[sel], in_contact[sel] = obs["e"], obs["in_contact"]
     cases["e_liggghts"] = e
     cases["z_liggghts"] = cases["z"]
     cases["vz_liggghts"] = cases["vz"]

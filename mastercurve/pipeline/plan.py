@@ -24,7 +24,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..models import DEFAULT_LAW, LAWS, SCENES, LawInputError, law_columns, law_named, scene_columns, scene_named
+from ..models import (COMPANION_SCENES, DEFAULT_LAW, DEFAULT_SCENE, LAWS, SCENES, LawInputError, law_columns,
+                      law_named, scene_columns, scene_named)
 from ..models.base import POSITIVE, Bound
 from ..physics.linear import impact_speed_m_per_s
 from .errors import ConfigError
@@ -44,8 +45,7 @@ COST_PER_SPHERE_STEP_S = 1e-7
 COST_PER_SEGMENT_S = 2e-3
 SPHERE_KEYS = {"rho": POSITIVE, "diameter": POSITIVE, "h0": Bound(lambda a: a > 0, "> 0 m (the drop height)")}
 IMPACT_SPEED = Bound(lambda a: a > 0, "> 0 m/s")
-DEFAULT_SCENE = "contact"  # a config group without `scene`
-# the scenes a config group may name (`full_drop: true` adds the scene full_drop to a group's)
+# the scenes a config group may name (a companion scene's key, `full_drop: true`, adds that scene to a group's)
 GROUP_SCENES = [n for n, s in SCENES.items() if s.plannable and not s.own_segment]
 PLAN_COLUMNS = ["case_id", "group", "scene", "model", "rho", "diameter", "h0", "gravity", "limit_force", "mass",
                 "radius", "t_contact", "dt", "steps_per_contact", "impact_speed", "z0", "vz0", "t_run", "n_steps",
@@ -93,7 +93,7 @@ def _group_rows(group, index, defaults):
         known = SCENES.get(name_of_scene)
         why = "" if known is None or known.plannable else " (its study builds its cases)"
         raise ConfigError(f"{where}.scene = {name_of_scene!r}{why}: valid are {', '.join(GROUP_SCENES)} "
-                          "(full_drop: true adds the whole drop)")
+                          + "".join(f" ({key}: true adds scene {s.name})" for key, s in COMPANION_SCENES.items()))
     scene = SCENES[name_of_scene]
     keys = dict(SPHERE_KEYS, **scene.keys, **{k: b for k, b in law.keys.items() if k not in law.one_of or k in given})
     gravity = float(group.get("gravity", defaults["gravity"]))
@@ -112,8 +112,10 @@ def _group_rows(group, index, defaults):
         keys["impact_speed"] = IMPACT_SPEED
     elif gravity == 0.0:
         raise ConfigError(f"{where}: gravity = 0 m/s^2: give impact_speed (m/s), a drop height h0 needs gravity")
-    if gravity == 0.0 and group.get("full_drop", False):
-        raise ConfigError(f"{where}: full_drop needs gravity > 0 (the sphere falls through h0)")
+    companions = [s.name for key, s in COMPANION_SCENES.items() if group.get(key, False)]
+    for key, companion in COMPANION_SCENES.items():
+        if gravity == 0.0 and group.get(key, False) and not companion.gravity_free:
+            raise ConfigError(f"{where}: {key} needs gravity > 0 (scene {companion.name}: {companion.summary})")
     stray = [k for k in scene_columns() if k in group and k not in scene.keys]
     if stray:
         owners = [n for n, other in SCENES.items() if any(k in other.keys for k in stray)]
@@ -128,7 +130,7 @@ def _group_rows(group, index, defaults):
         bad = keys[key].first_bad(arr)
         if bad is not None:
             raise ConfigError(f"{where}.{key} = {bad!r}: must be {keys[key].text}")
-    values["scene"] = [scene.name, "full_drop"] if group.get("full_drop", False) else [scene.name]
+    values["scene"] = [scene.name] + companions
     if given:
         values["damping"] = values.pop(given[0])
     timestep = group.get("timestep", defaults["timestep"])

@@ -1,8 +1,8 @@
 """References for every planned case: the NumPy replica of LIGGGHTS and the law's reference rebound.
 
-Per contact law (:data:`mastercurve.models.LAWS`) and scene: the replica runs
-LIGGGHTS' scheme with the law's own force, operation for operation
-(:func:`~mastercurve.physics.integrator.liggghts_verlet`), and the "exact"
+Per contact law (:data:`mastercurve.models.LAWS`) and scene: the scene's
+replica runs LIGGGHTS' scheme with the law's own force, operation for
+operation (:func:`~mastercurve.physics.integrator.liggghts_verlet`), and the "exact"
 columns hold the law's reference: the closed form where there is one, else the
 accurate RK4 (converged to < 1e-6 in e, ``tests/unit/test_laws.py``);
 ``e_exact_no_gravity`` is the law's e without gravity.
@@ -14,7 +14,6 @@ import numpy as np
 import pandas as pd
 
 from ..models import LAWS, SCENES
-from ..physics.integrator import liggghts_verlet
 
 REFERENCE_COLUMNS = ["case_id", "e_numpy", "z_numpy", "vz_numpy", "e_exact", "e_exact_no_gravity",
                      "exact_leaves", "t_end_exact", "overlap_max_over_radius"]
@@ -34,13 +33,13 @@ def compute_references(plan):
     for (model, g, limit_force, scene_name), part in plan.groupby(["model", "gravity", "limit_force", "scene"],
                                                                    sort=True):
         law, g = LAWS[model], float(g)
-        e_numpy, final = replica_rebound(part, g)
+        e_numpy, final = replica_rebound(part)
         ref = law.reference(part, g)
         parts.append(pd.DataFrame({
             "case_id": part["case_id"].to_numpy(),
             "e_numpy": e_numpy,
-            "z_numpy": final.z_m,
-            "vz_numpy": final.vz_m_per_s,
+            "z_numpy": final["z"].to_numpy(),
+            "vz_numpy": final["vz"].to_numpy(),
             "e_exact": ref.e,
             "e_exact_no_gravity": np.asarray(law.e_no_gravity(part), dtype=float),
             "exact_leaves": ref.leaves,
@@ -51,16 +50,12 @@ def compute_references(plan):
     return refs[REFERENCE_COLUMNS]
 
 
-def replica_rebound(part, gravity_m_per_s2):
-    """``(e, final frame)`` of LIGGGHTS' scheme, replayed by the NumPy replica, for plan rows of one law,
-    contact-end criterion and scene (the law's force, the scene's start state and observable)."""
-    models, criteria, scenes = (part[c].unique() for c in ("model", "limit_force", "scene"))
-    if len(models) != 1 or len(criteria) != 1 or len(scenes) != 1:
-        raise ValueError("replica_rebound takes the rows of one model, limit_force and scene")
-    law, scene = LAWS[models[0]], SCENES[scenes[0]]
-    p1, p2 = (part[c] for c in law.force_columns)
-    final = liggghts_verlet(part["mass"], part["radius"], p1, p2, part["z0"], part["vz0"], part["dt"],
-                            part["n_steps"], gravity_m_per_s2=gravity_m_per_s2, limit_force=bool(criteria[0]),
-                            replay=scene.replay, normal_force=law.liggghts_force)
-    e, _ = scene.observe(final.z_m, final.vz_m_per_s, part, gravity_m_per_s2)
-    return e, final
+def replica_rebound(part):
+    """``(e, final state)`` of LIGGGHTS' scheme, replayed by the scene's NumPy replica, for plan rows of one
+    scene (the law's force, the scene's start state and observable)."""
+    scenes = part["scene"].unique()
+    if len(scenes) != 1:
+        raise ValueError("replica_rebound takes the rows of one scene")
+    scene = SCENES[scenes[0]]
+    final = scene.replica(part)
+    return scene.observables(part, final)["e"], final

@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..io.files import atomic_path  # noqa: E402
-from ..models import DEFAULT_LAW, LAWS  # noqa: E402
+from ..models import DEFAULT_LAW, FITTED_SCENES, LAWS  # noqa: E402
 from ..physics.linear import (PI_CRITICAL, restitution_limit_force_of_damping_ratio,  # noqa: E402
                              restitution_of_damping_ratio)
 from ..physics.paper import restitution_eq11, restitution_eq14_of_pi  # noqa: E402
@@ -41,7 +41,7 @@ def _curves(ax, curve_values):
 
 def master_curve_figure(cases, fit_coefficients, path):
     """e against Pi for every case: LIGGGHTS, the NumPy replica, exact, eq 11, eq 14; linear and log e."""
-    contact = cases[cases["scene"] == "contact"]
+    contact = cases[cases["scene"].isin(FITTED_SCENES)]
     lf = contact["limit_force"].astype(bool)
     ok = contact[(contact["status"] == "ok") & ~lf]
     stuck = contact[(contact["status"] == "stuck") & ~lf]
@@ -89,7 +89,7 @@ def sweep_figure(cases, sweep_groups, path):
                              gridspec_kw={"left": 0.6 / width_in, "right": 1.0 - 0.15 / width_in, "wspace": 0.22,
                                           "bottom": 0.55 / height_in, "top": 1.0 - 0.7 / height_in})
     for ax, group in zip(axes[0], groups):
-        rows = cases[(cases["group"] == group) & (cases["scene"] == "contact")]
+        rows = cases[(cases["group"] == group) & cases["scene"].isin(FITTED_SCENES)]
         varying = [c for c in SWEEP_PARAMETERS if rows[c].nunique() > 1]
         key = varying[0] if varying else "diameter"
         fixed = ", ".join(f"{SWEEP_PARAMETERS[c][0]} = {rows[c].iloc[0]:g} {SWEEP_PARAMETERS[c][1]}"

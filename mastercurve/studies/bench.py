@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from ..models import COMPANION_SCENES
 from ..pipeline.config import coerce_numbers
 from ..io.batch import loop_seconds, simulate_batch
 from ..io.files import write_text
@@ -229,7 +230,7 @@ def paper_method(workdir, startup_s, log):
     grid = dict(_grid_config(), timestep={"dt_s": PAPER_DT_S}, dt_bin_ratio=1.0)
     grid["groups"] = [dict(g, full_drop=True) for g in grid["groups"]]
     plan = plan_cases(grid)
-    full = plan[plan["scene"] == "full_drop"].reset_index(drop=True)
+    full = plan[plan["scene"] == COMPANION_SCENES["full_drop"].name].reset_index(drop=True)
     rng = np.random.default_rng(SEED)
     sample = full.iloc[rng.choice(len(full), PAPER_METHOD_SAMPLE, replace=False)]
     per_step = []

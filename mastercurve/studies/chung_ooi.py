@@ -47,17 +47,19 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from ..models import SCENES, law_named, tangential_named
+from ..models import SCENES, law_named, scene_serving, tangential_named
+from ..models.base import PAIR, PRIMITIVE_WALL
 from ..models.oblique import pair_start
 from ..physics.hertz import hertz_elastic_impact, restitution_model_hertz
 from ..physics.linear import sphere_mass_kg
 from ..physics.sliding import liggghts_sliding_threshold_angle, sliding_threshold_angle
-from ..physics.verlet3d import RIGID_WALL_YOUNGS_PA, youngs_eff_Pa
+from ..physics.effective import effective_youngs_modulus_Pa
+from ..physics.verlet3d import RIGID_WALL_YOUNGS_PA
 from ..pipeline.plan import RUN_EXTRA_STEPS, _batches
 from .. import models
 
-SCENE = "oblique_wall"  # tests 2-6
-PAIR_SCENE = "oblique_spheres"  # tests 1, 7, 8
+SCENE = scene_serving(PRIMITIVE_WALL, tangential=True).name  # tests 2-6: a sphere on a plane, with friction
+PAIR_SCENE = scene_serving(PAIR, tangential=True).name  # tests 1, 7, 8: two spheres, with friction
 PAIR_TESTS = (1, 7, 8)
 QUANTITIES = ("e_t", "spin", "rebound_angle", "rebound_angle_centre", "psi_out", "spin_change", "v_t")
 PEAKS = ("contact_time_s", "contact_time_interp_s", "overlap_max_m", "force_max_N")  # tests 1, 2 (time series)
@@ -239,14 +241,14 @@ def plan_impacts(config, steps_per_contact=None, tests=None):
 def replicate(plan):
     """The scene's replica of every case: final state and diagnostics, by ``case_id``."""
     parts = []
-    for (scene_name, name), rows in plan.groupby(["scene", "tangential"], sort=False):
-        parts.append(SCENES[scene_name].replica(rows, models.TANGENTIAL_LAWS[name]))
+    for scene_name, rows in plan.groupby("scene", sort=False):
+        parts.append(SCENES[scene_name].replica(rows))
     return pd.concat(parts, ignore_index=True).sort_values("case_id", ignore_index=True)
 
 
 def _theory_of_normal(plan):
     """Test 1, 2: the Hertz peaks; every row: LIGGGHTS' own restitution converged (dt -> 0, its limitForce)."""
-    y_eff = youngs_eff_Pa(plan["youngs_modulus"], plan["poisson_ratio"], plan["youngs_modulus_wall"],
+    y_eff = effective_youngs_modulus_Pa(plan["youngs_modulus"], plan["poisson_ratio"], plan["youngs_modulus_wall"],
                           plan["poisson_ratio_wall"])
     peaks = hertz_elastic_impact(plan["mass"], plan["radius"], y_eff, plan["normal_speed"])
     e_law = np.empty(len(plan))

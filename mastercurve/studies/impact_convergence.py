@@ -31,8 +31,8 @@ import pandas as pd
 
 from ..io.batch import simulate_batch
 from ..io.files import write_text
-from ..models import SCENES, TANGENTIAL_LAWS, law_named
-from ..models.base import ERROR_TARGET
+from ..models import law_named, scene_serving
+from ..models.base import ERROR_TARGET, PRIMITIVE_WALL
 from ..physics.linear import sphere_mass_kg
 from ..physics.verlet3d import RIGID_WALL_YOUNGS_PA
 from ..pipeline.plan import RUN_EXTRA_STEPS
@@ -41,6 +41,8 @@ YOUNGS_PA, POISSON, DENSITY, DIAMETER, SPEED, FRICTION = 7.0e10, 0.33, 2700.0, 0
 ANGLES_DEG = (10.0, 30.0, 45.0, 75.0)
 STEPS = (50, 100, 200, 400, 800, 1600, 3200, 6400)
 REFERENCE_STEPS = 51200
+SCENE = scene_serving(PRIMITIVE_WALL, tangential=True)  # a sphere hitting a plane with friction
+TANGENTIAL = "history"  # the tangential model the study measures
 FIT_FROM = 100  # the order is fitted over N >= FIT_FROM (below it the error is not yet asymptotic)
 SETTINGS = {  # name: (model, e, tangential_damping, limit_force)
     "hooke e=0.5 defaults": ("hooke", 0.5, True, False),
@@ -55,11 +57,11 @@ QUANTITIES = ("e_t", "spin")  # spin as omega_y R / v (dimensionless)
 
 def impact_rows(model, e, td, lf, steps_per_contact, angles_deg=ANGLES_DEG, segment=0):
     """Plan rows of the scene for one setting at ``steps_per_contact`` per contact time at the full speed."""
-    scene, law = SCENES["oblique_wall"], law_named(model)
+    scene, law = SCENE, law_named(model)
     a = np.radians(np.asarray(angles_deg, dtype=float))
     rows = pd.DataFrame({
         "case_id": np.arange(a.size) + segment * a.size, "scene": scene.name, "model": law.name,
-        "tangential": "history", "rho": DENSITY, "diameter": DIAMETER, "radius": 0.5 * DIAMETER,
+        "tangential": TANGENTIAL, "rho": DENSITY, "diameter": DIAMETER, "radius": 0.5 * DIAMETER,
         "mass": sphere_mass_kg(DENSITY, DIAMETER), "limit_force": lf, "youngs_modulus": YOUNGS_PA,
         "poisson_ratio": POISSON, "youngs_modulus_wall": RIGID_WALL_YOUNGS_PA, "poisson_ratio_wall": POISSON,
         "e_requested": e, "characteristic_velocity": SPEED, "friction": FRICTION, "tangential_damping": td,
@@ -77,24 +79,24 @@ def impact_rows(model, e, td, lf, steps_per_contact, angles_deg=ANGLES_DEG, segm
 
 
 def _quantities(rows, state):
-    obs = SCENES["oblique_wall"].observables(rows, state)
+    obs = SCENE.observables(rows, state)
     return {"e_t": obs["e_t"], "spin": obs["spin"] * rows["radius"].to_numpy() / SPEED}
 
 
 def convergence_study(settings=SETTINGS, steps=STEPS, reference_steps=REFERENCE_STEPS, binary=None, workdir=None):
     """The records (DataFrame) of the study: LIGGGHTS and the replica at each ``N``, against the reference."""
-    scene, tangential = SCENES["oblique_wall"], TANGENTIAL_LAWS["history"]
+    scene = SCENE
     workdir = Path(workdir or tempfile.mkdtemp(prefix="impact_convergence_"))
     records = []
     for name, (model, e, td, lf) in settings.items():
         ref_rows = impact_rows(model, e, td, lf, reference_steps)
-        ref = _quantities(ref_rows, scene.replica(ref_rows, tangential))
+        ref = _quantities(ref_rows, scene.replica(ref_rows))
         for n in steps:
             rows = impact_rows(model, e, td, lf, n)
             timings = {}
             label = f"{name} N={n}".replace(" ", "_").replace("=", "").replace(".", "")
             lig = simulate_batch(rows, workdir / label, binary=binary, label=label, timings=timings)
-            rep = scene.replica(rows, tangential)
+            rep = scene.replica(rows)
             identical = all(np.array_equal(lig[c].to_numpy(), rep[c].to_numpy()) for c in scene.state_columns)
             got = _quantities(rows, lig)
             for q in QUANTITIES:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..models import FITTED_SCENES
 from ..physics.fit import fit_cubic, residuals
 from ..physics.linear import PI_CRITICAL, restitution_of_damping_ratio
 from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11, restitution_eq14, restitution_eq14_of_pi
@@ -16,7 +17,7 @@ COEFFICIENT_NAMES = ("a3", "a2", "a1", "a0")
 
 def fit_points(cases):
     """Cases the master curve is fitted to: contact scene, status ``ok``, Pi in ``FIT_PI_RANGE``."""
-    keep = ((cases["scene"] == "contact") & (cases["status"] == "ok") & ~cases["limit_force"].astype(bool)
+    keep = (cases["scene"].isin(FITTED_SCENES) & (cases["status"] == "ok") & ~cases["limit_force"].astype(bool)
             & cases["Pi"].between(*FIT_PI_RANGE))
     return cases[keep]
 

@@ -48,7 +48,7 @@ from ..pipeline.plan import plan_cases
 from ..pipeline.references import replica_rebound
 
 LADDER = tuple(8 * 2 ** k for k in range(11))  # 8 .. 8192 steps per contact
-# Representative cases of the paper's law (models/hooke_stiffness.py): soft/stiff, light/heavy, small/large,
+# Representative cases of the paper's law (models/normal/hooke_stiffness.py): soft/stiff, light/heavy, small/large,
 # low/mid/high damping
 REPRESENTATIVE = dict(LAWS[DEFAULT_LAW].representative, name="representative")
 LONG_RUN_S = 5.0  # a setting whose first timed run is longer than this is not repeated
@@ -308,7 +308,7 @@ def law_work_precision(ladder=LAW_LADDER, laws=None, log=None):
             err, seconds = [], 0.0
             for _, part in rows.groupby(["limit_force", "scene"], sort=True):
                 start = time.perf_counter()
-                e, _ = replica_rebound(part, g)
+                e, _ = replica_rebound(part)
                 seconds += time.perf_counter() - start
                 keep = np.array([valid[c] for c in part["case_id"]], dtype=bool)
                 ref = np.array([e_ref[c] for c in part["case_id"]])

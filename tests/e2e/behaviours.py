@@ -40,6 +40,8 @@ import numpy as np
 
 from mastercurve.io.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
+from mastercurve.physics.hooke import hooke_coefficients_3d
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import rigid_rebound
 
@@ -50,14 +52,14 @@ MASS = sphere_mass_kg(DENSITY, DIAMETER)
 
 
 def _law(model, e, td, lf):
-    return V.contact_law(model, YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, e, MU, char_vel_m_per_s=SPEED,
+    return V.material_coefficients(replica_kernel(model), YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, e, MU, char_vel_m_per_s=SPEED,
                          tangential_damping=td, limit_force=lf)
 
 
 def contact_time_s(model, law, normal_speed):
     """Undamped contact time: Hooke ``pi sqrt(m / kn)``; Hertz Johnson's ``2.868 (4 m / (3 k_H))^(2/5) v^(-1/5)``."""
     if model == "hooke":
-        return np.pi * np.sqrt(MASS / V.hooke_coefficients(law, RADIUS, MASS)[0][0])
+        return np.pi * np.sqrt(MASS / hooke_coefficients_3d(law, RADIUS, MASS)[0][0])
     k_h = 4.0 / 3.0 * law.youngs_eff_Pa[0] * np.sqrt(RADIUS)
     return 2.868 * (4.0 / 3.0 * MASS / k_h) ** 0.4 * normal_speed ** -0.2
 

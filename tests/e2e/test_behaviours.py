@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
 
 pytestmark = pytest.mark.liggghts
 
@@ -67,7 +68,7 @@ def test_c_hertz_total_spring(rows):
 
 def test_c_absent_for_constant_kt():
     """Hooke's kt is constant: the incremental option must change nothing, bit for bit."""
-    law = V.contact_law("hooke", 7e10, 0.33, V.RIGID_WALL_YOUNGS_PA, 0.33, 1.0, 0.3, char_vel_m_per_s=3.9)
+    law = V.material_coefficients(replica_kernel("hooke"), 7e10, 0.33, V.RIGID_WALL_YOUNGS_PA, 0.33, 1.0, 0.3, char_vel_m_per_s=3.9)
     r, m = 0.005, 2700.0 * np.pi / 6.0 * 0.01 ** 3
     ang = np.radians([5.0, 10.0, 30.0])
     v0 = np.column_stack([np.sin(ang), 0 * ang, -np.cos(ang)]) * 3.9

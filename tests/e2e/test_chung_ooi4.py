@@ -19,6 +19,7 @@ import yaml
 
 from mastercurve.io.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import rigid_rebound, sliding_threshold_angle
 
@@ -41,7 +42,7 @@ def test_chung_ooi_test4(tmp_path, material, td, lf):
     a = np.radians(angles)
     v0 = np.column_stack([np.sin(a), 0 * a, -np.cos(a)]) * speed
     spec = LawSpec("hertz", y, nu, V.RIGID_WALL_YOUNGS_PA, nu, e, mu, tangential_damping=td, limit_force=lf)
-    law = V.contact_law("hertz", y, nu, V.RIGID_WALL_YOUNGS_PA, nu, e, mu, tangential_damping=td, limit_force=lf)
+    law = V.material_coefficients(replica_kernel("hertz"), y, nu, V.RIGID_WALL_YOUNGS_PA, nu, e, mu, tangential_damping=td, limit_force=lf)
     k_h = 4.0 / 3.0 * law.youngs_eff_Pa[0] * np.sqrt(r)
     tc = 2.868 * (4.0 / 3.0 * m / k_h) ** 0.4 * speed ** -0.2  # Johnson (1985) sec. 11.4
     dt = tc / N

@@ -19,7 +19,7 @@ from mastercurve.studies.chung_ooi import PEAKS, impact_table, load_config, plan
 pytestmark = pytest.mark.liggghts
 REPO = Path(__file__).resolve().parents[2]
 N = 200  # steps per contact here
-# LIGGGHTS' e with model hertz is first order: |e - e_ref| <= 0.24 / N for N >= 256 (models/hertz.py,
+# LIGGGHTS' e with model hertz is first order: |e - e_ref| <= 0.24 / N for N >= 256 (models/normal/hertz.py,
 # docs/hertz.md); at N = 200 measured 0.253 / N (e = 0.2, limitForce off)
 E_N_CONSTANT = 0.3
 

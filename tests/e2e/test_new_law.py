@@ -26,7 +26,7 @@ from mastercurve import models
 from mastercurve.io.batch import simulate_batch
 from mastercurve.io.deck import TEMPLATE_DIR
 from mastercurve.models.deckvalues import pair_table
-from mastercurve.models import hooke_stiffness
+from mastercurve.models.normal import hooke_stiffness
 from mastercurve.models.base import NON_NEGATIVE, POSITIVE, column
 from mastercurve.pipeline.cases import assemble_cases, case_columns
 from mastercurve.pipeline.config import load_schema, validated_config

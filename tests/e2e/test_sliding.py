@@ -14,6 +14,8 @@ import pytest
 
 from mastercurve.io.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
+from mastercurve.physics.hooke import KT_TO_KN_USER, hooke_coefficients_3d
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import (hertz_kt_over_kn, liggghts_sliding_threshold_angle, rigid_rebound,
                                          sliding_threshold_angle)
@@ -27,7 +29,7 @@ N = 200  # steps per contact at the full speed
 def _setup(model, kt_to_kn=False, restitution=1.0):
     spec = LawSpec(model, YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, restitution, MU, char_vel=SPEED,
                    tangential_damping=True, limit_force=False, kt_to_kn=kt_to_kn)
-    law = V.contact_law(model, YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, restitution, MU,
+    law = V.material_coefficients(replica_kernel(model), YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, restitution, MU,
                         char_vel_m_per_s=SPEED, kt_to_kn=kt_to_kn)
     return spec, law
 
@@ -41,7 +43,7 @@ def _run(tmp_path, model, angles_deg, kt_to_kn=False):
     v0 = np.column_stack([np.sin(ang), 0.0 * ang, -np.cos(ang)]) * SPEED
     vn0 = -v0[:, 2]
     if model == "hooke":
-        kn = V.hooke_coefficients(law, r, m)[0][0]
+        kn = hooke_coefficients_3d(law, r, m)[0][0]
         tc = np.pi * np.sqrt(m / kn)
         tc_max = tc
         overlap_max = vn0 * np.sqrt(m / kn)  # undamped linear spring
@@ -89,7 +91,7 @@ def test_gross_sliding_limit(tmp_path, model):
 
 @pytest.mark.parametrize("model,kt_to_kn", [("hooke", False), ("hooke", True), ("hertz", False)])
 def test_sliding_threshold_angle(tmp_path, model, kt_to_kn):
-    lam = {("hooke", False): 1.0, ("hooke", True): V.KT_TO_KN_USER}.get((model, kt_to_kn), None)
+    lam = {("hooke", False): 1.0, ("hooke", True): KT_TO_KN_USER}.get((model, kt_to_kn), None)
     lam = hertz_kt_over_kn(POISSON) if lam is None else lam
     theta_l = np.degrees(liggghts_sliding_threshold_angle(MU, lam))
     assert theta_l < np.degrees(sliding_threshold_angle(MU, 1.0)) - 2.5  # below the rigid threshold (64.54 deg)

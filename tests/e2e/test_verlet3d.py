@@ -17,6 +17,8 @@ import pytest
 
 from mastercurve.io.impact3d import LawSpec, run_spheres, run_wall
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
+from mastercurve.physics.hooke import hooke_coefficients_3d
 from mastercurve.physics.linear import sphere_mass_kg
 
 pytestmark = pytest.mark.liggghts
@@ -38,7 +40,7 @@ SETTINGS = [  # (model, restitution, tangential_damping, limit_force, kt_to_kn)
 
 
 def _law(spec, youngs_j, poisson_j):
-    return V.contact_law(spec.model, spec.youngs, spec.poisson, youngs_j, poisson_j, spec.restitution,
+    return V.material_coefficients(replica_kernel(spec.model), spec.youngs, spec.poisson, youngs_j, poisson_j, spec.restitution,
                          spec.friction, char_vel_m_per_s=spec.char_vel, tangential_damping=spec.tangential_damping,
                          limit_force=spec.limit_force, kt_to_kn=spec.kt_to_kn)
 
@@ -49,7 +51,7 @@ def _dt(spec, radius, mass, normal_speed_min):
     slowest normal speed)."""
     law = _law(spec, V.RIGID_WALL_YOUNGS_PA, spec.poisson)
     if spec.model == "hooke":
-        kn = V.hooke_coefficients(law, radius, mass)[0][0]
+        kn = hooke_coefficients_3d(law, radius, mass)[0][0]
         tc = tc_max = np.pi * np.sqrt(mass / kn)
     else:
         k_h = 4.0 / 3.0 * law.youngs_eff_Pa[0] * np.sqrt(radius)

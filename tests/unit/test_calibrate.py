@@ -12,8 +12,8 @@ import yaml
 
 from mastercurve.cli.calibrate import CalibrationError, Material, calibrate
 from mastercurve.cli.main import InputError, materials_from_csv
-from mastercurve.physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
-                                       hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
+from mastercurve.physics.effective import effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa
+from mastercurve.physics.hooke import (hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)
 from mastercurve.physics.inverse import (critical_eta_N_s_per_m, eq11_is_monotone, eta_exact, eta_no_gravity, pi_eq11,
                                          pi_eq14)
 from mastercurve.physics.linear import (exact_rebound, impact_speed_m_per_s, pi_group, restitution_no_gravity,

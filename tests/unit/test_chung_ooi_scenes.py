@@ -9,6 +9,7 @@ import pytest
 from mastercurve.models.deckvalues import series_file_name
 from mastercurve.models.oblique import contact_peaks
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
 from mastercurve.physics.hertz import HERTZ_CONTACT_CONSTANT, hertz_elastic_impact
 from mastercurve.physics.sliding import rigid_pair_rebound, rigid_rebound
 from mastercurve.studies.chung_ooi import load_config, plan_impacts
@@ -30,7 +31,7 @@ def test_hertz_elastic_impact_consistent():
 
 
 def test_hertz_elastic_impact_matches_the_replica_at_fine_steps():
-    law = V.contact_law("hertz", 7e10, 0.3, V.RIGID_WALL_YOUNGS_PA, 0.3, 1.0, 0.0)
+    law = V.material_coefficients(replica_kernel("hertz"), 7e10, 0.3, V.RIGID_WALL_YOUNGS_PA, 0.3, 1.0, 0.0)
     r, rho = 0.1, 2699.0
     m = rho * 4.0 / 3.0 * math.pi * r ** 3
     p = hertz_elastic_impact(m, r, law.youngs_eff_Pa[0], 0.2)

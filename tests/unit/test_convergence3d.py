@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import replica_kernel
+from mastercurve.physics.hooke import hooke_coefficients_3d
 from mastercurve.physics.linear import sphere_mass_kg
 
 R, M, SPEED, MU = 0.005, sphere_mass_kg(2700.0, 0.01), 3.9, 0.3
@@ -29,14 +31,14 @@ SETTINGS = {  # name: (model, e, tangential_damping, limit_force)
 
 def contact_time_s(model, law, normal_speed):
     if model == "hooke":
-        return np.pi * np.sqrt(M / V.hooke_coefficients(law.take([0]), R, M)[0][0]) * np.ones_like(normal_speed)
+        return np.pi * np.sqrt(M / hooke_coefficients_3d(law.take([0]), R, M)[0][0]) * np.ones_like(normal_speed)
     k_h = 4.0 / 3.0 * law.youngs_eff_Pa[0] * np.sqrt(R)
     return 2.868 * (4.0 / 3.0 * M / k_h) ** 0.4 * normal_speed ** -0.2  # Johnson (1985) sec. 11.4
 
 
 def study(model, e, td, lf, steps=STEPS, reference_steps=REFERENCE_STEPS):
     """``(err_e_t, err_spin)`` of shape ``(len(steps),)``: max over ANGLES_DEG against the reference."""
-    law = V.contact_law(model, 7e10, 0.33, V.RIGID_WALL_YOUNGS_PA, 0.33, e, MU, char_vel_m_per_s=SPEED,
+    law = V.material_coefficients(replica_kernel(model), 7e10, 0.33, V.RIGID_WALL_YOUNGS_PA, 0.33, e, MU, char_vel_m_per_s=SPEED,
                         tangential_damping=td, limit_force=lf)
     ns = np.append(steps, reference_steps)
     a, n = (g.ravel() for g in np.meshgrid(np.radians(ANGLES_DEG), ns, indexing="ij"))

@@ -10,6 +10,7 @@ from mastercurve.io.impact3d import LawSpec, sphere_rows, wall_rows
 from mastercurve.models import SCENES, TANGENTIAL_LAWS, LawInputError
 from mastercurve.models.oblique import pair_positions, positions
 from mastercurve.physics import verlet3d as V
+from mastercurve.physics.hooke import KT_TO_KN_USER
 
 SPEC = LawSpec("hertz", 7.0e10, 0.33, V.RIGID_WALL_YOUNGS_PA, 0.33, 0.5, 0.3)
 
@@ -48,7 +49,7 @@ def test_kt_to_kn_refused_off_hooke_and_unverified_normal_models(tmp_path):
         render_batch(_wall(SPEC._replace(kt_to_kn=True)), tmp_path / "a")
     with pytest.raises(LawInputError, match="verified on model hooke, hertz"):
         render_batch(_wall().assign(model="hertz/stiffness"), tmp_path / "b")
-    with pytest.raises(DeckError, match="tangential law"):
+    with pytest.raises(DeckError, match=r"one tangential model of \['history'\], got \['rolling'\]"):
         render_batch(_wall().assign(tangential="rolling"), tmp_path / "c")
 
 
@@ -82,7 +83,7 @@ def test_kt_over_kn_of_each_normal_model():
     assert abs(hertz - 3.0 * (1.0 - 0.33) / (2.0 - 0.33)) < 1e-12
     hooke = _wall(SPEC._replace(model="hooke")).iloc[:1]
     assert TANGENTIAL_LAWS["history"].kt_over_kn(hooke)[0] == 1.0
-    assert TANGENTIAL_LAWS["history"].kt_over_kn(hooke.assign(kt_to_kn=True))[0] == V.KT_TO_KN_USER
+    assert TANGENTIAL_LAWS["history"].kt_over_kn(hooke.assign(kt_to_kn=True))[0] == KT_TO_KN_USER
 
 
 def test_convergence_summary_on_a_known_power_law():

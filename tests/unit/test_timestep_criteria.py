@@ -7,9 +7,9 @@ import math
 
 import pytest
 
+from mastercurve.physics.effective import effective_youngs_modulus_Pa as youngs_modulus_eff_Pa
 from mastercurve.physics.timestep_criteria import (HERTZ_TIME_START_S, hertz_time_s, rayleigh_time_s,
-                                                   relative_speed_max_m_per_s, timestep_fractions,
-                                                   youngs_modulus_eff_Pa)
+                                                   relative_speed_max_m_per_s, timestep_fractions)
 
 
 def test_rayleigh_time_by_hand():

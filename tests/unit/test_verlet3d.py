@@ -4,6 +4,9 @@ import numpy as np
 import pytest
 
 from mastercurve.physics import verlet3d as V
+from mastercurve.models import REPLICA_3D_LAWS, replica_kernel
+from mastercurve.physics.hooke import hooke_coefficients_3d
+from mastercurve.physics.effective import effective_shear_modulus_Pa, effective_youngs_modulus_Pa
 from mastercurve.physics.integrator import liggghts_verlet
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import (SOLID_SPHERE_INERTIA, hertz_kt_over_kn, liggghts_sliding_threshold_ratio,
@@ -14,7 +17,7 @@ R, M = 0.5 * D, sphere_mass_kg(RHO, D)
 
 
 def _law(model, e=0.5, mu=0.3, **kw):
-    return V.contact_law(model, Y, NU, V.RIGID_WALL_YOUNGS_PA, NU, e, mu, char_vel_m_per_s=SPEED, **kw)
+    return V.material_coefficients(replica_kernel(model), Y, NU, V.RIGID_WALL_YOUNGS_PA, NU, e, mu, char_vel_m_per_s=SPEED, **kw)
 
 
 def _oblique(angles_deg, speed=SPEED):
@@ -24,14 +27,14 @@ def _oblique(angles_deg, speed=SPEED):
 
 def test_rigid_wall_modulus_is_exact():
     """1e30 Pa gives the Y* and G* of a rigid plane to the last bit (tolerance 0)."""
-    assert V.youngs_eff_Pa(Y, NU, V.RIGID_WALL_YOUNGS_PA, NU) == Y / (1.0 - NU * NU)
-    assert V.shear_eff_Pa(Y, NU, V.RIGID_WALL_YOUNGS_PA, NU) == 1.0 / (2.0 * (2.0 - NU) * (1.0 + NU) / Y)
+    assert effective_youngs_modulus_Pa(Y, NU, V.RIGID_WALL_YOUNGS_PA, NU) == Y / (1.0 - NU * NU)
+    assert effective_shear_modulus_Pa(Y, NU, V.RIGID_WALL_YOUNGS_PA, NU) == 1.0 / (2.0 * (2.0 - NU) * (1.0 + NU) / Y)
 
 
 def test_head_on_reduces_to_the_normal_replica_bit_for_bit():
     """mu = 0, v_t = 0: model hooke's z motion is integrator.liggghts_verlet with kappa = kn, eta = gamman."""
     law = _law("hooke", e=np.array([0.3, 0.7, 1.0]), mu=0.0)
-    kn, _, gamman, _ = V.hooke_coefficients(law, R, M)
+    kn, _, gamman, _ = hooke_coefficients_3d(law, R, M)
     dt = np.pi * np.sqrt(M / kn[0]) / 300
     n = 3
     x0 = np.column_stack([np.zeros(n), np.zeros(n), np.full(n, R)])
@@ -43,7 +46,7 @@ def test_head_on_reduces_to_the_normal_replica_bit_for_bit():
     assert (s.v_m_per_s[:, :2] == 0).all() and (s.omega_rad_per_s == 0).all()
 
 
-@pytest.mark.parametrize("model", V.MODELS)
+@pytest.mark.parametrize("model", REPLICA_3D_LAWS)
 def test_frictionless_keeps_tangential_velocity_and_spin(model):
     """mu = 0: every contact step slips with a zero cap, so no tangential force acts at all (tolerance 0).
 
@@ -64,7 +67,7 @@ def test_frictionless_keeps_tangential_velocity_and_spin(model):
     assert (s.v_m_per_s[:, 0] != v0[:, 0]).all() == (model == "hooke")
 
 
-@pytest.mark.parametrize("model", V.MODELS)
+@pytest.mark.parametrize("model", REPLICA_3D_LAWS)
 def test_angular_momentum_about_the_contact_point(model):
     """The wall's force passes through the contact point: m R v_x + I w_y is conserved up to the lever arm.
 
@@ -81,7 +84,7 @@ def test_angular_momentum_about_the_contact_point(model):
     impulse = M * np.abs(s.v_m_per_s[:, 0] - v0[:, 0])
     vn0 = -v0[:, 2]
     if model == "hooke":  # undamped peak overlaps (e = 1)
-        delta_max = vn0 * np.sqrt(M / V.hooke_coefficients(law, R, M)[0])
+        delta_max = vn0 * np.sqrt(M / hooke_coefficients_3d(law, R, M)[0])
     else:
         delta_max = (5.0 * M * vn0 ** 2 / (4.0 * 4.0 / 3.0 * law.youngs_eff_Pa * np.sqrt(R))) ** 0.4
     dl = np.abs(l1 - l0)
@@ -89,10 +92,10 @@ def test_angular_momentum_about_the_contact_point(model):
     assert (dl >= 0.1 * impulse * delta_max / 2).all()  # and of that order: it is the lever arm
 
 
-@pytest.mark.parametrize("model", V.MODELS)
+@pytest.mark.parametrize("model", REPLICA_3D_LAWS)
 def test_pair_momentum_and_symmetry(model):
     """Two spheres: linear momentum conserved to round-off; swapping i and j mirrors the result exactly."""
-    law = V.contact_law(model, Y, NU, Y, NU, 0.6, 0.4, char_vel_m_per_s=SPEED)
+    law = V.material_coefficients(replica_kernel(model), Y, NU, Y, NU, 0.6, 0.4, char_vel_m_per_s=SPEED)
     rng = np.random.default_rng(3)
     n = 6
     ri, rj = 0.005, 0.003
@@ -132,8 +135,8 @@ def test_rigid_rebound_limits():
 
 
 def test_liggghts_threshold_formula():
-    assert hertz_kt_over_kn(NU) == pytest.approx(float(V.shear_eff_Pa(Y, NU, 1e30, NU) * 8
-                                                       / (4 / 3 * V.youngs_eff_Pa(Y, NU, 1e30, NU))), rel=1e-14)
+    assert hertz_kt_over_kn(NU) == pytest.approx(float(effective_shear_modulus_Pa(Y, NU, 1e30, NU) * 8
+                                                       / (4 / 3 * effective_youngs_modulus_Pa(Y, NU, 1e30, NU))), rel=1e-14)
     assert hertz_kt_over_kn(NU, NU, Y, Y) == pytest.approx(hertz_kt_over_kn(NU), rel=1e-14)  # scale-free
     # with e = 1: mu max(1/lambda, 7 - 1/lambda)
     assert liggghts_sliding_threshold_ratio(0.3, 1.0) == pytest.approx(0.3 * 6.0, rel=1e-15)
@@ -145,7 +148,7 @@ def test_replica_threshold_converges_to_eq7():
     law = _law("hooke", e=1.0)
     theta = np.degrees(np.arctan(liggghts_sliding_threshold_ratio(0.3, 1.0)))
     angles = theta + np.array([-0.1, 0.1])
-    kn = V.hooke_coefficients(law.take([0]), R, M)[0][0]
+    kn = hooke_coefficients_3d(law.take([0]), R, M)[0][0]
     dt = np.pi * np.sqrt(M / kn) / 2000
     x0 = np.array([[0.0, 0.0, R]] * 2)
     s = V.wall_impact(law, R, M, x0, _oblique(angles), 0.0, dt, 2200)
@@ -172,7 +175,7 @@ def test_initial_stick_phase_duration():
     from mastercurve.physics.sliding import initial_stick_time_hooke
 
     law = _law("hooke", e=0.5, tangential_damping=False, limit_force=True)
-    kn, kt, gamman, _ = (a[0] for a in V.hooke_coefficients(law, R, M))
+    kn, kt, gamman, _ = (a[0] for a in hooke_coefficients_3d(law, R, M))
     n = 3200
     dt = np.pi * np.sqrt(M / kn) / n
     v0 = _oblique([60.0, 75.0])

@@ -14,11 +14,13 @@ import math
 
 import numpy as np
 
-from .deckvalues import pair_table, per_type_list
-from ..physics.hertz import (TSUJI_EXPONENT, coefficient_restitution_for, gravity_group, hertz_parameters_from_material,
-                             hertz_wall_force)
-from .base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, YOUNGS_MODULUS_SI_RANGE_PA, ContactLaw, checked, column,
-                   material_keys)
+from ..deckvalues import pair_table, per_type_list
+from ...physics.hertz import (TSUJI_EXPONENT, coefficient_restitution_for, gravity_group, hertz_coefficients_3d,
+                              hertz_parameters_from_material, hertz_wall_force)
+from ...physics.sliding import hertz_kt_over_kn
+from ...physics.verlet3d import NormalKernel
+from ..base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, YOUNGS_MODULUS_SI_RANGE_PA, ContactLaw, Replica3D, checked,
+                    column, material_keys)
 from ._hertz_family import COMMON, HERTZ_COLUMNS, finish
 
 # LIGGGHTS' scheme with model hertz: max |e - e_ref| = 0.24 / N at N steps per Hertz contact time, measured
@@ -43,6 +45,12 @@ def deck_values(rows, n_types):
     return {"youngs_moduli": per_type_list(column(rows, "youngs_modulus"), rows["youngs_modulus_wall"].iloc[0]),
             "poisson_ratios": per_type_list(column(rows, "poisson_ratio"), rows["poisson_ratio_wall"].iloc[0]),
             "restitution_table": pair_table(n_types, column(rows, "e_requested"), default=1.0)}
+
+
+def kt_over_kn(rows):
+    """``kt / kn = 8 G* / (4/3 Y*)`` of ``model hertz`` (:func:`~mastercurve.physics.sliding.hertz_kt_over_kn`)."""
+    return hertz_kt_over_kn(column(rows, "poisson_ratio"), column(rows, "poisson_ratio_wall"),
+                            column(rows, "youngs_modulus"), column(rows, "youngs_modulus_wall"))
 
 
 def from_deck(lookup):
@@ -117,5 +125,7 @@ LAW = ContactLaw(
     representative=dict(youngs_modulus=[5.0e6, 5.0e8], poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
                         poisson_ratio_wall=0.3, rho=[1000.0, 5000.0], diameter=[1.0e-3, 1.0e-2],
                         e=[0.1, 0.3, 0.5, 0.7, 0.9, 1.0], h0=[0.05, 1.0]),
+    # kn, kt, gamman, gammat from the overlap at every step (normal_model_hertz.h)
+    replica_3d=Replica3D(kernel=NormalKernel("hertz", at_overlap=hertz_coefficients_3d), kt_over_kn=kt_over_kn),
     **COMMON,
 )

@@ -18,14 +18,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .deckvalues import Table, pair_table, per_type_list
-from ..physics.hertz import effective_youngs_modulus_Pa
-from ..physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m
-from ..physics.integrator import hooke_stiffness_wall_force
-from ..physics.linear import contact_time_s, pi_group, restitution_no_gravity
+from ..deckvalues import Table, pair_table, per_type_list
+from ...physics.effective import effective_youngs_modulus_Pa
+from ...physics.hooke import KT_TO_KN_USER, hooke_coefficients_3d, hooke_gamman_N_s_per_m, hooke_kn_N_per_m
+from ...physics.integrator import hooke_stiffness_wall_force
+from ...physics.linear import contact_time_s, pi_group, restitution_no_gravity
+from ...physics.verlet3d import NormalKernel
 from . import hooke_stiffness as linear
-from .base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, MIN_CHARACTERISTIC_VELOCITY_SI, Bound, ContactLaw,
-                   checked, column, material_keys)
+from ..base import (COEFFICIENT_RESTITUTION, MATERIAL_KEYS, MIN_CHARACTERISTIC_VELOCITY_SI, Bound, ContactLaw,
+                    Replica3D, checked, column, material_keys)
 
 CHARACTERISTIC_VELOCITY = Bound(lambda a: a >= MIN_CHARACTERISTIC_VELOCITY_SI,
                                 f">= {MIN_CHARACTERISTIC_VELOCITY_SI} m/s (LIGGGHTS' SI check)")
@@ -62,6 +63,12 @@ def kt_to_kn_setting(rows):
     if values.size != 1:
         raise ValueError("spheres of a segment must share kt_to_kn (ktToKnUser is one setting of the wall line)")
     return bool(values[0])
+
+
+def kt_over_kn(rows):
+    """``kt / kn`` of ``model hooke``: 1, or 0.285714286 with ``ktToKnUser on`` (``normal_model_hooke.h:271``)."""
+    on = rows["kt_to_kn"].fillna(False).astype(bool).to_numpy() if "kt_to_kn" in rows else np.zeros(len(rows), bool)
+    return np.where(on, KT_TO_KN_USER, 1.0)
 
 
 def from_deck(lookup):
@@ -145,4 +152,7 @@ LAW = ContactLaw(
     representative=dict(youngs_modulus=[5.0e6, 5.0e8], poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
                         poisson_ratio_wall=0.3, rho=[1000.0, 5000.0], diameter=[1.0e-3, 1.0e-2], e=[0.1, 0.5, 0.9],
                         characteristic_velocity=1.0, h0=[0.05, 1.0]),
+    # kn, kt, gamman, gammat once per contact (normal_model_hooke.h); ktToKnUser is its setting
+    replica_3d=Replica3D(kernel=NormalKernel("hooke", constant=hooke_coefficients_3d), kt_over_kn=kt_over_kn,
+                         settings=("kt_to_kn",)),
 )

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .deckvalues import pair_table
-from ..physics.hooke import hooke_stiffness_gamman_N_s_per_m
-from ..physics.integrator import hooke_stiffness_wall_force
-from ..physics.inverse import eta_exact, eta_no_gravity, pi_eq11, pi_eq14
-from ..physics.linear import (contact_time_s, eta_from_pi, exact_rebound, pi_group, restitution_no_gravity)
-from ..physics.stability import is_stable, largest_stable_dt_s
-from .base import NON_NEGATIVE, POSITIVE, ContactLaw, by_criterion, column
+from ..deckvalues import pair_table
+from ...physics.hooke import hooke_stiffness_gamman_N_s_per_m
+from ...physics.integrator import hooke_stiffness_wall_force
+from ...physics.inverse import eta_exact, eta_no_gravity, pi_eq11, pi_eq14
+from ...physics.linear import (contact_time_s, eta_from_pi, exact_rebound, pi_group, restitution_no_gravity)
+from ...physics.stability import is_stable, largest_stable_dt_s
+from ..base import NON_NEGATIVE, POSITIVE, ContactLaw, by_criterion, column
 
 # LIGGGHTS' scheme is first order: |e - e_exact| is about 0.6 / N at N steps per contact, measured over
 # the paper's grid (README "Accuracy": 0.58, rounded up)

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .deckvalues import pair_table
-from ..physics.hertz import VISCOELASTIC_EXPONENT, damping_group, hertz_stiffness_parameters, hertz_stiffness_wall_force
-from ..physics.inverse import invert_decreasing
-from .base import NON_NEGATIVE, POSITIVE, ContactLaw, column
+from ..deckvalues import pair_table
+from ...physics.hertz import VISCOELASTIC_EXPONENT, damping_group, hertz_stiffness_parameters, hertz_stiffness_wall_force
+from ...physics.inverse import invert_decreasing
+from ..base import NON_NEGATIVE, POSITIVE, ContactLaw, column
 from ._hertz_family import COMMON, HERTZ_COLUMNS, finish, reference
 
 # LIGGGHTS' scheme with hertz/stiffness: max |e - e_ref| = 0.15 / N at N steps per Hertz contact time

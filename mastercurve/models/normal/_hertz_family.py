@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..physics.accurate import accurate_rebound
-from ..physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
-from ..physics.laws import HertzDamped
-from ..physics.linear import Rebound
-from ..physics.stability import is_stable, largest_stable_dt_s
-from .base import MIN_COEFFICIENT_RESTITUTION, by_criterion, column
+from ...physics.accurate import accurate_rebound
+from ...physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
+from ...physics.laws import HertzDamped
+from ...physics.linear import Rebound
+from ...physics.stability import is_stable, largest_stable_dt_s
+from ..base import MIN_COEFFICIENT_RESTITUTION, by_criterion, column
 
 HERTZ_COLUMNS = ("k_hertz", "damping_hertz", "damping_exponent", "Pi_hertz")
 

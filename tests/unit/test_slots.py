@@ -1,0 +1,83 @@
+"""The slot registry and the scene contract: LIGGGHTS' slots, one definition per model, no stubs."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mastercurve import models
+from mastercurve.models import (LAWS, REPLICA_3D_LAWS, SCENES, SLOTS, TANGENTIAL_LAWS, LawInputError, replica_kernel,
+                                scene_serving)
+from mastercurve.models.base import CONTACT_KINDS, PAIR, PRIMITIVE_WALL
+from mastercurve.models.slots import model_of, slot_of_keyword
+from mastercurve.physics import verlet3d
+
+
+def test_the_slots_are_liggghts_own_in_its_order():
+    assert list(SLOTS) == ["normal", "tangential", "cohesion", "rolling_friction"]
+    assert [s.keyword for s in SLOTS.values()] == ["model", "tangential", "cohesion", "rolling_friction"]
+    assert LAWS is SLOTS["normal"].models and TANGENTIAL_LAWS is SLOTS["tangential"].models
+    assert SLOTS["cohesion"].models == {} and SLOTS["rolling_friction"].models == {}  # filled by issues 21, 22
+    assert slot_of_keyword("rolling_friction") is SLOTS["rolling_friction"] and slot_of_keyword("surface") is None
+    for slot in SLOTS.values():
+        for name, model in slot.models.items():
+            assert model.name == name  # keyed by LIGGGHTS' own spelling
+
+
+def test_the_3d_replica_takes_its_kernels_from_the_registry():
+    assert not any(isinstance(v, dict) for k, v in vars(verlet3d).items() if not k.startswith("__"))  # no model table
+    assert REPLICA_3D_LAWS == TANGENTIAL_LAWS["history"].normal_models == ("hooke", "hertz")
+    for name in REPLICA_3D_LAWS:
+        kernel = replica_kernel(name)
+        assert isinstance(kernel, verlet3d.NormalKernel) and kernel.name == name
+        assert (kernel.constant is None) != (kernel.at_overlap is None)  # once per contact, or at every step
+    with pytest.raises(LawInputError, match="the 3-D replica follows hooke, hertz"):
+        replica_kernel("hooke/stiffness")
+    with pytest.raises(TypeError, match="NormalKernel"):
+        verlet3d.material_coefficients("hooke", 7e10, 0.3, 7e10, 0.3, 0.5, 0.3)
+
+
+def test_model_of_names_the_slot_and_what_the_rows_hold():
+    rows = pd.DataFrame({"tangential": ["history", "history"]})
+    assert model_of(rows, "tangential") is TANGENTIAL_LAWS["history"]
+    with pytest.raises(LawInputError, match=r"one tangential model of \['history'\], got \['history', 'x'\]"):
+        model_of(pd.DataFrame({"tangential": ["history", "x"]}), "tangential")
+    with pytest.raises(LawInputError, match=r"one cohesion model of \[\], got \[\]"):
+        model_of(rows, "cohesion")
+
+
+def test_every_scene_fulfils_the_whole_contract():
+    for scene in SCENES.values():
+        for duty in (scene.start, scene.reduce, scene.replica, scene.observables):
+            assert callable(duty), (scene.name, duty)
+        assert scene.template and scene.dump_columns and scene.state_columns
+        assert set(scene.fragment_slots) <= set(SLOTS) - {"normal"}
+        assert set(scene.serves) <= set(CONTACT_KINDS)
+    assert models.FITTED_SCENES == (models.DEFAULT_SCENE,)
+    assert set(models.COMPANION_SCENES) == {"full_drop"}
+
+
+@pytest.mark.parametrize("kind", CONTACT_KINDS)
+def test_the_scene_of_a_deck_contact_comes_from_what_scenes_serve(kind):
+    scene = scene_serving(kind)
+    assert kind in scene.serves and not scene.tangential and scene.pair == (kind == PAIR)
+    if kind in (PRIMITIVE_WALL, PAIR):  # with friction: the oblique scenes
+        with_friction = scene_serving(kind, tangential=True)
+        assert with_friction.tangential and kind in with_friction.serves
+    else:
+        with pytest.raises(LawInputError, match="no scene serves a mesh wall contact"):
+            scene_serving(kind, tangential=True)
+
+
+def test_a_wall_scene_replica_is_its_observable_of_liggghts_verlet():
+    from mastercurve.physics.integrator import liggghts_verlet
+    from mastercurve.pipeline.plan import plan_cases
+
+    plan = plan_cases({"groups": [{"name": "g", "kappa": 1e4, "eta": [0.01, 0.05], "rho": 2500,
+                                   "diameter": 1e-3}]})
+    scene = SCENES[plan["scene"].iloc[0]]
+    state = scene.replica(plan)
+    final = liggghts_verlet(plan["mass"], plan["radius"], plan["kappa"], plan["eta"], plan["z0"], plan["vz0"],
+                            plan["dt"], plan["n_steps"], gravity_m_per_s2=float(plan["gravity"].iloc[0]), replay=True)
+    np.testing.assert_array_equal(state["z"], final.z_m)  # the same doubles: tolerance 0
+    e = scene.observables(plan, state)["e"]
+    assert np.all((e > 0.0) & (e < 1.0))
