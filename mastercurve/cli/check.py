@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 
 from ..io.batch import simulate_plans
+from ..io.deckmodel import IssueKind
 from ..io.deckread import read_deck
 from ..models import LAWS, LawInputError
 from ..models.base import ERROR_TARGET, DeckLookup
@@ -130,7 +131,7 @@ class CheckReport:
     def n_warnings(self):
         """Warnings and uninterpretable items (what ``--strict`` fails on)."""
         return (sum(len(c.warnings) for c in self.contacts) + sum(len(t.warnings) for t in self.tangential)
-                + sum(1 for i in self.issues if i.kind in ("warning", "unsupported")))
+                + sum(1 for i in self.issues if i.kind in (IssueKind.WARNING, IssueKind.UNSUPPORTED)))
 
     def as_dict(self):
         return asdict(self)

@@ -115,6 +115,8 @@ class DeckReadError(ValueError):
 
 
 class _Reader:
+    """One pass over a deck and its includes: ``process`` sends each command to its ``cmd_`` method."""
+
     def __init__(self, path):
         self.model = DeckModel(path=str(path))
         self.variables = Variables(self.issue)  # the deck's 'variable' table, for substitution
@@ -130,8 +132,7 @@ class _Reader:
         """Record an :class:`Issue` of ``kind`` (an :class:`IssueKind`) at ``line`` of the file being read."""
         self.model.issues.append(Issue(line=line, kind=kind, message=message, file=self.file))
 
-
-    # ---- lines --------------------------------------------------------------------------------------
+    # ---- files --------------------------------------------------------------------------------------
     def read_file(self, path, line_of_include=0):
         path = Path(path)
         if len(self.include_stack) > MAX_INCLUDE_DEPTH:
@@ -168,7 +169,8 @@ class _Reader:
             self.issue(number, IssueKind.WARNING, f"{what} = {word!r}: not a finite number; not interpreted")
             return None
         if abs(value) > MAX_ABS_VALUE:
-            self.issue(number, IssueKind.WARNING, f"{what} = {word!r}: absurd (|x| > {MAX_ABS_VALUE:g}); not interpreted")
+            self.issue(number, IssueKind.WARNING, f"{what} = {word!r}: absurd (|x| > {MAX_ABS_VALUE:g}); not "
+                                                  "interpreted")
             return None
         if sane is not None and value != 0.0:  # zero and the sign are judged by the caller
             lo, hi = SANE_RANGES[sane]
@@ -231,8 +233,8 @@ class _Reader:
             return
         self.model.units = args[0]
         if args[0] != "si":
-            self.issue(number, IssueKind.UNSUPPORTED, f"units {args[0]}: only 'units si' is interpreted; the numbers of "
-                                                      "this deck are not in SI")
+            self.issue(number, IssueKind.UNSUPPORTED, f"units {args[0]}: only 'units si' is interpreted; the numbers "
+                                                      "of this deck are not in SI")
 
     def cmd_timestep(self, number, args, directory):
         if len(args) != 1:
@@ -312,8 +314,8 @@ class _Reader:
             self.issue(number, IssueKind.WARNING, f"{label}: the file has no atoms")
 
     def cmd_read_restart(self, number, args, directory):
-        self.issue(number, IssueKind.UNSUPPORTED, "read_restart: particles from a restart file are not read; their sizes "
-                                                  "are unknown here")
+        self.issue(number, IssueKind.UNSUPPORTED, "read_restart: particles from a restart file are not read; their "
+                                                  "sizes are unknown here")
 
     def cmd_include(self, number, args, directory):
         if len(args) != 1:
@@ -367,8 +369,8 @@ class _Reader:
         elif target == "group" and ident == "all":
             types = list(self.created_types)
         else:
-            self.issue(number, IssueKind.UNSUPPORTED, f"set {target} {ident}: only 'set type T' and 'set group all' are "
-                                                      "interpreted")
+            self.issue(number, IssueKind.UNSUPPORTED, f"set {target} {ident}: only 'set type T' and 'set group all' "
+                                                      "are interpreted")
             return
         for key, value in zip(rest[::2], rest[1::2]):
             if key in ("diameter", "density"):
@@ -406,30 +408,32 @@ class _Reader:
             return
         model.group, model.fix_id = group, fix_id
         if group != "all":
-            self.issue(number, IssueKind.INFO, f"{source} acts on group {group!r}; groups are not tracked: every particle "
-                                               "type is analysed against it")
+            self.issue(number, IssueKind.INFO, f"{source} acts on group {group!r}; groups are not tracked: every "
+                                               "particle type is analysed against it")
         if model.wall_style != "mesh":
             self.model.walls.append(model)
             return
         if self.wall_fixes_of_mesh_style:
             self.issue(number, IssueKind.WARNING, f"{source}: a second wall/gran of mesh style (the first is fix "
-                                                  f"{self.wall_fixes_of_mesh_style[0]}); LIGGGHTS 3.8 stops: 'More than one "
-                                                  "wall of type 'mesh' is not supported' (fix_wall_gran.cpp line 634)")
+                                                  f"{self.wall_fixes_of_mesh_style[0]}); LIGGGHTS 3.8 stops: 'More "
+                                                  "than one wall of type 'mesh' is not supported' (fix_wall_gran.cpp "
+                                                  "line 634)")
         self.wall_fixes_of_mesh_style.append(fix_id)
         for mesh_id in model.mesh_id.split():
             mesh = self.model.meshes.get(mesh_id)
             if mesh is None:
-                self.issue(number, IssueKind.WARNING, f"{source}: mesh {mesh_id!r} is not a fix mesh/surface defined above "
-                                                      "(LIGGGHTS: 'could not find fix mesh id you provided'); not analysed")
+                self.issue(number, IssueKind.WARNING, f"{source}: mesh {mesh_id!r} is not a fix mesh/surface defined "
+                                                      "above (LIGGGHTS: 'could not find fix mesh id you provided'); "
+                                                      "not analysed")
                 continue
             if mesh.atom_type is None:
-                self.issue(number, IssueKind.WARNING, f"{source}: mesh {mesh_id} (line {mesh.line}) has no valid 'type'; "
-                                                      "its contact is not analysed")
+                self.issue(number, IssueKind.WARNING, f"{source}: mesh {mesh_id} (line {mesh.line}) has no valid "
+                                                      "'type'; its contact is not analysed")
                 continue
             if mesh.error:
-                self.issue(number, IssueKind.INFO, f"{source}: mesh {mesh_id} (line {mesh.line}): its file could not be "
-                                                   f"read, so its geometry is unknown; its face contact (material type "
-                                                   f"{mesh.atom_type}) is analysed")
+                self.issue(number, IssueKind.INFO, f"{source}: mesh {mesh_id} (line {mesh.line}): its file could not "
+                                                   "be read, so its geometry is unknown; its face contact (material "
+                                                   f"type {mesh.atom_type}) is analysed")
             entry = ContactModel(source=f"{source} mesh {mesh_id}", line=number, model=model.model,
                                  tangential=model.tangential, settings=dict(model.settings),
                                  wall_type=mesh.atom_type, wall_style="mesh", group=group, fix_id=fix_id,
@@ -467,8 +471,9 @@ class _Reader:
                         for w in args[k + 2:k + 5] + [args[k + 6]]]
                 if None not in vals:
                     if math.hypot(*vals[:3]) < ROTATE_AXIS_MIN:
-                        self.issue(number, IssueKind.WARNING, f"{where}: rotate axis of magnitude < {ROTATE_AXIS_MIN:g} "
-                                                              "(LIGGGHTS: 'illegal magnitude of rotation axis'); ignored")
+                        self.issue(number, IssueKind.WARNING, f"{where}: rotate axis of magnitude < "
+                                                              f"{ROTATE_AXIS_MIN:g} (LIGGGHTS: 'illegal magnitude of "
+                                                              "rotation axis'); ignored")
                     else:
                         mesh.transforms.append(("rotate", tuple(vals)))
                 k += 7
@@ -485,8 +490,8 @@ class _Reader:
                 if k + n >= len(args):
                     self.issue(number, IssueKind.WARNING, f"{where}: keyword {key!r} needs {n} value(s)")
                     break
-                self.issue(number, IssueKind.INFO, f"{where}: {key} {' '.join(args[k + 1:k + 1 + n])} is not used by the "
-                                                   "normal-contact analysis")
+                self.issue(number, IssueKind.INFO, f"{where}: {key} {' '.join(args[k + 1:k + 1 + n])} is not used by "
+                                                   "the normal-contact analysis")
                 k += 1 + n
             else:
                 self.issue(number, IssueKind.INFO, f"{where}: keyword {key!r} not interpreted")
@@ -508,10 +513,11 @@ class _Reader:
             if not np.isfinite(mesh.triangles).all():
                 mesh.error = "the transforms give non-finite coordinates"
                 mesh.triangles = None
-                self.issue(number, IssueKind.WARNING, f"{where}: move/rotate/scale give non-finite coordinates; geometry "
-                                                      "not used")
+                self.issue(number, IssueKind.WARNING, f"{where}: move/rotate/scale give non-finite coordinates; "
+                                                      "geometry not used")
             elif not np.isfinite(triangle_normals(mesh.triangles)).all():
-                self.issue(number, IssueKind.INFO, f"{where}: {mesh.file} has facets without area (LIGGGHTS may refuse them)")
+                self.issue(number, IssueKind.INFO, f"{where}: {mesh.file} has facets without area (LIGGGHTS may refuse "
+                                                   "them)")
         if fix_id in self.model.meshes:
             self.issue(number, IssueKind.INFO, f"{where}: fix id {fix_id} defined again (line "
                                                f"{self.model.meshes[fix_id].line}); the last one is used")
@@ -523,7 +529,8 @@ class _Reader:
         where = f"fix {fix_id} check/timestep/gran"
         k = 1 if args[:1] == ["check_every_time"] else 0
         if len(args) < k + 3:
-            self.issue(number, IssueKind.WARNING, f"{where}: needs N, the Rayleigh and the Hertz fraction; not interpreted")
+            self.issue(number, IssueKind.WARNING, f"{where}: needs N, the Rayleigh and the Hertz fraction; not "
+                                                  "interpreted")
             return
         every = self.integer(number, args[k], f"{where} N")
         fr = self.number(number, args[k + 1], f"{where} Rayleigh fraction", sane="property")
@@ -596,8 +603,8 @@ class _Reader:
                                                f"{self.model.properties[name].line}); LIGGGHTS refuses a second fix of "
                                                "the same name; the last one is analysed")
         if name in MODEL_PROPERTIES:
-            self.issue(number, IssueKind.INFO, f"property/global {name}: read (cohesion / rolling-friction models); not "
-                                               "used by the normal-contact analysis")
+            self.issue(number, IssueKind.INFO, f"property/global {name}: read (cohesion / rolling-friction models); "
+                                               "not used by the normal-contact analysis")
         elif name not in CONTACT_PROPERTIES:
             self.issue(number, IssueKind.INFO, f"property/global {name}: not used by the normal-contact analysis")
         self.model.properties[name] = prop
@@ -605,7 +612,8 @@ class _Reader:
 
     def fix_particle_template(self, number, fix_id, group, style, args, directory):
         if not args:
-            self.issue(number, IssueKind.WARNING, f"fix {fix_id} particletemplate/sphere: needs a seed; not interpreted")
+            self.issue(number, IssueKind.WARNING, f"fix {fix_id} particletemplate/sphere: needs a seed; not "
+                                                  "interpreted")
             return
         atom_type, radius, density = 1, None, None
         k = 1
@@ -625,12 +633,13 @@ class _Reader:
                     and k + 1 < len(args):
                 k += 2
             else:
-                self.issue(number, IssueKind.INFO, f"fix {fix_id} particletemplate/sphere: keyword {key!r} not interpreted")
+                self.issue(number, IssueKind.INFO, f"fix {fix_id} particletemplate/sphere: keyword {key!r} not "
+                                                   "interpreted")
                 k += 1
         if atom_type is None or radius is None or density is None:
             missing = [n for n, v in (("atom_type", atom_type), ("radius", radius), ("density", density)) if v is None]
-            self.issue(number, IssueKind.WARNING, f"fix {fix_id} particletemplate/sphere: no valid {', '.join(missing)}; "
-                                                  "not analysed")
+            self.issue(number, IssueKind.WARNING, f"fix {fix_id} particletemplate/sphere: no valid "
+                                                  f"{', '.join(missing)}; not analysed")
             return
         bad = [f"{n} = {v!r}" for n, v in (("radius", radius[0]), ("density", density)) if not v > 0]
         if bad:
@@ -648,9 +657,9 @@ class _Reader:
         if style in ("uniform", "gaussian", "lognormal") and k + 4 < len(args):
             a = self.number(number, args[k + 3], f"fix {fix_id} radius {style} parameter 1")
             b = self.number(number, args[k + 4], f"fix {fix_id} radius {style} parameter 2")
-            self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius {style} is refused by LIGGGHTS 3.8 PUBLIC (only "
-                                                  "'radius constant'; use several templates and particledistribution/"
-                                                  f"discrete); analysed over its range")
+            self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius {style} is refused by LIGGGHTS 3.8 PUBLIC "
+                                                  "(only 'radius constant'; use several templates and "
+                                                  "particledistribution/discrete); analysed over its range")
             if a is None or b is None:
                 return None, k + 5
             if style == "uniform":
@@ -665,12 +674,13 @@ class _Reader:
                 self.issue(number, IssueKind.INFO, f"fix {fix_id}: lognormal radius analysed over exp(mu +- "
                                                    f"{GAUSSIAN_SIGMAS:g} sigma)")
             if not (rng[0] > 0 and rng[1] >= rng[0]):
-                self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius range {rng} is not a range of positive radii")
+                self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius range {rng} is not a range of positive "
+                                                      "radii")
                 return None, k + 5
             lo, hi = SANE_RANGES["radius"]
             if not (lo <= rng[0] and rng[1] <= hi):
-                self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius range ({rng[0]:g}, {rng[1]:g}) m is outside the "
-                                                      f"sane range [{lo:g}, {hi:g}] m; not analysed")
+                self.issue(number, IssueKind.WARNING, f"fix {fix_id}: radius range ({rng[0]:g}, {rng[1]:g}) m is "
+                                                      f"outside the sane range [{lo:g}, {hi:g}] m; not analysed")
                 return None, k + 5
             return rng, k + 5
         self.issue(number, IssueKind.UNSUPPORTED, f"fix {fix_id}: radius {style} not interpreted")
@@ -685,8 +695,8 @@ class _Reader:
             return
         pairs = args[2:]
         if len(pairs) != 2 * n:
-            self.issue(number, IssueKind.WARNING, f"fix {fix_id}: {n} templates need {2 * n} arguments (id weight), got "
-                                                  f"{len(pairs)}; not interpreted")
+            self.issue(number, IssueKind.WARNING, f"fix {fix_id}: {n} templates need {2 * n} arguments (id weight), "
+                                                  f"got {len(pairs)}; not interpreted")
             return
         for template, weight in zip(pairs[::2], pairs[1::2]):
             if template not in self.templates:
@@ -704,7 +714,8 @@ class _Reader:
             self.model.gravity_m_per_s2 = abs(g)
             self.model.gravity_vector = tuple(vec)
         else:
-            self.issue(number, IssueKind.UNSUPPORTED, f"fix {fix_id} gravity: only 'gravity g vector x y z' is interpreted")
+            self.issue(number, IssueKind.UNSUPPORTED, f"fix {fix_id} gravity: only 'gravity g vector x y z' is "
+                                                      "interpreted")
 
 
     # ---- contact models ------------------------------------------------------------------------------
@@ -716,10 +727,10 @@ class _Reader:
         while k < len(words):
             key = words[k]
             if wall and first_setting and not order_warned and key in WALL_ORDER_KEYWORDS:
-                self.issue(number, IssueKind.WARNING, f"{source}: {key!r} comes after the model setting {first_setting!r}; "
-                                                      "LIGGGHTS 3.8 stops ('Unknown argument or wrong keyword order', "
-                                                      "fix_wall_gran_base.h line 131): wall keywords go before the model's "
-                                                      "on/off settings")
+                self.issue(number, IssueKind.WARNING, f"{source}: {key!r} comes after the model setting "
+                                                      f"{first_setting!r}; LIGGGHTS 3.8 stops ('Unknown argument or "
+                                                      "wrong keyword order', fix_wall_gran_base.h line 131): wall "
+                                                      "keywords go before the model's on/off settings")
                 order_warned = True
             if key in ("model", "tangential", "cohesion", "rolling_friction", "surface") and k + 1 < len(words):
                 value = words[k + 1]
@@ -732,8 +743,8 @@ class _Reader:
                     self.issue(number, IssueKind.UNSUPPORTED, f"{source}: cohesion {value} changes the normal force; "
                                                               "its effect on e is not included")
                 elif key == "rolling_friction" and value != "off":
-                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: rolling_friction {value} is not interpreted (its "
-                                                              "torque changes the rebound spin, not e)")
+                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: rolling_friction {value} is not interpreted "
+                                                              "(its torque changes the rebound spin, not e)")
                 elif key == "surface" and value != "default":
                     self.issue(number, IssueKind.UNSUPPORTED, f"{source}: surface {value} is not interpreted")
                 k += 2
@@ -756,16 +767,16 @@ class _Reader:
                     return None
                 ids = words[k + 1:k + 1 + n_meshes]
                 if len(ids) < n_meshes:
-                    self.issue(number, IssueKind.WARNING, f"{source}: n_meshes {n_meshes} but {len(ids)} mesh ids follow "
-                                                          "'meshes'; not interpreted")
+                    self.issue(number, IssueKind.WARNING, f"{source}: n_meshes {n_meshes} but {len(ids)} mesh ids "
+                                                          "follow 'meshes'; not interpreted")
                     return None
                 found.mesh_id = " ".join(ids)  # all ids of the fix; wall_gran() makes one entry per id
                 k += 1 + n_meshes
             elif wall and key in WALL_KEYWORD_ARGS and k + WALL_KEYWORD_ARGS[key] < len(words):
                 n = WALL_KEYWORD_ARGS[key]
                 if key != "track_energy":
-                    self.issue(number, IssueKind.INFO, f"{source}: {key} {' '.join(words[k + 1:k + 1 + n])} is not used by "
-                                                       "the normal-contact analysis")
+                    self.issue(number, IssueKind.INFO, f"{source}: {key} {' '.join(words[k + 1:k + 1 + n])} is not "
+                                                       "used by the normal-contact analysis")
                 k += 1 + n
             elif wall and key == "contact_area" and k + 1 < len(words):
                 k += 3 if words[k + 1] == "constant" and k + 2 < len(words) else 2
@@ -787,7 +798,8 @@ class _Reader:
             return None
         refused = [k for k in law.settings_refused if found.settings.get(k)]
         if refused:
-            self.issue(number, IssueKind.UNSUPPORTED, f"{source}: model {law.name} with {refused[0]} on is not interpreted")
+            self.issue(number, IssueKind.UNSUPPORTED, f"{source}: model {law.name} with {refused[0]} on is not "
+                                                      "interpreted")
             return None
         others = {k for other in LAWS.values() for k in other.settings_used} - set(law.settings_used)
         for key in sorted(others & set(found.settings)):
@@ -795,8 +807,8 @@ class _Reader:
                                                "analysis")
         if wall and found.wall_style == "mesh":
             if not found.mesh_id:
-                self.issue(number, IssueKind.WARNING, f"{source}: mesh wall without 'n_meshes N meshes id ...' (LIGGGHTS "
-                                                      "stops); not interpreted")
+                self.issue(number, IssueKind.WARNING, f"{source}: mesh wall without 'n_meshes N meshes id ...' "
+                                                      "(LIGGGHTS stops); not interpreted")
                 return None
             return found
         if wall and found.wall_type is None:
@@ -819,15 +831,15 @@ class _Reader:
         found.wall_type = self.integer(number, words[k + 2], f"{source} primitive type")
         style = words[k + 3]
         if style not in PRIMITIVE_WALL_ARGS:
-            self.issue(number, IssueKind.UNSUPPORTED, f"{source}: primitive wall {style!r} is not a LIGGGHTS 3.8 primitive "
-                                                      f"({', '.join(PRIMITIVE_WALL_ARGS)}; LIGGGHTS stops: 'unknown "
-                                                      "primitive wall style')")
+            self.issue(number, IssueKind.UNSUPPORTED, f"{source}: primitive wall {style!r} is not a LIGGGHTS 3.8 "
+                                                      f"primitive ({', '.join(PRIMITIVE_WALL_ARGS)}; LIGGGHTS stops: "
+                                                      "'unknown primitive wall style')")
             return None
         n = PRIMITIVE_WALL_ARGS[style]
         given = words[k + 4:k + 4 + n]
         if len(given) < n:
-            self.issue(number, IssueKind.WARNING, f"{source}: primitive {style} needs {n} argument(s), got {len(given)} "
-                                                  "(LIGGGHTS: 'not enough arguments for primitive wall')")
+            self.issue(number, IssueKind.WARNING, f"{source}: primitive {style} needs {n} argument(s), got "
+                                                  f"{len(given)} (LIGGGHTS: 'not enough arguments for primitive wall')")
             return None
         names = ("offset",) if n == 1 else ("radius", "centre c1", "centre c2")
         values = [self.number(number, w, f"{source} {style} {name}", sane="property") for w, name in zip(given, names)]

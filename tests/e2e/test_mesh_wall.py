@@ -2,7 +2,7 @@
 exactly as on a primitive zplane of the same material (real LIGGGHTS, model hooke, dt 1e-7 s).
 
 Why identical: LIGGGHTS computes a face contact as a plane contact with the particle's radius and
-mass (see the module docstring of mastercurve.io.deckread: tri_mesh_I.h resolveFaceContactBary,
+mass (see docs/walls.md: tri_mesh_I.h resolveFaceContactBary,
 fix_wall_gran_base.h compute_force).  For a face in z = 0 with normal (0, 0, 1) every operation
 gives the same double as the plane's, so the final frame is compared for exact equality
 (tolerance 0: all 17 printed digits).  The sphere lands inside a face (barycentric coordinates

@@ -11,6 +11,7 @@ import pytest
 
 from mastercurve.cli.check import analyse_contacts, check_deck
 from mastercurve.io.deckexpr import ExpressionError, evaluate
+from mastercurve.io.deckmodel import IssueKind
 from mastercurve.io.deckread import DeckReadError, read_deck
 from mastercurve.physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m
 from mastercurve.physics.linear import exact_rebound, restitution_no_gravity, sphere_mass_kg
@@ -75,7 +76,7 @@ def test_hooke_stiffness_absolute_deck():
         "hooke/stiffness", 2, "zplane", True, False)
     (sp,) = deck.species
     assert (sp.atom_type, sp.radius_min_m, sp.radius_max_m, sp.density_kg_per_m3) == (1, 0.001, 0.001, 2500.0)
-    assert not [i for i in deck.issues if i.kind in ("warning", "unsupported")]
+    assert not [i for i in deck.issues if i.kind in (IssueKind.WARNING, IssueKind.UNSUPPORTED)]
 
 
 def test_mass_scaled_deck_and_single_letter_variables():

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from mastercurve.cli.check import check_deck
+from mastercurve.io.deckmodel import IssueKind
 from mastercurve.io.deckread import PRIMITIVE_WALL_ARGS, read_deck
 
 DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
@@ -21,7 +22,7 @@ def issues_at(deck, line):
 
 
 def no_problems(deck):
-    return [(i.line, i.message) for i in deck.issues if i.kind in ("warning", "unsupported")]
+    return [(i.line, i.message) for i in deck.issues if i.kind in (IssueKind.WARNING, IssueKind.UNSUPPORTED)]
 
 
 def test_mesh_chute_deck():
