@@ -12,7 +12,7 @@ import pytest
 from mastercurve.cli.check import analyse_contacts, check_deck
 from mastercurve.io.deckexpr import ExpressionError, evaluate
 from mastercurve.io.deckmodel import IssueKind
-from mastercurve.io.deckread import DeckReadError, read_deck
+from mastercurve.io.deckread import FIX_STYLE_PREFIXES, FIX_STYLES, NEUTRAL_FIXES, DeckReadError, read_deck
 from mastercurve.physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m
 from mastercurve.physics.linear import exact_rebound, restitution_no_gravity, sphere_mass_kg
 
@@ -217,3 +217,17 @@ def test_continuation_joins_as_liggghts_does(tmp_path):
     deck = read_deck(path)
     assert deck.timestep_s == 1e-6  # '1e-' + '6'; 'timestep 5' was swallowed by the comment
     assert deck.units == "si"
+
+
+def test_every_fix_style_of_the_table_reaches_its_handler(tmp_path):
+    # each style of FIX_STYLES, and a suffixed style of each family, on a line of its own with no arguments
+    styles = sorted(FIX_STYLES) + [prefix + "/suffix" for prefix in FIX_STYLE_PREFIXES]
+    path = tmp_path / "fixes.in"
+    path.write_text("".join(f"fix f{k} all {style}\n" for k, style in enumerate(styles)) + "fix u all no/such\n")
+    deck = read_deck(path)
+    refused = [i.line for i in deck.issues if "fix style not interpreted" in i.message]
+    assert refused == [len(styles) + 1]  # only the unknown style
+    named = {i.line for i in deck.issues}
+    for line, style in enumerate(styles, start=1):
+        # a neutral fix is silent; every other handler names what its missing arguments are
+        assert (line in named) == (style not in NEUTRAL_FIXES), style
