@@ -151,7 +151,6 @@ class _Reader:
         self.include_stack.pop()
         self.file = outer
 
-
     # ---- numbers ------------------------------------------------------------------------------------
     def number(self, number, word, what, sane=None):
         """A finite float from a deck word, or None with an issue naming ``what``, the line and the value.
@@ -222,7 +221,6 @@ class _Reader:
         else:
             shown = command if len(command) <= 40 else command[:40] + "..."
             self.issue(number, IssueKind.UNSUPPORTED, f"command {shown!r} is not interpreted")
-
 
     def cmd_variable(self, number, args, directory):
         self.variables.define(number, args)
@@ -348,7 +346,6 @@ class _Reader:
         if model is not None:
             self.model.pair = model
 
-
     def cmd_create_atoms(self, number, args, directory):
         if not args:
             self.issue(number, IssueKind.WARNING, "create_atoms: needs an atom type")
@@ -380,7 +377,6 @@ class _Reader:
                         self.type_sizes.setdefault(t, {"line": number})[key] = x
             else:
                 self.issue(number, IssueKind.INFO, f"set {key}: not used by the contact analysis")
-
 
     def cmd_fix(self, number, args, directory):
         """``fix ID group style args``: to the handler of ``style`` in ``FIX_STYLES`` (or ``FIX_STYLE_PREFIXES``)."""
@@ -439,7 +435,6 @@ class _Reader:
                                  wall_type=mesh.atom_type, wall_style="mesh", group=group, fix_id=fix_id,
                                  mesh_id=mesh_id, mesh=mesh, cohesion=model.cohesion)
             self.model.walls.append(entry)
-
 
     def fix_mesh_surface(self, number, fix_id, group, style, args, directory):
         """``fix ID group mesh/surface file F [type T] [...] [move ...] [rotate ...] [scale s] [...]``."""
@@ -523,7 +518,6 @@ class _Reader:
                                                f"{self.model.meshes[fix_id].line}); the last one is used")
         self.model.meshes[fix_id] = mesh
 
-
     def fix_check_timestep(self, number, fix_id, group, style, args, directory):
         """``fix ID group check/timestep/gran [check_every_time] N f_rayleigh f_hertz [warn ..] [vmax v]``."""
         where = f"fix {fix_id} check/timestep/gran"
@@ -551,7 +545,6 @@ class _Reader:
         self.model.timestep_checks.append(TimestepCheck(fix_id=fix_id, line=number, every=every,
                                                         fraction_rayleigh_limit=fr, fraction_hertz_limit=fh,
                                                         vmax_m_per_s=abs(vmax)))
-
 
     def fix_property_global(self, number, fix_id, group, style, args, directory):
         if len(args) < 2:
@@ -608,7 +601,6 @@ class _Reader:
         elif name not in CONTACT_PROPERTIES:
             self.issue(number, IssueKind.INFO, f"property/global {name}: not used by the normal-contact analysis")
         self.model.properties[name] = prop
-
 
     def fix_particle_template(self, number, fix_id, group, style, args, directory):
         if not args:
@@ -704,7 +696,6 @@ class _Reader:
                                                       "sphere defined above")
             self.number(number, weight, f"fix {fix_id} weight of {template}")
 
-
     def fix_gravity(self, number, fix_id, group, style, args, directory):
         if len(args) >= 5 and args[1] == "vector":
             g = self.number(number, args[0], f"fix {fix_id} gravity magnitude", sane="gravity")
@@ -716,7 +707,6 @@ class _Reader:
         else:
             self.issue(number, IssueKind.UNSUPPORTED, f"fix {fix_id} gravity: only 'gravity g vector x y z' is "
                                                       "interpreted")
-
 
     # ---- contact models ------------------------------------------------------------------------------
     def contact_model(self, number, source, args, wall=False):
