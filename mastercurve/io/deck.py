@@ -19,8 +19,9 @@ import pandas as pd
 
 from ..models import LAWS, SCENES, TANGENTIAL_LAWS
 from .deckvalues import FileName, Table, pair_table  # noqa: F401 (the value types of a deck)
+from .resources import templates_dir
 
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "liggghts_templates"
+TEMPLATE_DIR = templates_dir()  # liggghts_templates/ of the repository or the wheel's copy (io.resources)
 BATCH_TEMPLATE = "batch.in"
 PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 _FILE_NAME = re.compile(r"^[A-Za-z0-9_]+\.[A-Za-z0-9]+$")

@@ -50,7 +50,9 @@ from ..physics.linear import exact_rebound
 from ..physics.paper import PAPER_DT_S
 from ..pipeline.plan import plan_cases
 
-REPO = Path(__file__).resolve().parents[2]  # the repository (mastercurve/studies/bench.py)
+# The repository whose pipeline is measured (Snakefile, config/, workflow/): the checkout of an editable
+# install (make bench).  An installed wheel has no repository around it: main() says so.
+REPO = Path(__file__).resolve().parents[2]
 PAPER_CONFIG = REPO / "config" / "paper.yaml"
 PAPER_METHOD_SAMPLE = 4  # cases run the paper's way
 PAPER_METHOD_STEPS = 2_000_000  # steps measured per sampled case (of about 9e7 for a whole drop)
@@ -415,6 +417,9 @@ def main(argv=None):
     parser.add_argument("--out", default="results/bench.json")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args(argv)
+    if not (REPO / "Snakefile").is_file():
+        parser.error(f"the benchmark measures the repository's pipeline, and {REPO} holds no Snakefile: run it "
+                     "from a checkout with the package installed editable (make bench), not from a wheel")
     print(report(run(args.out, args.repeats)))
 
 

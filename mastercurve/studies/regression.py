@@ -87,7 +87,8 @@ def settings_digest(settings):
 def sources_digest(root, patterns=SOURCE_PATTERNS):
     """SHA-256 over the relative paths and contents of the files under ``root`` matching ``patterns``."""
     digest = hashlib.sha256()
-    paths = sorted({f for p in patterns for f in glob.glob(os.path.join(root, p), recursive=True)})
+    # files only: liggghts_templates/* also matches the __pycache__ of its __init__.py (pyproject.toml)
+    paths = sorted({f for p in patterns for f in glob.glob(os.path.join(root, p), recursive=True) if os.path.isfile(f)})
     for path in paths:
         digest.update(os.path.relpath(path, root).encode() + b"\0")
         with open(path, "rb") as f:
