@@ -6,26 +6,18 @@ contact next to each (d e_t: LIGGGHTS minus the gross-sliding limit with its own
 normal restitution, at the test angle 75 deg, mu = 0.3, e = 0.5).
 """
 
-import importlib.util
-import shutil
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from mastercurve.physics import verlet3d as V
 
-pytestmark = pytest.mark.liggghts
+from e2e import behaviours  # tests/e2e/behaviours.py (tests/ is on sys.path: pyproject.toml)
 
-_spec = importlib.util.spec_from_file_location("behaviours", Path(__file__).with_name("behaviours.py"))
-behaviours = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(behaviours)
+pytestmark = pytest.mark.liggghts
 
 
 @pytest.fixture(scope="module")
-def rows(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def rows(tmp_path_factory, liggghts):
     rows = behaviours.table(200, tmp_path_factory.mktemp("behaviours"))
     print("\n" + behaviours.format_table(rows))
     return rows

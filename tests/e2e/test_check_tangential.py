@@ -1,8 +1,6 @@
 """End to end: the tangential table of ``mastercurve check`` (mastercurve.cli.friction) on real LIGGGHTS."""
 
 import math
-import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,13 +9,12 @@ from mastercurve.cli.check import analyse_contacts
 from mastercurve.cli.friction import format_tangential, tangential_check
 from mastercurve.io.deckread import read_deck
 
-pytestmark = pytest.mark.liggghts
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
+
+pytestmark = [pytest.mark.liggghts, pytest.mark.usefixtures("liggghts")]
 
 
 def _tables(name, speed, tmp_path):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
     deck = read_deck(DECKS / name)
     return tangential_check(deck, analyse_contacts(deck, speed), workdir=tmp_path)
 

@@ -10,9 +10,6 @@ default settings within 1e-4 (the light dashpot of e = 0.98 makes (a), (b) and t
 phase (e) small here; measured 1.9e-5).
 """
 
-import shutil
-from pathlib import Path
-
 import numpy as np
 import pytest
 import yaml
@@ -22,17 +19,17 @@ from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import rigid_rebound, sliding_threshold_angle
 
-pytestmark = pytest.mark.liggghts
+from conftest import REPO
 
-DATA = yaml.safe_load((Path(__file__).parents[2] / "config" / "chung_ooi_2011.yaml").read_text())["tests"][4]
+pytestmark = [pytest.mark.liggghts, pytest.mark.usefixtures("liggghts")]
+
+DATA = yaml.safe_load((REPO / "config" / "chung_ooi_2011.yaml").read_text())["tests"][4]
 N = 200  # steps per contact at the full speed
 
 
 @pytest.mark.parametrize("material", ["aluminium_oxide", "aluminium_alloy"])
 @pytest.mark.parametrize("td,lf", [(True, False), (False, True)])
 def test_chung_ooi_test4(tmp_path, material, td, lf):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
     mat = DATA["materials"][material]
     y, nu, rho = mat["youngs_Pa"], mat["poisson"], mat["density_kg_per_m3"]
     r, speed, mu, e = DATA["radius_m"], DATA["speed_m_per_s"], DATA["friction"], DATA["restitution"]

@@ -6,9 +6,6 @@ and 8 on ``oblique_spheres``, tests 1 and 2 with a time series dumped every step
 their reasons next to each assertion.
 """
 
-import shutil
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 import pytest
@@ -16,8 +13,9 @@ import pytest
 from mastercurve.io.batch import simulate_batch
 from mastercurve.studies.chung_ooi import PEAKS, impact_table, load_config, plan_impacts, replicate
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
-REPO = Path(__file__).resolve().parents[2]
 N = 200  # steps per contact here
 # LIGGGHTS' e with model hertz is first order: |e - e_ref| <= 0.24 / N for N >= 256 (models/hertz.py,
 # docs/hertz.md); at N = 200 measured 0.253 / N (e = 0.2, limitForce off)
@@ -25,9 +23,7 @@ E_N_CONSTANT = 0.3
 
 
 @pytest.fixture(scope="module")
-def table(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def table(tmp_path_factory, liggghts):
     work = tmp_path_factory.mktemp("chung")
     plan = plan_impacts(load_config(REPO / "config" / "chung_ooi_2011.yaml"), steps_per_contact=N,
                         tests=(1, 2, 3, 7, 8))

@@ -20,18 +20,17 @@ from mastercurve.io.dump import read_last_frame
 from mastercurve.models import LAWS
 from mastercurve.physics.integrator import restitution_from_frame
 
+from conftest import DECKS
+
 pytestmark = pytest.mark.liggghts
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
 MASTERCURVE = Path(sys.executable).with_name("mastercurve")
 SAME_RUN_TOLERANCE = 1e-12  # two LIGGGHTS runs of the same contact and dt (module docstring)
 G = 9.81
 
 
 @pytest.fixture(scope="module", autouse=True)
-def need_liggghts():
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def need_liggghts(liggghts):
     assert MASTERCURVE.exists(), f"console script not installed at {MASTERCURVE} (pip install -e .)"
 
 

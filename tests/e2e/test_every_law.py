@@ -19,7 +19,6 @@ One group per law (a new law adds its line to ``GROUPS`` and gets the test);
 
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 import yaml
@@ -27,8 +26,9 @@ import yaml
 from mastercurve.models import LAWS
 from mastercurve.pipeline.cases import read_cases
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
-REPO = Path(__file__).resolve().parents[2]
 N = 512
 MATERIAL = {"youngs_modulus": 5.0e7, "poisson_ratio": 0.3, "youngs_modulus_wall": 7.0e10, "poisson_ratio_wall": 0.3}
 GROUPS = {

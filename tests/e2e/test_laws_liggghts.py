@@ -5,7 +5,6 @@ about C / N) and its reference (closed form: 0; accurate RK4: < 3e-6).
 """
 
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +16,8 @@ from mastercurve.models import LAWS
 from mastercurve.pipeline.cases import CASE_COLUMNS, read_cases
 from mastercurve.studies.collapse import collapse_summary, collapse_table, own_group_laws, summary_key, table_columns
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 CONFIG = Path(__file__).with_name("laws_tiny.yaml")
 STEPS_PER_CONTACT = 1024  # as in laws_tiny.yaml, per the law's contact time
 # C is the largest N |e - e_ref| over each law's representative cases, rounded up; 25 % more for cases
@@ -30,9 +30,7 @@ pytestmark = pytest.mark.liggghts
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def run(tmp_path_factory, liggghts):
     workdir = tmp_path_factory.mktemp("laws")
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe), "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir), "--cores", "2",

@@ -17,7 +17,6 @@ law's ``C = 0.6`` at ``N = 512`` (measured constant 0.58, README "Accuracy").
 import copy
 import dataclasses
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -33,8 +32,9 @@ from mastercurve.pipeline.config import load_schema, validated_config
 from mastercurve.pipeline.plan import plan_cases
 from mastercurve.pipeline.references import compute_references
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
-REPO = Path(__file__).resolve().parents[2]
 N = 512
 
 # --- the module: a law is data plus pointers --------------------------------------------------------------

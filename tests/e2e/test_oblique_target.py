@@ -6,10 +6,8 @@ replica, table) at 200 steps per contact (the target runs 1000), and the
 convergence study on two settings.  Tolerances next to each assertion.
 """
 
-import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -19,20 +17,15 @@ from mastercurve.io.batch import simulate_batch
 from mastercurve.studies import impact_convergence as conv
 from mastercurve.studies.chung_ooi import impact_table, load_config, plan_impacts, replicate
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
-REPO = Path(__file__).resolve().parents[2]
 N = 200  # steps per contact here
 E_T_CONSTANT = 0.46  # LIGGGHTS' e_t error is about C / N, C <= 0.46 (results/oblique_convergence.json: 0.07-0.46)
 
 
-def _require_liggghts():
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
-
-
 @pytest.fixture(scope="module")
-def table(tmp_path_factory):
-    _require_liggghts()
+def table(tmp_path_factory, liggghts):
     work = tmp_path_factory.mktemp("oblique")
     plan = plan_impacts(load_config(REPO / "config" / "chung_ooi_2011.yaml"), steps_per_contact=N,
                         tests=(4, 5, 6))  # tests 1-3, 7, 8: tests/e2e/test_chung_ooi_1to8.py
@@ -74,8 +67,8 @@ def test_rolling_regime_is_not_the_rigid_limit(table):
     assert (t4["rebound_angle_liggghts"].abs() > 0.3).all()  # measured 0.48-5.5 deg (N = 200), signs both ways
 
 
+@pytest.mark.usefixtures("liggghts")
 def test_convergence_first_order_and_replica_identical(tmp_path):
-    _require_liggghts()
     settings = {k: conv.SETTINGS[k] for k in ("hooke e=0.5 textbook", "hertz e=0.5 textbook")}
     records = conv.convergence_study(settings, steps=(100, 200, 400), reference_steps=3200, workdir=tmp_path)
     assert records["replica_identical"].all()  # LIGGGHTS at every N: tolerance 0

@@ -1,7 +1,6 @@
 """End to end: `snakemake --cores 2` on a tiny config with the real LIGGGHTS binary."""
 
 import json
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -11,7 +10,8 @@ import pytest
 
 from mastercurve.pipeline.cases import CASE_COLUMNS, read_cases
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 TINY = Path(__file__).with_name("tiny.yaml")
 STEPS_PER_CONTACT = 512  # as in tiny.yaml
 # LIGGGHTS' scheme is first order in dt: |e - e_exact| ~ C / N with C about 0.6
@@ -29,9 +29,7 @@ def snakemake(workdir, *args):
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def run(tmp_path_factory, liggghts):
     workdir = tmp_path_factory.mktemp("pipeline")
     proc = snakemake(workdir)
     assert proc.returncode == 0, proc.stderr[-3000:]

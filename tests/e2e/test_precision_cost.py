@@ -8,8 +8,6 @@ steps, and log-log slopes compared with a generous tolerance (below); step count
 asserted exactly.
 """
 
-import shutil
-
 import numpy as np
 import pytest
 
@@ -26,9 +24,7 @@ pytestmark = pytest.mark.liggghts
 
 
 @pytest.fixture(scope="module")
-def records(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def records(tmp_path_factory, liggghts):
     import pandas as pd
     rows = []
     for n in LADDER:

@@ -6,7 +6,6 @@ run with that one fix as mesh/surface (the reader reports the style as not in 3.
 """
 
 import shutil
-from pathlib import Path
 
 import pytest
 
@@ -14,9 +13,9 @@ from mastercurve.io.datafile import read_data_file
 from mastercurve.io.deckread import read_deck
 from mastercurve.io.runner import run_liggghts
 
-pytestmark = pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
+from conftest import DECKS
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+pytestmark = pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
 
 
 @pytest.mark.parametrize("name", ["mesh_chute.in", "box_cohesion.in", "read_data.in"])

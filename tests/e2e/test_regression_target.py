@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 CONFIG = Path("config/regression.yaml")
 GOLDEN = Path("tests/golden/coefficients.json")
 
@@ -36,9 +37,7 @@ def row(stdout, name):
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def run(tmp_path_factory, liggghts):
     work = tmp_path_factory.mktemp("regression")
     for path in (CONFIG, GOLDEN):
         (work / path).parent.mkdir(parents=True, exist_ok=True)

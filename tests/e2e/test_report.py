@@ -17,7 +17,8 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 TINY = Path(__file__).with_name("tiny.yaml")
 # The figures of the pipeline (rule all) and of the studies (precision, hertz).
 FIGURES = {"master_curve.png", "sweeps.png", "parity.png", "work_precision.png", "master_curve_hertz.png"}
@@ -35,9 +36,7 @@ def snakemake(workdir, *args):
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def report(tmp_path_factory, liggghts):
     work = tmp_path_factory.mktemp("report")
     (work / "config").mkdir()
     shutil.copy(REPO / "config" / "hertz.yaml", work / "config" / "hertz.yaml")

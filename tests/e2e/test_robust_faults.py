@@ -7,7 +7,6 @@ tests/e2e/fake_liggghts_exit1.sh.
 """
 
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -21,10 +20,11 @@ from mastercurve.io.dump import DumpError
 from mastercurve.io.runner import BINARY_ENV, LiggghtsError
 from mastercurve.pipeline.plan import batch_name, plan_cases
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
 
 HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
 FAULT = HERE / "liggghts_fault.sh"
 EXIT1 = HERE / "fake_liggghts_exit1.sh"
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -53,9 +53,7 @@ FAULTS = [
 
 
 @pytest.fixture(scope="module")
-def plan():
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def plan(liggghts):
     return plan_cases(CONFIG)
 
 

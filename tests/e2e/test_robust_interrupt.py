@@ -10,7 +10,6 @@
 """
 
 import os
-import shutil
 from base64 import urlsafe_b64encode
 import signal
 import subprocess
@@ -20,10 +19,11 @@ from pathlib import Path
 
 import pytest
 
+from conftest import REPO
+
 pytestmark = pytest.mark.liggghts
 
 HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
 CONFIG = HERE / "interrupt.yaml"
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 TARGETS = ["results/cases.csv", "results/fit.json"]
@@ -77,9 +77,7 @@ def liggghts_running(pgid):
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def reference(tmp_path_factory, liggghts):
     workdir = tmp_path_factory.mktemp("uninterrupted")
     run(workdir)
     return workdir

@@ -16,7 +16,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 BAD = yaml.safe_load((REPO / "tests" / "fixtures" / "bad_configs.yaml").read_text())
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 GOOD = {"timestep": {"steps_per_contact": 64}, "sweep_groups": [],

@@ -7,8 +7,6 @@ is capped in every step above the lower angle of eq 7 of sliding.py
 (Hooke 60.95, ktToKnUser 46.40, Hertz 61.62 deg).
 """
 
-import shutil
-
 import numpy as np
 import pytest
 
@@ -18,7 +16,7 @@ from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import (hertz_kt_over_kn, liggghts_sliding_threshold_angle, rigid_rebound,
                                          sliding_threshold_angle)
 
-pytestmark = pytest.mark.liggghts
+pytestmark = [pytest.mark.liggghts, pytest.mark.usefixtures("liggghts")]
 
 YOUNGS, POISSON, DENSITY, DIAMETER, MU, SPEED = 7.0e10, 0.33, 2700.0, 0.01, 0.3, 3.9
 N = 200  # steps per contact at the full speed
@@ -33,8 +31,6 @@ def _setup(model, kt_to_kn=False, restitution=1.0):
 
 
 def _run(tmp_path, model, angles_deg, kt_to_kn=False):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
     spec, law = _setup(model, kt_to_kn)
     r, m = 0.5 * DIAMETER, sphere_mass_kg(DENSITY, DIAMETER)
     ang = np.radians(angles_deg)

@@ -11,7 +11,6 @@ MASTERCURVE_REQUIRE_SLURM=1 (CI as root does) to fail instead.
 """
 
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -24,7 +23,8 @@ import yaml
 from mastercurve.pipeline.plan import batch_names
 from slurm.cluster import SlurmCluster, SlurmUnavailable
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 SLURM_VENV = Path(os.environ.get("MASTERCURVE_SLURM_VENV", REPO / ".venv-slurm"))
 CONFIG = REPO / "config" / "config.yaml"
 PROFILE = REPO / "workflow" / "profiles" / "slurm"
@@ -71,9 +71,7 @@ def slurm_snakemake():
 
 
 @pytest.fixture(scope="module")
-def cluster(slurm_snakemake):
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
+def cluster(slurm_snakemake, liggghts):
     cluster = SlurmCluster(partition=DEFAULT_PARTITION)
     try:
         cluster.start()

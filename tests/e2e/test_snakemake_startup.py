@@ -15,7 +15,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 SLURM_CLIENTS = ("scontrol", "sinfo", "squeue", "sacct", "sacctmgr")
 RECORDER = """#!/bin/sh
 echo "$0 $*" >> "{calls}"

@@ -10,8 +10,6 @@ must give the same doubles for v, omega and x: tolerance 0 (the same IEEE
 operations in the same order; Debian's amd64 build has no FMA contraction).
 """
 
-import shutil
-
 import numpy as np
 import pytest
 
@@ -19,7 +17,7 @@ from mastercurve.io.impact3d import LawSpec, run_spheres, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 
-pytestmark = pytest.mark.liggghts
+pytestmark = [pytest.mark.liggghts, pytest.mark.usefixtures("liggghts")]
 
 # Chung & Ooi (2011) test-4 style material (alumina-like): E = 3.8e11 Pa would need
 # hard_particles as well; any E > 1e9 exercises it.  Aluminium-like here.
@@ -72,14 +70,8 @@ def _wall_cases():
     return np.vstack([v, v, v3]), np.vstack([w, w2, w2[:, ::-1]])
 
 
-def _require_liggghts():
-    if shutil.which("liggghts") is None:
-        pytest.fail("LIGGGHTS is not installed: end-to-end tests need the real binary (make install)")
-
-
 @pytest.mark.parametrize("model,e,td,lf,kt", SETTINGS)
 def test_wall_bit_for_bit(tmp_path, model, e, td, lf, kt):
-    _require_liggghts()
     spec = LawSpec(model, YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, e, 0.3, char_vel=SPEED,
                    tangential_damping=td, limit_force=lf, kt_to_kn=kt)
     v0, w0 = _wall_cases()
@@ -99,7 +91,6 @@ def test_wall_bit_for_bit(tmp_path, model, e, td, lf, kt):
 
 @pytest.mark.parametrize("model,e,td,lf,kt", SETTINGS)
 def test_spheres_bit_for_bit(tmp_path, model, e, td, lf, kt):
-    _require_liggghts()
     spec = LawSpec(model, YOUNGS, POISSON, 2.0e11, 0.29, e, 0.3, char_vel=SPEED, tangential_damping=td,
                    limit_force=lf, kt_to_kn=kt)
     rng = np.random.default_rng(14)
@@ -139,7 +130,6 @@ def test_setup_damping_kick_with_zero_friction(tmp_path):
     and the stick branch adds ``-gammat vtr`` (tangential_model_history.h:178, 212-217); every later
     step slips with a zero cap.  Measured on LIGGGHTS and reproduced bit for bit by the replica.
     """
-    _require_liggghts()
     spec = LawSpec("hooke", YOUNGS, POISSON, V.RIGID_WALL_YOUNGS_PA, POISSON, 0.5, 0.0, char_vel=SPEED)
     r, m = 0.5 * DIAMETER, sphere_mass_kg(DENSITY, DIAMETER)
     ang = np.radians([20.0, 60.0])

@@ -4,7 +4,6 @@ Tolerances are stated inline; flags, statuses and messages are compared exactly.
 """
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,7 +21,8 @@ from mastercurve.physics.paper import restitution_eq11, restitution_eq14_of_pi
 from mastercurve.models import LAWS
 from mastercurve.pipeline.plan import DEFAULT_STEPS_PER_CONTACT
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 TARGETS = np.array([0.999, 0.99, 0.9, 0.7, 0.5, 0.3, 0.1, 0.03, 0.01, 1e-3])
 
 

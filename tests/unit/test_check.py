@@ -9,7 +9,6 @@ that level as its parameters move).
 """
 
 import math
-from pathlib import Path
 
 import pytest
 
@@ -22,7 +21,8 @@ from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, co
                                        hertz_rebound, hertz_stiffness_parameters, restitution_hertz)
 from mastercurve.physics.linear import sphere_mass_kg
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
+
 REFERENCE_ERROR = 3e-6
 ROUND_TRIP = 1e-6
 

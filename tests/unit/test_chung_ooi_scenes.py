@@ -1,7 +1,6 @@
 """Chung & Ooi's tests 1-3, 7, 8 without LIGGGHTS: closed forms, the time-series peaks, the plan, the replica's series."""
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,7 +12,9 @@ from mastercurve.physics.hertz import HERTZ_CONTACT_CONSTANT, hertz_elastic_impa
 from mastercurve.physics.sliding import rigid_pair_rebound, rigid_rebound
 from mastercurve.studies.chung_ooi import load_config, plan_impacts
 
-CONFIG = Path(__file__).parents[2] / "config" / "chung_ooi_2011.yaml"
+from conftest import REPO
+
+CONFIG = REPO / "config" / "chung_ooi_2011.yaml"
 
 
 def test_hertz_elastic_impact_consistent():

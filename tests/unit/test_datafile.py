@@ -2,14 +2,14 @@
 written by Debian's LIGGGHTS 3.8.0 (write_data); values are compared exactly (the same text gives the
 same double)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from mastercurve.io.datafile import DataFileError, read_data_file
 
-FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "decks" / "particles.data"
+from conftest import DECKS
+
+FIXTURE = DECKS / "particles.data"
 HEADER = "LAMMPS data file\n\n{n} atoms\n2 atom types\n\n-1 1 xlo xhi\n-1 1 ylo yhi\n-1 1 zlo zhi\n\nAtoms # sphere\n\n"
 
 

@@ -15,7 +15,7 @@ from mastercurve.io.deckread import DeckReadError, read_deck
 from mastercurve.physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m
 from mastercurve.physics.linear import exact_rebound, restitution_no_gravity, sphere_mass_kg
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
 
 
 def no_vars(name, depth):

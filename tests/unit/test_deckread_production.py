@@ -6,14 +6,13 @@ geometry computed from them states its tolerance.
 
 import math
 import re
-from pathlib import Path
 
 import pytest
 
 from mastercurve.cli.check import check_deck
 from mastercurve.io.deckread import PRIMITIVE_WALL_ARGS, read_deck
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
 
 
 def issues_at(deck, line):

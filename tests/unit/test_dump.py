@@ -1,13 +1,13 @@
 """Dump parsing: columns by name, rows by id, loud on anything odd."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from mastercurve.io.dump import DumpError, read_frames, read_last_frame
 
-FIXTURE = Path(__file__).parents[1] / "fixtures" / "good.dump"
+from conftest import FIXTURES
+
+FIXTURE = FIXTURES / "good.dump"
 GOOD = FIXTURE.read_text()
 
 

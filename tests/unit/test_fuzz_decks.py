@@ -36,7 +36,8 @@ from mastercurve import models
 from mastercurve.cli import main as cli
 from mastercurve.physics.linear import Rebound
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
+
 N_MUTATIONS = 400
 N_SUBPROCESS = 4
 TIMEOUT_S = 20  # per mutation; a clean deck takes well under a second

@@ -1,12 +1,12 @@
 """LIGGGHTS' loop-time lines (mastercurve.io.liggghts_log) on a committed log excerpt."""
 
-from pathlib import Path
-
 import pytest
 
 from mastercurve.io.liggghts_log import LoopTime, loop_times, stepping_seconds
 
-FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "two_runs.liggghts.log"
+from conftest import FIXTURES
+
+FIXTURE = FIXTURES / "two_runs.liggghts.log"
 
 
 def test_reads_every_run():

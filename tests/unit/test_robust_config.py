@@ -8,7 +8,6 @@ through ``snakemake --dry-run``.
 
 import copy
 import re
-from pathlib import Path
 
 import pytest
 import yaml
@@ -17,7 +16,8 @@ from snakemake.utils import update_config
 from mastercurve.pipeline.config import coerce_numbers, config_errors, key_path, load_schema, validated_config
 from mastercurve.pipeline.plan import ConfigError, plan_cases
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 SCHEMA = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
 DEFAULT = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 BAD = yaml.safe_load((REPO / "tests" / "fixtures" / "bad_configs.yaml").read_text())

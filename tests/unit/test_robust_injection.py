@@ -9,7 +9,6 @@ with numbers (and the generated dump names) in the placeholders, and nothing els
 import copy
 import io
 import re
-from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -19,7 +18,8 @@ from mastercurve.io.deck import BATCH_TEMPLATE, PLACEHOLDER, DeckError, read_tem
 from mastercurve.models import LAWS, SCENES
 from mastercurve.pipeline.plan import ConfigError, plan_cases
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 SCHEMA = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
 GROUP = {"name": "g", "kappa": 1.0e4, "rho": 2500.0, "diameter": 0.001, "Pi": [0.0, 0.5]}
 BASE = {"timestep": {"steps_per_contact": 64}, "min_batches": 1, "groups": [GROUP]}

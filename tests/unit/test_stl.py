@@ -2,14 +2,15 @@
 compared exactly (17 digits give the same double); binary files hold float32, compared to float32."""
 
 import struct
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from mastercurve.io.stl import StlError, plane_triangles, read_stl, write_stl
 
-MESHES = Path(__file__).resolve().parents[1] / "fixtures" / "decks" / "meshes"
+from conftest import DECKS
+
+MESHES = DECKS / "meshes"
 
 
 def test_ascii_round_trip_is_exact(tmp_path):
