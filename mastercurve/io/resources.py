@@ -23,9 +23,16 @@ def templates_dir():
     A real directory: LIGGGHTS reads a deck's meshes and included decks from
     the file system, and pip installs a wheel unpacked.  An installation that
     cannot give one (the package imported from a zip file) raises
-    ``RuntimeError`` naming what it got.
+    ``RuntimeError`` naming what it got; a checkout imported without being
+    installed (``PYTHONPATH=.``) has no ``mastercurve.templates`` and raises
+    ``ModuleNotFoundError`` saying how to install it.
     """
-    root = resources.files(TEMPLATES_PACKAGE)
+    try:
+        root = resources.files(TEMPLATES_PACKAGE)
+    except ModuleNotFoundError:
+        raise ModuleNotFoundError(f"no {TEMPLATES_PACKAGE} (the LIGGGHTS templates): install mastercurve with pip "
+                                  "(make install, or pip install .); pyproject.toml maps liggghts_templates/ "
+                                  "into the package", name=TEMPLATES_PACKAGE) from None
     if not isinstance(root, Path):
         raise RuntimeError(f"{TEMPLATES_PACKAGE} is at {root!r}, not in a directory: install mastercurve with pip "
                            "(an unpacked wheel or `pip install -e .`), not as a zip file")
