@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 
 from ..io.batch import simulate_batch
 from ..io.liggghts_log import stepping_seconds
@@ -44,7 +45,8 @@ from ..physics.linear import exact_rebound
 from ..models import DEFAULT_LAW, LAWS
 from ..models.base import ERROR_TARGET
 from ..physics.paper import PAPER_DT_S
-from ..pipeline.plan import plan_cases
+from ..pipeline.config import coerce_numbers
+from ..pipeline.plan import DEFAULT_STEPS_PER_CONTACT, plan_cases
 from ..pipeline.references import replica_rebound
 
 LADDER = tuple(8 * 2 ** k for k in range(11))  # 8 .. 8192 steps per contact
@@ -267,6 +269,33 @@ LAW_LADDER = (256, 512, 1024, 2048, 4096, 8192)
 LAW_REFERENCE_STEPS = 16000
 LAW_RECORD_COLUMNS = ["model", "steps_per_contact", "n_cases", "err_max", "err_rms", "err_max_times_n",
                       "seconds_per_case"]
+
+
+def paper_grid(path):
+    """The paper grid's group (``name: grid``) of a config file (``config/paper.yaml``), numbers as the pipeline reads them."""
+    with open(path) as f:
+        grid = coerce_numbers(yaml.safe_load(f))
+    return dict(grid, groups=[g for g in grid["groups"] if g["name"] == "grid"])
+
+
+def summarise(records, grid_config, target=ERROR_TARGET, log=None):
+    """The study's summary (``results/precision.json``) of its ``records`` and the paper grid.
+
+    Convergence order and cost slope per method, the default steps per contact the
+    error ``target`` asks for over ``grid_config`` (:func:`choose_default`) beside the
+    one in use, and the paper's dt and overlaps over the grid.
+    """
+    chosen, scan = choose_default(grid_config, target=target, log=log)
+    return {
+        "convergence_order": {m: convergence_order(records, m) for m in METHODS},
+        "cost_basis": COST_BASIS,
+        "cost_slope": {"min_steps_per_contact": COST_SLOPE_MIN_STEPS,
+                       **{m: cost_slope(records, m) for m in METHODS}},
+        "default_steps_per_contact": {"chosen": chosen, "in_use": DEFAULT_STEPS_PER_CONTACT,
+                                      "target_max_error": target, "scan_over_paper_grid": scan},
+        "paper_dt_over_grid": paper_dt_over_grid(grid_config, DEFAULT_STEPS_PER_CONTACT),
+        "overlap_over_paper_grid": overlap_shares(grid_config),
+    }
 
 
 def law_representative_config(steps_per_contact, laws=None):

@@ -7,7 +7,8 @@ is a record; :func:`compare` checks a new record against it within
 :func:`fit_tolerances`, which propagate LIGGGHTS' discretisation error through
 the least-squares fit (docs/regression.md has the derivation and the numbers).
 Everything here is pure (no LIGGGHTS, no Snakemake) except the small file helpers
-:func:`sources_digest`, :func:`read_yaml` and :func:`write_json`.
+:func:`sources_digest`, :func:`read_yaml` and :func:`write_json`, and
+:func:`check_run`, the ``regression`` and ``regression_update`` jobs on files.
 
 References
 ----------
@@ -28,6 +29,7 @@ import yaml
 
 from ..io.files import write_text
 from ..models import DEFAULT_LAW, LAWS
+from ..pipeline.cases import read_cases
 from ..physics.fit import fit_cubic
 from ..physics.paper import EQ11_COEFFICIENTS, restitution_eq11
 from ..studies.master_curve import COEFFICIENT_NAMES, FIT_PI_RANGE, fit_points
@@ -360,6 +362,53 @@ def format_update(old, new):
                    [[k, value(old, k), value(new, k), f"{new['tolerances']['tolerance'][k]:.3e}"
                      if k in new["tolerances"]["tolerance"] else "exact"] for k in names])
     return "\n".join(lines)
+
+
+def check_run(cases_path, fit_path, liggghts_path, config_path, golden_path, mode, created):
+    """The regression run's record against the golden (``mode="compare"``) or written as the golden (``"update"``).
+
+    Parameters
+    ----------
+    cases_path, fit_path : str
+        ``cases.csv`` and ``fit.json`` of the regression run.
+    liggghts_path : str
+        JSON of the binary and version that ran it (``binary``, ``version``: :func:`~mastercurve.io.runner.liggghts_version`).
+    config_path : str
+        The regression config, as recorded in the golden (``config/regression.yaml``).
+    golden_path : str
+        The golden record; read in ``compare`` mode, (re)written in ``update`` mode.
+    mode : str
+        ``"compare"`` or ``"update"``.
+    created : str
+        ISO date of the run.
+
+    Returns
+    -------
+    (str, bool)
+        The report (comparison or old/new table, then the paper check) and whether it passed
+        (an update always passes).
+    """
+    if mode not in ("compare", "update"):
+        raise ValueError(f"mode {mode!r}: valid are 'compare' and 'update'")
+    cases = read_cases(cases_path)
+    with open(fit_path) as f:
+        fit = json.load(f)
+    with open(liggghts_path) as f:
+        liggghts = json.load(f)
+    now = make_record(fit, cases, read_yaml(config_path), config_path, liggghts, created)
+    paper = format_paper_comparison(paper_comparison(fit_points(cases)))
+    if mode == "update":
+        old = None
+        if os.path.exists(golden_path):
+            with open(golden_path) as f:
+                old = json.load(f)
+        os.makedirs(os.path.dirname(golden_path) or ".", exist_ok=True)
+        write_json(now, golden_path)
+        return format_update(old, now) + f"\n\nwrote {golden_path}\n\n" + paper, True
+    with open(golden_path) as f:
+        golden = json.load(f)
+    comparison = compare(golden, now)
+    return format_comparison(comparison, golden, now) + "\n\n" + paper, comparison.passed
 
 
 def table(header, rows):

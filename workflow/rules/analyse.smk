@@ -1,7 +1,8 @@
-# References, the case table, the fit and the figures.
+# References, the case table and the fit of every master-curve study ({study}: results,
+# results/hertz, results/regression; common.smk), and the run's figures.
 # These jobs run inside the Snakemake process (`run:`, with force-use-threads in
 # profiles/default), so none pays a Python start-up (README "Speed").
-from mastercurve.pipeline.steps import (
+from mastercurve.jobs.steps import (
     draw_figures,
     write_case_table,
     write_fit,
@@ -11,11 +12,13 @@ from mastercurve.pipeline.steps import (
 
 rule references:
     input:
-        plan="results/plan.csv",
+        plan="{study}/plan.csv",
     output:
-        references="results/references.csv",
+        references="{study}/references.csv",
     log:
-        "results/logs/references.log",
+        "{study}/logs/references.log",
+    wildcard_constraints:
+        study=MASTER_CURVE_STUDIES,
     # start it first, beside the first LIGGGHTS batch: it is the longest single job
     priority: 10
     localrule: True
@@ -25,13 +28,15 @@ rule references:
 
 rule cases:
     input:
-        plan="results/plan.csv",
-        states=batch_states,
-        references="results/references.csv",
+        plan="{study}/plan.csv",
+        states=study_states,
+        references="{study}/references.csv",
     output:
-        cases="results/cases.csv",
+        cases="{study}/cases.csv",
     log:
-        "results/logs/cases.log",
+        "{study}/logs/cases.log",
+    wildcard_constraints:
+        study=MASTER_CURVE_STUDIES,
     localrule: True
     run:
         write_case_table(
@@ -41,17 +46,20 @@ rule cases:
 
 rule fit:
     input:
-        cases="results/cases.csv",
+        cases="{study}/cases.csv",
     output:
-        fit="results/fit.json",
+        fit="{study}/fit.json",
     log:
-        "results/logs/fit.log",
+        "{study}/logs/fit.log",
+    wildcard_constraints:
+        study=MASTER_CURVE_STUDIES,
     localrule: True
     run:
         write_fit(input.cases, output.fit, log[0])
 
 
-# the three figures in one job: pyplot is not thread-safe, and these jobs share a process
+# the three figures of the run's config in one job: pyplot is not thread-safe, and these jobs
+# share a process
 rule plots:
     input:
         cases="results/cases.csv",

@@ -1,20 +1,49 @@
 # Validate the config, then plan: the batches are known before any job runs.
-import gc
+# Every study is a directory of results with its own config and plan (mastercurve.jobs.plans):
+#   results              the run's config (config/config.yaml, or --configfile)
+#   results/hertz        config/hertz.yaml on top of config/config.yaml (docs/hertz.md)
+#   results/regression   config/regression.yaml on top of config/config.yaml (docs/regression.md)
+#   results/oblique      config/chung_ooi_2011.yaml (docs/oblique.md)
+# The run's config is planned here; the others when a job of the DAG first needs their plan.
+# One set of rules serves them all: {study}/plan.csv, {study}/batches/{batch}/states.csv, ...
+# The config paths of the studies are relative to the working directory, as results/ is.
 import glob
 import os
-import threading
 
+from mastercurve.jobs import speed
+from mastercurve.jobs.plans import config_study, directory_pattern, run_study, Study
 from mastercurve.pipeline.config import ConfigError, load_schema, validated_config
-from mastercurve.pipeline.plan import batch_names, plan_cases
-from mastercurve.plots import warm as warm_plotting
+from mastercurve.studies.chung_ooi import load_config as load_impact_config
+from mastercurve.studies.chung_ooi import plan_impacts
 
-SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
+CONFIG_FILE = os.path.join(workflow.basedir, "config/config.yaml")
+SCHEMA = load_schema(
+    os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
+)
 try:
-    config.update(validated_config(config, load_schema(SCHEMA)))
-    PLAN = plan_cases(config)
+    config.update(validated_config(config, SCHEMA))
+    RUN = run_study(config)
 except ConfigError as err:
     raise WorkflowError(f"invalid config: {err}") from None
-BATCHES = batch_names(PLAN)
+HERTZ = config_study("hertz", "results/hertz", "config/hertz.yaml", CONFIG_FILE, SCHEMA)
+REGRESSION = config_study(
+    "regression", "results/regression", "config/regression.yaml", CONFIG_FILE, SCHEMA
+)
+IMPACT_CONFIG = os.path.join(workflow.basedir, "config/chung_ooi_2011.yaml")
+OBLIQUE = Study(
+    "oblique",
+    "results/oblique",
+    lambda: load_impact_config(IMPACT_CONFIG),
+    plan_impacts,
+    config_file=IMPACT_CONFIG,
+    binary=config.get("liggghts"),
+)
+# the regression re-plans (and so re-runs every batch) when its LIGGGHTS or its sources change
+REGRESSION.inputs.append(REGRESSION.path("liggghts.json"))
+STUDIES = {study.directory: study for study in (RUN, HERTZ, REGRESSION, OBLIQUE)}
+# the studies of the master curve's rules (references, cases, fit); every study has a plan and batches
+MASTER_CURVE_STUDIES = directory_pattern([RUN, HERTZ, REGRESSION])
+ANY_STUDY = directory_pattern(STUDIES.values())
 # every template (scene skeletons, contact decks, batch driver, included decks and meshes): editing any re-runs
 # the batches
 TEMPLATES = sorted(
@@ -23,56 +52,32 @@ TEMPLATES = sorted(
 )
 
 
-def batch_states(wildcards):
-    return expand("results/batches/{batch}/states.csv", batch=BATCHES)
+def study_of(wildcards):
+    """The study of a job's {study} wildcard: its directory."""
+    return STUDIES[wildcards.study]
 
 
-def start_running():
-    """onstart (a real run, not a dry run).
+def plan_inputs(wildcards):
+    return study_of(wildcards).inputs
 
-    * Stop the garbage collector walking the parse's objects.  The parse leaves
-      ~180,000 tracked objects (Snakemake, pandas, the plan, the DAG); every full
-      collection during the run would walk them all again. ``gc.freeze`` moves
-      them to the permanent generation: they are still freed by reference
-      counting, only no longer scanned for cycles.
-    * If the figures will be drawn, have matplotlib loaded while LIGGGHTS runs
-      (mastercurve.plots.warm), off the run's last, single-core stretch.
-    """
-    gc.freeze()
-    # a Snakemake without this DAG call: no early loading, the figures job loads matplotlib itself
+
+def study_states(wildcards):
+    """The states of every batch of the study (its plan is made here if not yet)."""
     try:
-        jobs = list(workflow.dag.needrun_jobs())
-    except AttributeError:
-        jobs = []
-    if any(job.rule.name == "plots" for job in jobs):
-        warm_plotting.request()
-
-
-def end_without_waiting():
-    """onsuccess/onerror: end the process as soon as the workflow is done.
-
-    * Cancel the timers Snakemake's job rate limiter leaves behind.  After each
-      scheduling round the scheduler starts a threading.Timer of the
-      --max-jobs-per-timespan timespan (1 s by default) to wake itself; Python
-      waits for such a thread at exit, so every run ended about 1 s after its
-      last job.  Once the workflow is done, nothing needs waking.
-    * Freeze the garbage collector's objects: Python's exit collects them
-      (0.4 s for the paper grid's process) only to hand the memory back to the
-      OS, which takes it anyway.  Every output was written and closed before.
-    """
-    for thread in threading.enumerate():
-        if isinstance(thread, threading.Timer):
-            thread.cancel()
-    gc.freeze()
+        return study_of(wildcards).states()
+    except ConfigError as err:
+        raise WorkflowError(
+            f"invalid config of the {study_of(wildcards).name} study: {err}"
+        ) from None
 
 
 onstart:
-    start_running()
+    speed.start_running(workflow)
 
 
 onsuccess:
-    end_without_waiting()
+    speed.end_without_waiting()
 
 
 onerror:
-    end_without_waiting()
+    speed.end_without_waiting()

@@ -1,14 +1,8 @@
 # Chung & Ooi's (2011) impact-level tests 1-8 on LIGGGHTS: snakemake --cores 2 oblique
 # The cases are rows of the registry's scenes oblique_wall and oblique_spheres (mastercurve.models.oblique) with
-# model hertz and tangential history; the batches run through the same LIGGGHTS entry point as
-# the master curve's (mastercurve.pipeline.steps.simulate_batch_job).  docs/oblique.md.
-from mastercurve.studies.chung_ooi import (
-    load_config as _load_impact_config,
-    plan_impacts as _plan_impacts,
-)
-
-IMPACT_CONFIG = os.path.join(workflow.basedir, "config/chung_ooi_2011.yaml")
-IMPACT_BATCHES = batch_names(_plan_impacts(_load_impact_config(IMPACT_CONFIG)))
+# model hertz and tangential history.  config/chung_ooi_2011.yaml is the study in results/oblique/
+# (common.smk): its plan and its batches come from the rules plan and simulate_batch, as the
+# master curve's do.  docs/oblique.md.
 
 
 rule oblique:
@@ -23,46 +17,11 @@ rule oblique:
         "results/oblique_convergence.png",
 
 
-rule oblique_plan:
-    input:
-        config=IMPACT_CONFIG,
-    output:
-        plan="results/oblique/plan.csv",
-    log:
-        "results/logs/oblique_plan.log",
-    localrule: True
-    conda:
-        "../envs/mastercurve.yaml"
-    script:
-        "../../scripts/impact_plan.py"
-
-
-rule oblique_batch:
-    input:
-        plan="results/oblique/plan.csv",
-        templates=TEMPLATES,
-    output:
-        states="results/oblique/batches/{batch}/states.csv",
-    log:
-        "results/logs/oblique_batch/{batch}.log",
-    message:
-        "LIGGGHTS oblique batch {wildcards.batch} (progress in {log})"
-    run:
-        simulate_batch_job(
-            input.plan,
-            wildcards.batch,
-            input.templates,
-            output.states,
-            log[0],
-            binary=config.get("liggghts"),
-        )
-
-
 rule oblique_replica:
     input:
-        plan="results/oblique/plan.csv",
+        plan=OBLIQUE.path("plan.csv"),
     output:
-        replica="results/oblique/replica.csv",
+        replica=OBLIQUE.path("replica.csv"),
     log:
         "results/logs/oblique_replica.log",
     conda:
@@ -73,11 +32,9 @@ rule oblique_replica:
 
 rule oblique_table:
     input:
-        plan="results/oblique/plan.csv",
-        states=expand(
-            "results/oblique/batches/{batch}/states.csv", batch=IMPACT_BATCHES
-        ),
-        replica="results/oblique/replica.csv",
+        plan=OBLIQUE.path("plan.csv"),
+        states=lambda wildcards: OBLIQUE.states(),
+        replica=OBLIQUE.path("replica.csv"),
     output:
         table="results/oblique.csv",
     log:

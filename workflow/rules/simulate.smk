@@ -1,28 +1,36 @@
-# Plan, then one LIGGGHTS process per batch (a `run:` job: inside Snakemake's process locally,
-# one cluster job each on Slurm).
-# The plan was made at parse time (PLAN, common.smk); this job only writes it, inside the
-# Snakemake process (`run:`), so that a dry run writes nothing.
-from mastercurve.pipeline.steps import simulate_batch_job, write_plan
+# Every study's plan, then one LIGGGHTS process per batch (a `run:` job: inside Snakemake's process
+# locally, one cluster job each on Slurm).  {study} is the study's directory (common.smk): results
+# for the run's config, results/hertz, results/regression, results/oblique.
+# The plan is made in the Snakefile (Study.plan, mastercurve.jobs.plans); this job only writes it,
+# inside the Snakemake process (`run:`), so that a dry run writes nothing.
+from mastercurve.jobs.steps import simulate_batch_job, write_plan
 
 
 rule plan:
+    input:
+        plan_inputs,
     output:
-        plan="results/plan.csv",
+        plan="{study}/plan.csv",
     log:
-        "results/logs/plan.log",
+        "{study}/logs/plan.log",
+    wildcard_constraints:
+        study=ANY_STUDY,
     localrule: True
     run:
-        write_plan(PLAN, output.plan, log[0])
+        write_plan(study_of(wildcards).plan, output.plan, log[0])
 
 
+# The one batch rule of every study (workflow/profiles/slurm sets its resources).
 rule simulate_batch:
     input:
-        plan="results/plan.csv",
+        plan="{study}/plan.csv",
         templates=TEMPLATES,
     output:
-        states="results/batches/{batch}/states.csv",
+        states="{study}/batches/{batch}/states.csv",
     log:
-        "results/logs/simulate_batch/{batch}.log",
+        "{study}/logs/simulate_batch/{batch}.log",
+    wildcard_constraints:
+        study=ANY_STUDY,
     message:
         "LIGGGHTS batch {wildcards.batch} (progress in {log})"
     run:
@@ -32,5 +40,5 @@ rule simulate_batch:
             input.templates,
             output.states,
             log[0],
-            binary=config.get("liggghts"),
+            binary=study_of(wildcards).binary,
         )

@@ -1,10 +1,10 @@
-"""The pipeline's small jobs, run inside the Snakemake process (``run:``, README "Speed").
+"""The pipeline's jobs, run inside the Snakemake process (``run:``, README "Speed").
 
-Each was a script job of its own: a Python start-up (about 0.5 s with pandas) and, for
-the plan, a second planning of the config the Snakefile had planned at parse time.  Here
-the plan, the references, the case table, the fit and the figures (the three drawn by one
-job, with Fig. 3's offsets) are the same library calls on the same files, so every output
-is the same bytes as before.
+The plan, the LIGGGHTS batches of every study, the references, the case table, the
+fit and the figures (the three drawn by one job, with Fig. 3's offsets).  Each small
+job was a script job of its own: a Python start-up (about 0.5 s with pandas) and, for
+the plan, a second planning of the config the Snakefile had planned.  Here they are
+the same library calls on the same files, so every output is the same bytes as before.
 """
 
 from __future__ import annotations
@@ -18,12 +18,12 @@ import pandas as pd
 
 from ..io.batch import simulate_batch_logged, write_states
 from ..io.files import write_csv, write_text
+from ..pipeline.cases import assemble_cases, read_cases
+from ..pipeline.plan import batch_name
+from ..pipeline.references import compute_references
 from ..plots import warm as warm_plotting
 from ..studies.master_curve import COEFFICIENT_NAMES, fit_summary
 from ..studies.parity import parity_summary, parity_table
-from .cases import assemble_cases, read_cases
-from .plan import batch_name
-from .references import compute_references
 
 
 def _json_text(record):
@@ -31,7 +31,7 @@ def _json_text(record):
 
 
 def write_plan(plan, path, log_path):
-    """``results/plan.csv`` from the plan the Snakefile made at parse time."""
+    """A study's ``plan.csv`` (``results/plan.csv`` for the run's config) from the plan the Snakefile made."""
     write_csv(plan, path)
     with open(log_path, "w") as log:
         print(f"{len(plan)} cases, {plan['segment'].nunique()} segments, {plan['batch'].nunique()} batches", file=log)
@@ -58,7 +58,7 @@ def simulate_batch_job(plan_path, batch, template_paths, states_path, log_path, 
 
 
 def write_references(plan_path, path, log_path):
-    """``results/references.csv``: the NumPy replica and the exact solution of every planned case."""
+    """A study's ``references.csv``: the NumPy replica and the exact solution of every planned case."""
     with open(log_path, "w") as log:
         start = time.perf_counter()
         plan = pd.read_csv(plan_path)
@@ -67,7 +67,7 @@ def write_references(plan_path, path, log_path):
 
 
 def write_case_table(plan_path, state_paths, references_path, path, log_path):
-    """plan + LIGGGHTS' final states + references -> ``results/cases.csv``."""
+    """plan + LIGGGHTS' final states + references -> a study's ``cases.csv``."""
     with open(log_path, "w") as log:
         states = pd.concat([pd.read_csv(p) for p in state_paths], ignore_index=True)
         cases = assemble_cases(pd.read_csv(plan_path), states, pd.read_csv(references_path))
@@ -76,7 +76,7 @@ def write_case_table(plan_path, state_paths, references_path, path, log_path):
 
 
 def write_fit(cases_path, path, log_path):
-    """``results/fit.json``: the cubic fitted to LIGGGHTS and the errors of eq 11, eq 14 and the fit."""
+    """A study's ``fit.json``: the cubic fitted to LIGGGHTS and the errors of eq 11, eq 14 and the fit."""
     with open(log_path, "w") as log:
         summary = fit_summary(read_cases(cases_path))
         write_text(_json_text(summary), path)
