@@ -158,3 +158,11 @@ def test_update_shows_old_and_new():
 def test_table_pads_columns():
     lines = table(["a", "bb"], [["xxx", "1"], ["y", "22"]])
     assert lines == ["a    bb", "---  --", "xxx   1", "y    22"]
+
+
+def test_check_run_refuses_an_unknown_mode(tmp_path):
+    from mastercurve.studies.regression import check_run
+
+    with pytest.raises(ValueError, match="mode 'compar': valid are 'compare' and 'update'"):
+        check_run(*(tmp_path / n for n in ("cases.csv", "fit.json", "liggghts.json", "c.yaml", "g.json")),
+                  "compar", "2026-01-01")
