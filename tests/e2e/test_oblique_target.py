@@ -87,13 +87,20 @@ def test_convergence_first_order_and_replica_identical(tmp_path):
 
 
 def test_snakemake_target_is_wired(tmp_path):
-    """``snakemake -n oblique`` plans plan, two batches, replica, table, figures and the convergence study."""
+    """``snakemake -n oblique`` plans plan, two batches, replica, table, figures and the convergence study.
+
+    The plan and the batches are the rules every study shares (``plan``, ``simulate_batch``), in results/oblique/.
+    """
     out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "oblique", "--directory",
                           str(tmp_path), "--snakefile", str(REPO / "Snakefile")], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]
-    for rule in ("oblique_plan", "oblique_batch", "oblique_replica", "oblique_table", "oblique_figures",
-                 "oblique_convergence"):
-        assert rule in out.stdout
+    stats = dict(line.split() for line in out.stdout.split("Job stats:")[1].split("total")[0].splitlines()[3:]
+                 if line.strip())
+    assert stats == {"plan": "1", "simulate_batch": "2", "oblique_replica": "1", "oblique_table": "1",
+                     "oblique_figures": "1", "oblique_convergence": "1", "oblique": "1"}
+    for path in ("results/oblique/plan.csv", "results/oblique/batches/b000/states.csv",
+                 "results/oblique/batches/b001/states.csv"):
+        assert path in out.stdout
     for figure in ("oblique_test4.png", "oblique_tests56.png", "oblique_tests123.png", "oblique_tests78.png"):
         assert figure in out.stdout
 

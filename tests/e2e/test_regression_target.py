@@ -68,7 +68,9 @@ def test_committed_golden_passes_bit_for_bit(run, golden):
     assert "paper eq 11" in report and "verdict:" in report
     # the regression never writes the default run's table
     assert not (workdir / "results/cases.csv").exists()
-    assert (workdir / "results/regression/results/cases.csv").exists()
+    # its study's own plan, batches and tables, in the one DAG (no nested snakemake)
+    for path in ("plan.csv", "batches/b000/states.csv", "references.csv", "cases.csv", "fit.json", "liggghts.json"):
+        assert (workdir / "results/regression" / path).exists(), path
 
 
 def test_golden_beyond_tolerance_fails(workdir, golden):
@@ -99,10 +101,12 @@ def test_other_binary_via_environment_and_update(workdir, golden, tmp_path):
     write_golden(workdir, golden)
     proc = snakemake(workdir, "regression", env={"MASTERCURVE_LIGGGHTS": str(wrapper)})
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    # a new binary re-runs the pipeline with it, and the report names it
-    assert "rule regression_pipeline" in proc.stdout + proc.stderr
+    # a new binary re-runs the regression's plan and every batch with it, and the report names it
+    output = proc.stdout + proc.stderr
+    assert "rule regression_provenance" in output and "rule plan" in output
+    assert "results/regression/batches/b000/states.csv" in output and "results/regression/batches/b001/states.csv" in output
     assert f"now    : {golden['liggghts']['version']} ({wrapper})" in proc.stdout
-    log = (workdir / "results/logs/regression_pipeline.log").read_text()
+    log = (workdir / "results/logs/regression_provenance.log").read_text()
     assert str(wrapper) in log
     # regenerating the golden shows old and new values and records the binary
     proc = snakemake(workdir, "regression_update", env={"MASTERCURVE_LIGGGHTS": str(wrapper)})

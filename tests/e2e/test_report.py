@@ -3,8 +3,8 @@
 In a scratch working directory (the pipeline on tests/e2e/tiny.yaml; the studies on
 their own configs: the work-precision study on the paper grid's definition and the
 Hertz study on a copy of config/hertz.yaml), `snakemake --cores 2 figures`, then
-`snakemake --report results/report.html figures`.  Every PNG the run wrote, nested
-runs included, must be embedded in the report whole (its bytes, base64, as Snakemake
+`snakemake --report results/report.html figures`.  Every PNG the run wrote, the
+Hertz study's included (one DAG, no nested run), must be embedded in the report whole (its bytes, base64, as Snakemake
 embeds them), and the figures named in README are among them.  About 2 minutes on
 2 cores: the studies run for real.
 """

@@ -103,7 +103,8 @@ def test_batches_ran_as_slurm_jobs(cluster, runs):
     assert len(batches) >= 2
     jobs = cluster.jobs()
     # exactly one Slurm job per LIGGGHTS batch; every other rule ran locally
-    assert sorted(job["comment"] for job in jobs) == [f"rule_simulate_batch_wildcards_{b}" for b in batches]
+    # the wildcards are the study's directory (results, the run's config) and the batch
+    assert sorted(job["comment"] for job in jobs) == [f"rule_simulate_batch_wildcards_results_{b}" for b in batches]
     assert len({job["name"] for job in jobs}) == 1  # one Snakemake run (its uuid is the job name)
     for job in jobs:
         assert job["state"] == "COMPLETED", job
@@ -111,7 +112,8 @@ def test_batches_ran_as_slurm_jobs(cluster, runs):
         assert job["partition"] == DEFAULT_PARTITION, job  # the cluster's default partition
         batch = job["comment"].rsplit("_", 1)[1]
         # the job's own output: Snakemake's job step ran the batch inside the Slurm job
-        log = (remote / ".snakemake" / "slurm_logs" / "rule_simulate_batch" / batch / f"{job['id']}.log").read_text()
+        log = (remote / ".snakemake" / "slurm_logs" / "rule_simulate_batch" / f"results_{batch}"
+               / f"{job['id']}.log").read_text()
         # the rule's message names the batch (it replaces the "wildcards: ..." block)
         assert f"LIGGGHTS batch {batch}" in log and "1 of 1 steps (100%) done" in log
         assert (remote / "results" / "batches" / batch / "states.csv").stat().st_size > 0

@@ -6,7 +6,9 @@
 # `--default-resources slurm_partition=NAME` on the command line); set slurm_account, or
 # pass --slurm-no-account, for your cluster; see docs/cluster.md.
 # The small rules (plan, references, cases, fit, plots) are `localrule`s and run
-# on the submitting host; only `simulate_batch` is submitted.
+# on the submitting host; of the pipeline, only `simulate_batch` is submitted: the one
+# batch rule of every study (results/, results/hertz/, results/regression/, results/oblique/;
+# its Slurm jobs are named by both wildcards, e.g. rule_simulate_batch_wildcards_results_b000).
 executor: slurm
 jobs: 100              # at most this many Slurm jobs queued or running at once
 local-cores: 2         # the local rules on the submitting (login) host
@@ -22,7 +24,7 @@ default-resources:
 set-resources:
   # One LIGGGHTS process, serial: measured about 1.5 s per 400 cases on the default
   # config and 35 MB resident (LIGGGHTS) + 140 MB (Snakemake job step); batch_size
-  # in the workflow config sets the cases per job.
+  # in the workflow config sets the cases per job (each study's config its own).
   simulate_batch:
     cpus_per_task: 1
     runtime: 30        # minutes
