@@ -63,12 +63,11 @@ def plan_inputs(wildcards):
 
 def study_states(wildcards):
     """The states of every batch of the study (its plan is made here if not yet)."""
+    study = study_of(wildcards)
     try:
-        return study_of(wildcards).states()
+        return study.states()
     except ConfigError as err:
-        raise WorkflowError(
-            f"invalid config of the {study_of(wildcards).name} study: {err}"
-        ) from None
+        raise WorkflowError(f"the {study.name} study ({study.directory}): {err}") from None
 
 
 onstart:
