@@ -1,6 +1,6 @@
 """Console script ``mastercurve``: ``calibrate`` a material, ``check`` a LIGGGHTS deck, for every law of the registry.
 
-Wiring only: arguments in, :mod:`mastercurve.cli.calibrate` / :mod:`mastercurve.cli.check`
+Wiring only: arguments in, :mod:`mastercurve.check.calibrate` / :mod:`mastercurve.check.deck`
 called, a table (or ``--json``) out.  The laws, their keys and their bounds come
 from :data:`mastercurve.models.LAWS`.  Exit codes: 0 fine; 1 ``--strict`` and
 warnings were found; 2 bad input (the message names the value); 3 LIGGGHTS failed.
@@ -14,14 +14,14 @@ import json
 import math
 import sys
 
+from ..check.calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
+from ..check.deck import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
+from ..check.report import MEASURED
 from ..io.deckread import DeckReadError
 from ..io.runner import LiggghtsError
 from ..models import DEFAULT_LAW, LAWS, OLD_SPELLINGS, LawInputError
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
-from .calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
-from .check import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
-from .friction import format_tangential
 from .tables import format_number as _g
 from .tables import table as _table
 
@@ -214,7 +214,7 @@ def print_calibration(results, out):
                  _g(r.e - mat["e_target"], 3), _g(r.e_no_gravity, 8)] for r in res.routes]
         print(_table(["route", res.calibrated_key, res.pi_column, "e it gives (reference, gravity)", "e - target",
                       "e without gravity"], rows), file=out)
-        if res.liggghts_status in ("ok", "stuck"):
+        if res.liggghts_status in MEASURED:
             print(f"LIGGGHTS (single sphere, recommended {res.calibrated_key}, dt = {res.dt_recommended_s:.6g} s, "
                   f"{res.liggghts_n_steps} steps): e = {res.e_liggghts:.8g}, e - target = "
                   f"{res.e_liggghts - mat['e_target']:.3g} (expected about {res.expected_error:.2g} = "
@@ -291,6 +291,30 @@ def print_check(report, out):
     if report.tangential:
         print(format_tangential(report.tangential), file=out)
     print(f"{report.n_warnings()} warning(s)", file=out)
+
+
+def format_tangential(tables):
+    """Text of the tangential tables (one block per contact)."""
+    lines = []
+    for t in tables:
+        on = ", ".join(f"{k} {'on' if v else 'off'}" for k, v in t.settings.items())
+        lines.append(f"tangential: {t.contact}: model {t.model} tangential {t.tangential} ({t.source}, line "
+                     f"{t.source_line}){'; ' + on if on else ''}")
+        if t.status in ("not interpreted", "not measured"):
+            lines += [f"  {t.status}: {w}" for w in t.warnings]
+            continue
+        lines.append(f"  mu = {t.friction:g}, {t.impact_speed_m_per_s:g} m/s, dt = {t.timestep_s:.3g} s "
+                     f"({t.steps_per_contact:.3g} steps per contact); sliding throughout above "
+                     f"{t.threshold_rigid_deg:.2f} deg (rigid) / {t.threshold_liggghts_deg:.2f} deg (LIGGGHTS' spring)"
+                     f"; LIGGGHTS {t.status}, replica {'bit-identical' if t.replica_identical else 'DIFFERS'}")
+        lines.append(f"  {'angle':>6}  {'e_n':>8}  {'e_t':>8}  {'e_t limit':>9}  {'spin [rad/s]':>12}  "
+                     f"{'limit':>10}  {'rebound [deg]':>13}  {'limit':>7}  regime")
+        for r in t.rows:
+            lines.append(f"  {r.incidence_deg:6.1f}  {r.e_n:8.5f}  {r.e_t:8.5f}  {r.e_t_theory:9.5f}  "
+                         f"{r.spin_rad_per_s:12.5g}  {r.spin_theory_rad_per_s:10.5g}  {r.rebound_angle_deg:13.3f}  "
+                         f"{r.rebound_angle_theory_deg:7.3f}  {'sliding' if r.sliding_theory else 'rolling (rigid)'}")
+        lines += [f"  WARNING: {w}" for w in t.warnings]
+    return "\n".join(lines)
 
 
 def run_check(args, out):

@@ -58,6 +58,17 @@ def sphere_mass_kg(density_kg_per_m3, diameter_m):
     return 4.0 * np.pi / 3.0 * radius * radius * radius * density_kg_per_m3
 
 
+def sphere_diameter_m(density_kg_per_m3, mass_kg):
+    """Diameter ``D = (6 m / (pi rho))^(1/3)`` of the sphere of mass ``m`` and density ``rho``.
+
+    The inverse of :func:`sphere_mass_kg` (up to rounding: that one follows
+    LIGGGHTS' operation order, this one the closed form); e.g. the sphere of
+    the reference problem with the effective mass ``m*`` of a pair.  Floats in,
+    a float out; arrays broadcast.
+    """
+    return (6.0 * mass_kg / (np.pi * density_kg_per_m3)) ** (1.0 / 3.0)
+
+
 def impact_speed_m_per_s(h0_m, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2):
     """Speed after a free fall from rest through ``h0``: ``v0 = sqrt(2 g h0)``."""
     return np.sqrt(2.0 * gravity_m_per_s2 * np.asarray(h0_m, dtype=float))

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mastercurve.io.impact3d import LawSpec, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import rigid_rebound

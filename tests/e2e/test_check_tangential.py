@@ -1,4 +1,4 @@
-"""End to end: the tangential table of ``mastercurve check`` (mastercurve.cli.friction) on real LIGGGHTS."""
+"""End to end: the tangential table of ``mastercurve check`` (mastercurve.check.tangential) on real LIGGGHTS."""
 
 import math
 import shutil
@@ -7,8 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mastercurve.cli.check import analyse_contacts
-from mastercurve.cli.friction import format_tangential, tangential_check
+from mastercurve.check.deck import analyse_contacts
+from mastercurve.check.tangential import tangential_check
+from mastercurve.cli.main import format_tangential
 from mastercurve.io.deckread import read_deck
 
 pytestmark = pytest.mark.liggghts

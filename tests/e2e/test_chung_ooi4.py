@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import yaml
 
-from mastercurve.io.impact3d import LawSpec, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import rigid_rebound, sliding_threshold_angle

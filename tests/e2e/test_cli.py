@@ -314,7 +314,7 @@ def test_every_contact_of_the_test_decks_is_measured_within_its_error_law():
     """Issue 13's bar over every test deck: >= 95 % of the distinct contacts measured by LIGGGHTS (measured:
     72 of 72), each within its law's error law C / N of the reference (measured: 0.93 C / N at most), plus
     the reference's own error for an RK4 reference (3e-6)."""
-    from mastercurve.cli.check import check_deck
+    from mastercurve.check.deck import check_deck
 
     total, measured = 0, 0
     for deck in sorted(DECKS.glob("*.in")):

@@ -12,7 +12,7 @@ import shutil
 import numpy as np
 import pytest
 
-from mastercurve.io.impact3d import LawSpec, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 from mastercurve.physics.sliding import (hertz_kt_over_kn, liggghts_sliding_threshold_angle, rigid_rebound,

@@ -15,7 +15,7 @@ import shutil
 import numpy as np
 import pytest
 
-from mastercurve.io.impact3d import LawSpec, run_spheres, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_spheres, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from mastercurve.cli.calibrate import CalibrationError, Material, calibrate
+from mastercurve.check.calibrate import CalibrationError, Material, calibrate
 from mastercurve.cli.main import InputError, materials_from_csv
 from mastercurve.physics.hooke import (effective_mass_kg, effective_radius_m, effective_youngs_modulus_Pa,
                                        hooke_gamman_N_s_per_m, hooke_kn_N_per_m, hooke_stiffness_gamman_N_s_per_m)

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from mastercurve.cli.calibrate import CalibrationError, Material, calibrate
-from mastercurve.cli.check import analyse_contacts
+from mastercurve.check.calibrate import CalibrationError, Material, calibrate
+from mastercurve.check.deck import analyse_contacts
 from mastercurve.cli.main import main
 from mastercurve.io.deckread import read_deck
 from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, coefficient_restitution_for,

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from mastercurve.cli.check import analyse_contacts, check_deck
+from mastercurve.check.deck import analyse_contacts, check_deck
 from mastercurve.io.deckexpr import ExpressionError, evaluate
 from mastercurve.io.deckread import DeckReadError, read_deck
 from mastercurve.physics.hooke import hooke_gamman_N_s_per_m, hooke_kn_N_per_m

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from mastercurve.cli.check import check_deck
+from mastercurve.check.deck import check_deck
 from mastercurve.io.deckread import PRIMITIVE_WALL_ARGS, read_deck
 
 DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from mastercurve.io.deck import PLACEHOLDER, DeckError, read_template, render_batch
-from mastercurve.io.impact3d import LawSpec, sphere_rows, wall_rows
+from mastercurve.studies.impact3d import LawSpec, sphere_rows, wall_rows
 from mastercurve.models import SCENES, TANGENTIAL_LAWS, LawInputError
 from mastercurve.models.oblique import pair_positions, positions
 from mastercurve.physics import verlet3d as V

@@ -1,12 +1,14 @@
-"""Measure e with the real LIGGGHTS on the pipeline's scenes, for contacts given one by one.
+"""Measure e with the real LIGGGHTS on the registry's scenes, for contacts given one by one.
 
 A thin bridge from a list of contacts (a user's material, or the contacts read
 from a user's deck) to the pipeline's own planner
 (:func:`mastercurve.pipeline.plan.plan_cases`) and batch runner
 (:func:`mastercurve.io.batch.simulate_batch`): one config group per contact,
 all of them in one LIGGGHTS process.  No deck, runner or law code lives here:
-a contact names its law (a key of :data:`mastercurve.models.LAWS`) and gives
-that law's config keys.
+a contact names its law (a key of :data:`mastercurve.models.LAWS`), gives that
+law's config keys, and its kind of contact (``mastercurve.models.base.CONTACT_KINDS``);
+the scene it runs on is the one the registry says serves that kind
+(:func:`mastercurve.models.scene_serving`).
 """
 
 from __future__ import annotations
@@ -17,7 +19,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..io.batch import simulate_batch
-from ..models import SCENES
+from ..models import SCENES, scene_serving
+from ..models.base import PAIR, PRIMITIVE_WALL
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2
 from ..pipeline.errors import ConfigError
 from ..pipeline.plan import plan_cases
@@ -25,18 +28,18 @@ from ..pipeline.plan import plan_cases
 ONE_BATCH = 10 ** 9  # batch_size: every contact goes into the same LIGGGHTS process
 
 
-@dataclass
+@dataclass(frozen=True)
 class SceneCase:
-    """One contact to measure (SI units): a sphere on a wall, or a sphere meeting a partner head-on.
+    """One contact to measure (SI units): a sphere on a wall, or a sphere meeting a partner.
 
     ``model`` is a law of the registry and ``keys`` its config keys (for
     ``hooke/stiffness``: ``kappa`` and ``eta``; for ``hertz``:
     ``youngs_modulus``, ``poisson_ratio``, the wall's (the partner's), ``e``;
     ...).  Give the time step either as ``dt_s`` or as ``steps_per_contact``.
-    With ``partner = (rho_j, diameter_j)`` the case is the registry's scene
-    ``head_on`` (no gravity; ``impact_speed_m_per_s`` is the relative speed);
-    otherwise ``scene``: ``contact`` (a sphere on a primitive plane) or
-    ``mesh_contact`` (on an STL mesh wall).
+    ``kind`` is the kind of contact (``CONTACT_KINDS``): its normal part runs on
+    the scene that serves it (:attr:`scene`).  A particle-particle contact
+    (``kind = PAIR``) gives ``partner = (rho_j, diameter_j)`` and runs without
+    gravity (``impact_speed_m_per_s`` is the relative speed).
     """
 
     model: str
@@ -49,10 +52,20 @@ class SceneCase:
     steps_per_contact: float | None = None
     limit_force: bool = False
     partner: tuple | None = None  # (density kg/m^3, diameter m) of sphere j: a particle-particle contact
-    scene: str = "contact"  # the wall scene of a particle-wall contact
+    kind: str = PRIMITIVE_WALL  # one of mastercurve.models.base.CONTACT_KINDS
+
+    def __post_init__(self):
+        if (self.kind == PAIR) != (self.partner is not None):
+            raise ValueError(f"a contact of kind {self.kind!r} with partner = {self.partner!r}: a {PAIR} contact, "
+                             "and only one, names its partner (rho_j, diameter_j)")
+
+    @property
+    def scene(self):
+        """The registry's scene that measures this contact's normal part."""
+        return scene_serving(self.kind)
 
 
-@dataclass
+@dataclass(frozen=True)
 class Measurement:
     """LIGGGHTS' e for one :class:`SceneCase`; ``e`` is NaN and ``reason`` says why when not measured."""
 
@@ -71,10 +84,12 @@ def _group(case, index):
     group = {"name": f"contact{index}", "model": case.model, "rho": float(case.rho_kg_per_m3),
              "diameter": float(case.diameter_m), "impact_speed": float(case.impact_speed_m_per_s),
              "timestep": timestep, "limit_force": bool(case.limit_force)}
-    if case.partner is None:
-        group |= {"scene": case.scene, "gravity": float(case.gravity_m_per_s2)}
-    else:  # the pair scene: no gravity
-        group |= {"scene": "head_on", "rho_j": float(case.partner[0]), "diameter_j": float(case.partner[1])}
+    scene = case.scene
+    group["scene"] = scene.name
+    if scene.pair:  # two free spheres: no gravity
+        group |= {"rho_j": float(case.partner[0]), "diameter_j": float(case.partner[1])}
+    else:
+        group["gravity"] = float(case.gravity_m_per_s2)
     return group | {k: float(v) for k, v in case.keys.items()}
 
 
@@ -111,7 +126,7 @@ def restitution_results(plan, states, results, index_of_group):
         for row, e_k, stuck in zip(rows.itertuples(), e, in_contact):
             k = index_of_group[int(row.case_id)]
             status = "stuck" if stuck else "ok"
-            pair = SCENES[scene].atoms_per_case == 2
+            pair = SCENES[scene].pair
             reason = ("still in contact" if pair else "still on the wall") + " at the end of the run" if stuck else ""
             if not np.isfinite(e_k):
                 status, reason = "not measured", ("LIGGGHTS left an overlap deeper than R*" if pair else

@@ -12,20 +12,20 @@ the ``coefficientRestitution`` to state and the naive value; for
   and expected error ``C / N``, the peak overlap;
 * the e of two such spheres meeting each other (``m* = m/2``, ``R* = r/2``, no gravity);
 * one LIGGGHTS run of the single-sphere scene with the recommended value for
-  all materials at once (:mod:`mastercurve.cli.measure`);
+  all materials at once (:mod:`mastercurve.check.measure`);
 * a LIGGGHTS snippet to paste (``law.snippet``).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
 
 from ..models import LAWS
-from ..models.base import ERROR_TARGET, POSITIVE
+from ..models.base import ERROR_TARGET, POSITIVE, PRIMITIVE_WALL
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, sphere_mass_kg
 from .measure import SceneCase, measure_restitution
 
@@ -37,7 +37,7 @@ class CalibrationError(ValueError):
     """A value that cannot be calibrated; the message names it and what is valid."""
 
 
-@dataclass
+@dataclass(frozen=True)
 class Material:
     """One calibration request (SI units): the law's keys (all but the calibrated one) and the sphere."""
 
@@ -76,7 +76,7 @@ class Material:
         return self
 
 
-@dataclass
+@dataclass(frozen=True)
 class Route:
     """One way to the calibrated value and what it really gives (reference rebound)."""
 
@@ -88,7 +88,7 @@ class Route:
     e_no_gravity: float
 
 
-@dataclass
+@dataclass(frozen=True)
 class Calibration:
     """Result for one :class:`Material`; the first route is the recommended one."""
 
@@ -114,7 +114,7 @@ class Calibration:
     liggghts_status: str = "not run"
     liggghts_reason: str = ""
     liggghts_n_steps: int = 0
-    flags: list = field(default_factory=list)
+    flags: tuple = ()
     snippet: str = ""
 
     def as_dict(self):
@@ -195,13 +195,10 @@ def calibrate(materials, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, steps_per_c
             contact_time_s=float(t_c[k]), steps_per_contact=steps, dt_recommended_s=float(t_c[k] / steps),
             dt_stability_limit_s=float(safe[k]), expected_error=float(law.expected_error(steps)),
             overlap_max_over_radius=float(ref.overlap_max_m[k] / best["radius"].iloc[k]) if ok else math.nan)
-        res.flags = _flags(res, law, bool(ref.leaves[k]))
-        results.append(res)
+        results.append(replace(res, flags=tuple(_flags(res, law, bool(ref.leaves[k])))))
     if run_liggghts:
-        _verify(results, law, g, binary, workdir)
-    for res, (_, row) in zip(results, best.iterrows()):
-        res.snippet = snippet(res, law, row)
-    return results
+        results = _verify(results, law, g, binary, workdir)
+    return [replace(res, snippet=snippet(res, law, row)) for res, (_, row) in zip(results, best.iterrows())]
 
 
 def default_steps_per_contact(law, error_target=ERROR_TARGET):
@@ -235,22 +232,25 @@ def _flags(res, law, leaves):
 
 
 def _verify(results, law, g, binary, workdir):
+    """``results`` with LIGGGHTS' e of the recommended value: one sphere on a primitive plane wall, all at once."""
     cases, where = [], []
+    results = list(results)
     for k, res in enumerate(results):
         if not res.reachable:
-            res.liggghts_status, res.liggghts_reason = "not measured", f"no {law.calibrated_key} reaches the target"
+            results[k] = replace(res, liggghts_status="not measured",
+                                 liggghts_reason=f"no {law.calibrated_key} reaches the target")
             continue
         mat = res.material
         keys = dict(mat["keys"], **{law.calibrated_key: res.value})
         cases.append(SceneCase(model=law.name, keys=keys, rho_kg_per_m3=mat["rho_kg_per_m3"],
                                diameter_m=mat["diameter_m"], impact_speed_m_per_s=mat["impact_speed_m_per_s"],
                                gravity_m_per_s2=g, steps_per_contact=res.steps_per_contact,
-                               limit_force=mat["limit_force"]))
+                               limit_force=mat["limit_force"], kind=PRIMITIVE_WALL))
         where.append(k)
     for k, meas in zip(where, measure_restitution(cases, binary=binary, workdir=workdir)):
-        res = results[k]
-        res.e_liggghts, res.liggghts_status, res.liggghts_reason = meas.e, meas.status, meas.reason
-        res.liggghts_n_steps = meas.n_steps
+        results[k] = replace(results[k], e_liggghts=meas.e, liggghts_status=meas.status, liggghts_reason=meas.reason,
+                             liggghts_n_steps=meas.n_steps)
+    return results
 
 
 def snippet(res, law, row):

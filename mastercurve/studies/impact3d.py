@@ -1,4 +1,4 @@
-"""Array-in, array-out access to 3-D impacts in one LIGGGHTS process (a thin shim for tests and studies).
+"""Array-in, array-out access to 3-D impacts in one LIGGGHTS process (a thin layer for tests and studies).
 
 :func:`run_wall` builds the plan rows of the registry's ``oblique_wall`` scene
 (:mod:`mastercurve.models.oblique`) with one normal law (``model hooke`` or
@@ -21,9 +21,9 @@ import numpy as np
 
 import pandas as pd
 
+from ..io.batch import simulate_batch
 from ..models.oblique import pair_positions, positions
 from ..physics.linear import sphere_mass_kg
-from .batch import simulate_batch
 
 
 class LawSpec(NamedTuple):

@@ -2,8 +2,9 @@
 
 For each particle-wall contact of a deck whose wall line reads ``tangential
 <name>`` of :data:`mastercurve.models.TANGENTIAL_LAWS` on a normal law that
-law is verified on, LIGGGHTS runs the registry's ``oblique_wall`` scene
-(:mod:`mastercurve.models.oblique`) with the deck's materials, friction,
+law is verified on, LIGGGHTS runs the registry's scene that serves the wall
+with friction (:func:`tangential_scene`: ``oblique_wall`` of
+:mod:`mastercurve.models.oblique`) with the deck's materials, friction,
 switches and time step, at the check's impact speed over ``ANGLES_DEG``
 (incidence from the normal, no spin), in the same LIGGGHTS process as the
 deck's normal-contact measurements.  Each row
@@ -16,36 +17,50 @@ compared bit for bit.  A warning is raised where, in the sliding regime,
 LIGGGHTS' ``e_t`` is further from the limit than the error target, naming the
 switches that cause it (``docs/friction3d.md``: behaviours (a) and (b)).
 
-The calls for ``cli/check.py``: :func:`tangential_tables` after
+The calls for :mod:`mastercurve.check.deck`: :func:`tangential_tables` after
 ``analyse_contacts``, :func:`tangential_plan` into the deck's one LIGGGHTS
-process, :func:`fill_tangential` from its states (or :func:`tangential_check`,
-all three with a process of its own), then :func:`format_tangential` for the
-text output (``dataclasses.asdict`` of each table for ``--json``).
+process, :func:`fill_tangential` (new tables) from its states (or
+:func:`tangential_check`, all three with a process of its own); the CLI prints
+them with :func:`format_tangential` (``dataclasses.asdict`` of each table for ``--json``).
 """
 
 from __future__ import annotations
 
 import math
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from ..io.batch import simulate_batch
-from ..models import LAWS, SCENES, TANGENTIAL_LAWS
-from ..models.base import ERROR_TARGET, LawInputError
+from ..models import LAWS, SCENES, TANGENTIAL_LAWS, scene_serving
+from ..models.base import ERROR_TARGET, MESH_WALL, PRIMITIVE_WALL, LawInputError
 from ..physics.sliding import liggghts_sliding_threshold_angle, sliding_threshold_angle
 from ..pipeline.plan import RUN_EXTRA_STEPS
-from .check import deck_lookup
+from .contacts import WALL, deck_lookup
 
 ANGLES_DEG = (5.0, 15.0, 30.0, 45.0, 60.0, 75.0, 85.0)
 SLIDING_MARGIN_DEG = 5.0  # rows this far above the rigid threshold are compared with the gross-sliding limit
-SCENE = "oblique_wall"
 
 
-@dataclass
+def tangential_scene(kind):
+    """The registry's scene that measures a wall contact of ``kind`` with friction.
+
+    A mesh wall without a scene of its own with friction is measured on the
+    primitive wall's: a mesh face is a plane to a sphere that stays away from
+    its edges (its normal part does run on the mesh scene).
+    """
+    try:
+        return scene_serving(kind, tangential=True)
+    except LawInputError:
+        if kind != MESH_WALL:
+            raise
+        return scene_serving(PRIMITIVE_WALL, tangential=True)
+
+
+@dataclass(frozen=True)
 class TangentialRow:
     """One incidence angle (deg) of one contact; LIGGGHTS and the rigid-body limit (spin in rad/s)."""
 
@@ -60,9 +75,9 @@ class TangentialRow:
     sliding_theory: bool
 
 
-@dataclass
+@dataclass(frozen=True)
 class TangentialTable:
-    """The tangential behaviour of one particle-wall contact of the deck."""
+    """The tangential behaviour of one particle-wall contact of the deck (``rows`` empty until measured)."""
 
     contact: str
     source: str
@@ -78,8 +93,8 @@ class TangentialTable:
     threshold_liggghts_deg: float
     status: str = "not run"
     replica_identical: bool = False
-    rows: list = field(default_factory=list)
-    warnings: list = field(default_factory=list)
+    rows: tuple = ()
+    warnings: tuple = ()
 
 
 def _wall_model(deck, report):
@@ -92,14 +107,15 @@ def _wall_model(deck, report):
 
 
 def _case_rows(table_index, report, model, friction, angles_deg, dt):
-    """The ``oblique_wall`` plan rows of one contact (segment ``table_index``, one sphere per angle)."""
+    """The plan rows of one contact on its scene with friction (segment ``table_index``, one sphere per angle)."""
+    scene = tangential_scene(report.contact_kind)
     law = LAWS[report.model]
     a = np.radians(np.asarray(angles_deg, dtype=float))
     v = report.impact_speed_m_per_s
     r, rho = report.radius_m[0], report.density_kg_per_m3[0]
     keys = {law.column_of(k): value for k, value in report.keys.items()}
     rows = pd.DataFrame({
-        "case_id": table_index * len(a) + np.arange(len(a)), "scene": SCENE, "model": law.name,
+        "case_id": table_index * len(a) + np.arange(len(a)), "scene": scene.name, "model": law.name,
         "tangential": model.tangential, "rho": rho, "diameter": 2.0 * r, "radius": r, "mass": report.mass_eff_kg,
         "limit_force": bool(report.limit_force), "friction": friction,
         "tangential_damping": bool(model.settings.get("tangential_damping", True)),  # LIGGGHTS' default: on
@@ -110,7 +126,7 @@ def _case_rows(table_index, report, model, friction, angles_deg, dt):
     rows = law.derive(rows)
     rows["dt"] = dt
     t_full = float(law.derive(rows.iloc[:1].assign(impact_speed=v))["t_contact"].iloc[0])
-    for column, values in SCENES[SCENE].start(rows, None, 0.0).items():
+    for column, values in scene.start(rows, None, 0.0).items():
         rows[column] = values
     rows["n_steps"] = int(math.ceil(float((rows["t_run"] / dt).max()))) + RUN_EXTRA_STEPS
     return rows, t_full / dt
@@ -121,7 +137,7 @@ def tangential_check(deck, reports, binary=None, workdir=None, angles_deg=ANGLES
     """The :class:`TangentialTable` of every particle-wall contact with a tangential law of the registry.
 
     ``deck`` is the :class:`~mastercurve.io.deckread.DeckModel`, ``reports``
-    the :class:`~mastercurve.cli.check.ContactReport` list of
+    the :class:`~mastercurve.check.report.ContactReport` list of
     ``analyse_contacts`` (their keys, radius, mass and impact speed are used).
     Contacts with another tangential model are returned with status
     ``not interpreted`` and the line that names it.  (``check`` itself runs
@@ -133,12 +149,12 @@ def tangential_check(deck, reports, binary=None, workdir=None, angles_deg=ANGLES
         rows = tangential_plan(plans)
         workdir = Path(workdir or tempfile.mkdtemp(prefix="check_tangential_"))
         states = simulate_batch(rows, workdir, binary=binary, label="check tangential")
-        fill_tangential(tables, plans, states, error_target)
+        tables = fill_tangential(tables, plans, states, error_target)
     return tables
 
 
 def tangential_plan(plans):
-    """The ``oblique_wall`` plan rows of all tables of :func:`tangential_tables` (one segment per table)."""
+    """The plan rows of all tables of :func:`tangential_tables` (one segment per table)."""
     return pd.concat([r for _, r in plans], ignore_index=True) if plans else None
 
 
@@ -146,7 +162,7 @@ def tangential_tables(deck, reports, angles_deg=ANGLES_DEG):
     """``(tables, plans)``: every :class:`TangentialTable` (not yet measured) and ``(table index, plan rows)``."""
     tables, plans = [], []
     for rep in reports:
-        if rep.kind != "wall":
+        if rep.kind != WALL:  # particle-particle contacts: no tangential table
             continue
         model = _wall_model(deck, rep)
         if model is None or not model.tangential or model.tangential == "no_history":
@@ -157,21 +173,21 @@ def tangential_tables(deck, reports, angles_deg=ANGLES_DEG):
                     steps_per_contact=math.nan, threshold_rigid_deg=math.nan, threshold_liggghts_deg=math.nan)
         law = TANGENTIAL_LAWS.get(model.tangential)
         if law is None or rep.model not in law.normal_models:
-            tables.append(TangentialTable(**base, status="not interpreted", warnings=[
+            tables.append(TangentialTable(**base, status="not interpreted", warnings=(
                 f"tangential {model.tangential} on model {rep.model} ({rep.source}, line {rep.source_line}) is not "
                 f"interpreted (only tangential {', '.join(TANGENTIAL_LAWS)} on model "
-                f"{', '.join(sorted({m for t in TANGENTIAL_LAWS.values() for m in t.normal_models}))})"]))
+                f"{', '.join(sorted({m for t in TANGENTIAL_LAWS.values() for m in t.normal_models}))})",)))
             continue
         if not rep.keys or deck.timestep_s is None:
             tables.append(TangentialTable(**base, status="not measured",
-                                          warnings=["the normal contact or the timestep is not known"]))
+                                          warnings=("the normal contact or the timestep is not known",)))
             continue
         try:
             friction = deck_lookup(deck, model, *rep.types).pair("coefficientFriction")
             rows, n_per_contact = _case_rows(len(plans), rep, model, friction, angles_deg, deck.timestep_s)
             law.validate(rows)
         except LawInputError as err:
-            tables.append(TangentialTable(**base, status="not measured", warnings=[str(err)]))
+            tables.append(TangentialTable(**base, status="not measured", warnings=(str(err),)))
             continue
         e = float(rows["e_requested"].iloc[0]) if "e_requested" in rows else 1.0
         base.update(friction=float(friction), steps_per_contact=float(n_per_contact),
@@ -184,57 +200,39 @@ def tangential_tables(deck, reports, angles_deg=ANGLES_DEG):
 
 
 def fill_tangential(tables, plans, states, error_target=ERROR_TARGET):
-    """Fill ``tables`` (in place) from LIGGGHTS' final ``states`` of the rows of :func:`tangential_plan`."""
-    scene = SCENES[SCENE]
+    """``tables`` measured: new tables from LIGGGHTS' final ``states`` of the rows of :func:`tangential_plan`."""
+    tables = list(tables)
     states = states.set_index("case_id")
     for k, part in plans:
-        lig = states.loc[part["case_id"]].reset_index()
-        rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])
-        obs = scene.observables(part, lig)
-        theo = scene.theory(part, obs)
-        t = tables[k]
-        t.replica_identical = all(np.array_equal(lig[c].to_numpy(), rep[c].to_numpy()) for c in scene.state_columns)
-        t.status = "ok" if bool(np.all(obs["left"])) else "in contact at the end"
-        for i in range(len(part)):
-            t.rows.append(TangentialRow(
-                float(part["incidence_deg"].iloc[i]), float(obs["e_n"][i]), float(obs["e_t"][i]),
-                float(obs["spin"][i]), float(obs["rebound_angle"][i]), float(theo["e_t"][i]),
-                float(theo["spin"][i]), float(theo["rebound_angle"][i]), bool(theo["sliding"][i])))
-        sliding = [r for r in t.rows if r.incidence_deg > t.threshold_rigid_deg + SLIDING_MARGIN_DEG]
-        worst = max((abs(r.e_t - r.e_t_theory) for r in sliding), default=0.0)
-        if worst > error_target:
-            causes = []
-            if t.settings.get("tangential_damping", True):
-                causes.append("tangential_damping on (the dashpot is added after the Coulomb check: |Ft| > mu |Fn| "
-                              "in stick steps)")
-            if not t.settings.get("limitForce", False):
-                causes.append("limitForce off (friction acts while the normal force is attractive)")
-            causes.append(f"dt ({t.steps_per_contact:.3g} steps per contact)")
-            t.warnings.append(f"in the sliding regime e_t is {worst:.2g} from the gross-sliding limit (target "
-                              f"{error_target:g}); causes: {'; '.join(causes)}")
-        if not t.replica_identical:
-            t.warnings.append("the replica differs from LIGGGHTS (report this deck)")
+        tables[k] = measured_table(tables[k], part, states.loc[part["case_id"]].reset_index(), error_target)
+    return tables
 
 
-def format_tangential(tables):
-    """Text of the tangential tables (one block per contact)."""
-    lines = []
-    for t in tables:
-        on = ", ".join(f"{k} {'on' if v else 'off'}" for k, v in t.settings.items())
-        lines.append(f"tangential: {t.contact}: model {t.model} tangential {t.tangential} ({t.source}, line "
-                     f"{t.source_line}){'; ' + on if on else ''}")
-        if t.status in ("not interpreted", "not measured"):
-            lines += [f"  {t.status}: {w}" for w in t.warnings]
-            continue
-        lines.append(f"  mu = {t.friction:g}, {t.impact_speed_m_per_s:g} m/s, dt = {t.timestep_s:.3g} s "
-                     f"({t.steps_per_contact:.3g} steps per contact); sliding throughout above "
-                     f"{t.threshold_rigid_deg:.2f} deg (rigid) / {t.threshold_liggghts_deg:.2f} deg (LIGGGHTS' spring)"
-                     f"; LIGGGHTS {t.status}, replica {'bit-identical' if t.replica_identical else 'DIFFERS'}")
-        lines.append(f"  {'angle':>6}  {'e_n':>8}  {'e_t':>8}  {'e_t limit':>9}  {'spin [rad/s]':>12}  "
-                     f"{'limit':>10}  {'rebound [deg]':>13}  {'limit':>7}  regime")
-        for r in t.rows:
-            lines.append(f"  {r.incidence_deg:6.1f}  {r.e_n:8.5f}  {r.e_t:8.5f}  {r.e_t_theory:9.5f}  "
-                         f"{r.spin_rad_per_s:12.5g}  {r.spin_theory_rad_per_s:10.5g}  {r.rebound_angle_deg:13.3f}  "
-                         f"{r.rebound_angle_theory_deg:7.3f}  {'sliding' if r.sliding_theory else 'rolling (rigid)'}")
-        lines += [f"  WARNING: {w}" for w in t.warnings]
-    return "\n".join(lines)
+def measured_table(table, part, lig, error_target=ERROR_TARGET):
+    """``table`` with LIGGGHTS' rows ``lig`` of its plan rows ``part``, the replica's verdict and the warnings."""
+    scene = SCENES[part["scene"].iloc[0]]
+    rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])
+    obs = scene.observables(part, lig)
+    theo = scene.theory(part, obs)
+    identical = all(np.array_equal(lig[c].to_numpy(), rep[c].to_numpy()) for c in scene.state_columns)
+    rows = tuple(TangentialRow(
+        float(part["incidence_deg"].iloc[i]), float(obs["e_n"][i]), float(obs["e_t"][i]),
+        float(obs["spin"][i]), float(obs["rebound_angle"][i]), float(theo["e_t"][i]),
+        float(theo["spin"][i]), float(theo["rebound_angle"][i]), bool(theo["sliding"][i])) for i in range(len(part)))
+    warnings = list(table.warnings)
+    sliding = [r for r in rows if r.incidence_deg > table.threshold_rigid_deg + SLIDING_MARGIN_DEG]
+    worst = max((abs(r.e_t - r.e_t_theory) for r in sliding), default=0.0)
+    if worst > error_target:
+        causes = []
+        if table.settings.get("tangential_damping", True):
+            causes.append("tangential_damping on (the dashpot is added after the Coulomb check: |Ft| > mu |Fn| "
+                          "in stick steps)")
+        if not table.settings.get("limitForce", False):
+            causes.append("limitForce off (friction acts while the normal force is attractive)")
+        causes.append(f"dt ({table.steps_per_contact:.3g} steps per contact)")
+        warnings.append(f"in the sliding regime e_t is {worst:.2g} from the gross-sliding limit (target "
+                        f"{error_target:g}); causes: {'; '.join(causes)}")
+    if not identical:
+        warnings.append("the replica differs from LIGGGHTS (report this deck)")
+    return replace(table, status="ok" if bool(np.all(obs["left"])) else "in contact at the end",
+                   replica_identical=identical, rows=table.rows + rows, warnings=tuple(warnings))

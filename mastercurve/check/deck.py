@@ -1,0 +1,148 @@
+"""``mastercurve check``: what e a user's LIGGGHTS deck will really give, per contact.
+
+The deck is read by :func:`mastercurve.io.deckread.read_deck` (never run).
+Its distinct contacts (:mod:`mastercurve.check.contacts`) are evaluated by
+their laws (:mod:`mastercurve.check.evaluate`), then measured by LIGGGHTS at
+the deck's dt and impact speed, all contacts in one LIGGGHTS process: each on
+the registry's scene that serves its kind of contact
+(:func:`mastercurve.models.scene_serving`: a sphere on a primitive plane, on
+the face of an STL mesh, or two spheres meeting head-on without gravity), and
+the particle-wall contacts with friction over incidence angles
+(:mod:`mastercurve.check.tangential`).  The result is a
+:class:`~mastercurve.check.report.CheckReport`.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+
+from ..io.batch import simulate_plans
+from ..io.deckread import read_deck
+from .contacts import WALL, contacts_of
+from .evaluate import DEFAULT_ERROR_TARGET, evaluate_contacts
+from .measure import SceneCase, plan_restitution, restitution_results
+from .report import CheckReport, contact_report, not_measured, outcome_of, with_outcome
+from .tangential import fill_tangential, tangential_plan, tangential_tables
+
+DEFAULT_IMPACT_SPEED_M_PER_S = 1.0  # when the deck states no characteristicVelocity and none is given
+MAX_IMPACT_SPEED_M_PER_S = 1e4  # faster is not a granular impact (and an RK4 reference would not end)
+
+
+class CheckInputError(ValueError):
+    """An option of ``check`` that cannot be used (e.g. the impact speed); the message names it."""
+
+
+def analyse_contacts(deck, impact_speed_m_per_s, error_target=DEFAULT_ERROR_TARGET):
+    """All :class:`~mastercurve.check.report.ContactReport` of a :class:`~mastercurve.io.deckread.DeckModel`
+    (no LIGGGHTS: their outcome is "not run")."""
+    contacts = contacts_of(deck, impact_speed_m_per_s)
+    return [contact_report(c, ev) for c, ev in zip(contacts, evaluate_contacts(deck, contacts, error_target))]
+
+
+def why_not_measured(report, timestep_s):
+    """Why LIGGGHTS cannot measure the contact of ``report`` (``""``: it can)."""
+    if not report.keys or timestep_s is None:
+        return "contact or timestep not known"
+    if report.overlap_max_over_radius > 1.0:
+        return ("peak overlap > radius: LIGGGHTS' plane wall pushes the sphere through" if report.kind == WALL
+                else "peak overlap > the smaller radius")
+    return ""
+
+
+def scene_case(report, timestep_s):
+    """The :class:`~mastercurve.check.measure.SceneCase` that measures the contact of ``report``.
+
+    Particle-wall contacts run at the deck's dt and impact speed with the
+    gravity they feel into their wall (none: started at the impact speed,
+    e = vz / v0): a contact that stands for a mesh wall on the scene serving
+    mesh walls (a sphere on the face of an STL mesh the project writes, of the
+    wall's material type), any other on the one serving primitive walls (a
+    sphere on a primitive plane).  A cylinder uses the particle's radius and no
+    wall curvature in LIGGGHTS (``fix_wall_gran_base.h``), so the plane scene
+    is the same contact; edge and corner contacts of a mesh are not covered.
+    Particle-particle contacts run on the scene serving pairs
+    (:mod:`mastercurve.models.pair`): the two spheres, their sizes, densities
+    and material types, meeting head-on at the impact speed without gravity.
+    """
+    partner = None if report.kind == WALL else (report.density_kg_per_m3[1], 2.0 * report.radius_m[1])
+    return SceneCase(model=report.model, keys=report.keys, rho_kg_per_m3=report.density_kg_per_m3[0],
+                     diameter_m=2.0 * report.radius_m[0], impact_speed_m_per_s=report.impact_speed_m_per_s,
+                     gravity_m_per_s2=report.gravity_normal_m_per_s2, dt_s=timestep_s,
+                     limit_force=report.limit_force, partner=partner, kind=report.contact_kind)
+
+
+def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_target=DEFAULT_ERROR_TARGET):
+    """``(reports, tables)`` with every LIGGGHTS measurement of the deck, taken in one LIGGGHTS process.
+
+    The normal contacts (:func:`scene_case` of each measurable report) and the
+    tangential tables (``tangential``: the ``(tables, plans)`` of
+    :func:`mastercurve.check.tangential.tangential_tables`) are planned apart
+    and run together (:func:`mastercurve.io.batch.simulate_plans`), so a deck
+    with 30 distinct contacts costs one LIGGGHTS start-up, not 30.
+    """
+    reasons = [why_not_measured(rep, deck.timestep_s) for rep in reports]
+    items = [(k, scene_case(rep, deck.timestep_s)) for k, (rep, why) in enumerate(zip(reports, reasons)) if not why]
+    plan, results, index_of_group = plan_restitution([c for _, c in items])
+    tables, tangential_plans = tangential
+    rows = tangential_plan(tangential_plans)
+    plans = [p for p in (plan, rows) if p is not None]
+    if plans:
+        with tempfile.TemporaryDirectory(prefix="mastercurve-check-") as tmp:
+            states = simulate_plans(plans, workdir or tmp, binary=binary, label="mastercurve check")
+        if plan is not None:
+            results = restitution_results(plan, states.pop(0), results, index_of_group)
+        if rows is not None:
+            tables = fill_tangential(tables, tangential_plans, states.pop(0), error_target)
+    outcomes = [not_measured(why) if why else None for why in reasons]
+    for (k, case), meas in zip(items, results):
+        outcomes[k] = outcome_of(meas, case.scene)
+    return [with_outcome(rep, out) for rep, out in zip(reports, outcomes)], tables
+
+
+def impact_speed(deck, given_m_per_s=None):
+    """``(speed, source, notes)``: ``given_m_per_s`` if given, else the deck's ``characteristicVelocity``, else
+    ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``)."""
+    cv = deck.properties.get("characteristicVelocity")
+    cv_value = cv.values[0] if cv is not None and cv.style == "scalar" and cv.values else None
+    if given_m_per_s is not None:
+        return float(given_m_per_s), "given (--impact-velocity)", []
+    if cv_value is not None and math.isfinite(cv_value) and cv_value > 0:
+        return float(cv_value), f"characteristicVelocity (line {cv.line})", []
+    v = DEFAULT_IMPACT_SPEED_M_PER_S
+    return v, "default (the deck states no characteristicVelocity)", [
+        f"impact speed {v:g} m/s assumed: the deck states no characteristicVelocity (give --impact-velocity)"]
+
+
+def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGET, run_liggghts=True, binary=None,
+               workdir=None):
+    """Read the deck at ``path`` and report every contact; see :class:`~mastercurve.check.report.CheckReport`.
+
+    The impact speed is ``impact_speed_m_per_s`` if given, else the deck's
+    ``characteristicVelocity``, else ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``).
+    """
+    if impact_speed_m_per_s is not None and not (
+            math.isfinite(impact_speed_m_per_s) and 0 < impact_speed_m_per_s <= MAX_IMPACT_SPEED_M_PER_S):
+        raise CheckInputError(f"--impact-velocity = {impact_speed_m_per_s!r}: must be a speed in (0, "
+                              f"{MAX_IMPACT_SPEED_M_PER_S:g}] m/s")
+    if not (math.isfinite(error_target) and error_target > 0):
+        raise CheckInputError(f"--error-target = {error_target!r}: must be a finite number > 0")
+    deck = read_deck(path)
+    v, source, notes = impact_speed(deck, impact_speed_m_per_s)
+    if not deck.gravity_m_per_s2:
+        notes.append("the deck has no 'fix gravity ... vector': particle-wall e is computed without gravity")
+    if deck.pair is not None:
+        notes.append("particle-particle contacts: reference e without gravity with m* = m_i m_j / (m_i + m_j) and "
+                     "R* = R_i R_j / (R_i + R_j); overlap over the smaller radius; measured by LIGGGHTS on the two "
+                     "spheres meeting head-on")
+    reports = analyse_contacts(deck, v, error_target)
+    tables, tangential_plans = tangential_tables(deck, reports)
+    if run_liggghts:
+        reports, tables = measure_deck(deck, reports, (tables, tangential_plans), binary=binary, workdir=workdir,
+                                       error_target=error_target)
+    else:
+        reports = [with_outcome(rep, not_measured("--no-liggghts", status="not run")) for rep in reports]
+    return CheckReport(deck=str(path), units=deck.units, timestep_s=deck.timestep_s,
+                       gravity_m_per_s2=deck.gravity_m_per_s2, impact_speed_m_per_s=v, impact_speed_source=source,
+                       error_target=error_target, contacts=tuple(reports), issues=tuple(deck.issues),
+                       notes=tuple(notes), tangential=tuple(tables))

@@ -1,0 +1,141 @@
+"""``check``'s report as values: a :class:`ContactReport` per contact, a :class:`CheckReport` per deck.
+
+A row of the report is three values side by side, each built by the step that
+knows it: the :class:`~mastercurve.check.contacts.Contact` (what the deck
+states), its :class:`~mastercurve.check.evaluate.Evaluation` (what the law
+gives) and its :class:`LiggghtsOutcome` (what LIGGGHTS measured, or why not).
+:func:`contact_report` composes them; :func:`with_outcome` gives the row with
+another outcome.  Nothing is filled in place.  The columns (the fields of
+:class:`ContactReport`, in order) are the report's contract: ``--json`` writes
+them as they are.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields, replace
+
+from .contacts import contact_kind
+
+MEASURED = ("ok", "stuck")  # the statuses of a measurement that gave an e (stuck: e at the end of the run)
+
+
+@dataclass(frozen=True)
+class LiggghtsOutcome:
+    """LIGGGHTS' e of one contact; ``liggghts_scene`` is the registry's scene it was measured on (its name)."""
+
+    e_liggghts: float = math.nan
+    liggghts_status: str = "not run"  # "ok", "stuck", "not measured" or "not run"
+    liggghts_reason: str = ""
+    liggghts_scene: str = ""
+
+
+NOT_RUN = LiggghtsOutcome()
+
+
+def outcome_of(measurement, scene):
+    """The :class:`LiggghtsOutcome` of a :class:`~mastercurve.check.measure.Measurement` taken on ``scene``."""
+    return LiggghtsOutcome(measurement.e, measurement.status, measurement.reason,
+                           scene.name if measurement.status in MEASURED else "")
+
+
+def not_measured(reason, status="not measured"):
+    """The :class:`LiggghtsOutcome` of a contact LIGGGHTS did not measure, and why."""
+    return LiggghtsOutcome(liggghts_status=status, liggghts_reason=reason)
+
+
+@dataclass(frozen=True)
+class ContactReport:
+    """One contact of the deck (SI units); NaN where not computable (``warnings`` say why).
+
+    ``keys`` are the law's parameters as read from the deck (its config keys);
+    ``stiffness``, ``damping`` and ``pi`` are the law's own stiffness, dashpot
+    and Pi group (units in ``stiffness_label``, ``damping_label``).
+    """
+
+    kind: str  # "wall" or "pair"
+    contact: str
+    types: tuple
+    source: str  # the deck lines it stands for: "pair_style gran", or the wall fixes' ids ("zwalls1, zwalls2")
+    source_line: int
+    model: str
+    settings: dict
+    limit_force: bool
+    radius_m: tuple
+    density_kg_per_m3: tuple
+    keys: dict
+    mass_eff_kg: float
+    radius_eff_m: float
+    stiffness: float
+    damping: float
+    stiffness_label: str
+    damping_label: str
+    pi: float
+    impact_speed_m_per_s: float
+    gravity_normal_m_per_s2: float
+    e_requested: float
+    e_exact: float
+    e_exact_no_gravity: float
+    e_liggghts: float
+    liggghts_status: str
+    liggghts_reason: str
+    liggghts_scene: str  # the registry's scene LIGGGHTS measured it on (contact, mesh_contact, head_on)
+    contact_time_s: float
+    steps_per_contact: float
+    expected_error: float
+    dt_stability_limit_s: float
+    dt_fraction_rayleigh: float  # dt / t_R, as fix check/timestep/gran computes it (needs youngsModulus)
+    dt_fraction_hertz: float  # dt / t_H at a relative speed of twice the impact speed, as that fix
+    overlap_max_over_radius: float
+    walls: tuple  # wall contacts: the wall/gran fixes (and meshes) of this row
+    warnings: tuple
+
+    @property
+    def contact_kind(self):
+        """One of :data:`mastercurve.models.base.CONTACT_KINDS`: the scene contract's name for this contact."""
+        return contact_kind(self.kind, self.walls)
+
+
+COLUMNS = tuple(f.name for f in fields(ContactReport))
+
+
+def contact_report(contact, evaluation, outcome=NOT_RUN):
+    """The :class:`ContactReport` of a contact, its evaluation and its LIGGGHTS outcome (each column from one)."""
+    values = {}
+    for part in (contact, evaluation, outcome):
+        for f in fields(part):
+            if f.name in COLUMNS:
+                if f.name in values:
+                    raise TypeError(f"column {f.name!r} comes from two parts of the report")
+                values[f.name] = getattr(part, f.name)
+    return ContactReport(**values)
+
+
+def with_outcome(report, outcome):
+    """``report`` with LIGGGHTS' ``outcome`` in place of its own."""
+    return replace(report, **{f.name: getattr(outcome, f.name) for f in fields(outcome)})
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    """The whole report of one deck."""
+
+    deck: str
+    units: str | None
+    timestep_s: float | None
+    gravity_m_per_s2: float | None
+    impact_speed_m_per_s: float
+    impact_speed_source: str
+    error_target: float
+    contacts: tuple
+    issues: tuple
+    notes: tuple
+    tangential: tuple = ()  # a table over incidence angles per contact with friction
+
+    def n_warnings(self):
+        """Warnings and uninterpretable items (what ``--strict`` fails on)."""
+        return (sum(len(c.warnings) for c in self.contacts) + sum(len(t.warnings) for t in self.tangential)
+                + sum(1 for i in self.issues if i.kind in ("warning", "unsupported")))
+
+    def as_dict(self):
+        return asdict(self)
