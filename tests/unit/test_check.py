@@ -151,3 +151,45 @@ def test_cli_calibrate_hertz_input_errors(capsys):
         main(["calibrate", "--model", "hertz_stiffness", "--kn", "5e7", "--rho", "2500", "--diameter", "1e-3",
               "--e", "0.5"])
     assert "'hertz_stiffness' is the old spelling: use 'hertz/stiffness'" in capsys.readouterr().err
+
+
+def test_a_report_row_is_its_contact_evaluation_and_outcome_each_column_from_one():
+    """Every column of the report comes from exactly one of the three values; a row is frozen."""
+    from dataclasses import FrozenInstanceError, fields
+
+    from mastercurve.check.contacts import Contact
+    from mastercurve.check.evaluate import Evaluation
+    from mastercurve.check.report import COLUMNS, LiggghtsOutcome, not_measured, with_outcome
+
+    parts = [{f.name for f in fields(cls)} & set(COLUMNS) for cls in (Contact, Evaluation, LiggghtsOutcome)]
+    assert sorted(n for part in parts for n in part) == sorted(COLUMNS)  # each column once
+    wall, pair = analyse_contacts(read_deck(DECKS / "hertz_walls.in"), 1.0)
+    assert (wall.liggghts_status, wall.liggghts_scene) == ("not run", "")
+    refused = with_outcome(wall, not_measured("contact or timestep not known"))
+    assert (refused.liggghts_status, refused.liggghts_reason) == ("not measured", "contact or timestep not known")
+    assert refused.e_exact == wall.e_exact and wall.liggghts_status == "not run"  # a new row, the old one kept
+    with pytest.raises(FrozenInstanceError):
+        wall.e_liggghts = 0.5
+
+
+def test_a_contact_runs_on_the_scene_serving_its_kind():
+    """The scenes come from the contract (models.scene_serving), never from their names."""
+    from mastercurve.check.measure import SceneCase
+    from mastercurve.check.tangential import tangential_scene
+    from mastercurve.models import LawInputError, scene_serving
+    from mastercurve.models.base import MESH_WALL, PAIR, PRIMITIVE_WALL
+
+    wall, pair = analyse_contacts(read_deck(DECKS / "hertz_walls.in"), 1.0)
+    assert (wall.contact_kind, pair.contact_kind) == (PRIMITIVE_WALL, PAIR)
+    case = SceneCase("hertz", wall.keys, 2500.0, 1e-3, 1.0)
+    assert case.scene is scene_serving(PRIMITIVE_WALL) and not case.scene.pair
+    paired = SceneCase("hertz", pair.keys, 2500.0, 1e-3, 1.0, partner=(2500.0, 1e-3), kind=PAIR)
+    assert paired.scene is scene_serving(PAIR) and paired.scene.pair
+    with pytest.raises(ValueError, match="names its partner"):
+        SceneCase("hertz", pair.keys, 2500.0, 1e-3, 1.0, kind=PAIR)
+    with pytest.raises(ValueError, match="names its partner"):
+        SceneCase("hertz", wall.keys, 2500.0, 1e-3, 1.0, partner=(2500.0, 1e-3))
+    # a mesh wall's tangential table: the primitive wall's scene with friction (no mesh scene has friction)
+    assert tangential_scene(MESH_WALL) is tangential_scene(PRIMITIVE_WALL) is scene_serving(PRIMITIVE_WALL, True)
+    with pytest.raises(LawInputError, match="no scene serves a cone contact"):
+        tangential_scene("cone")

@@ -5,7 +5,8 @@ import pytest
 
 from mastercurve.physics.integrator import liggghts_verlet, restitution_from_frame
 from mastercurve.physics.linear import (PI_CRITICAL, contact_time_s, damping_ratio, eta_from_pi, exact_rebound,
-                                        impact_speed_m_per_s, pi_group, restitution_no_gravity, sphere_mass_kg)
+                                        impact_speed_m_per_s, pi_group, restitution_no_gravity, sphere_diameter_m,
+                                        sphere_mass_kg)
 
 M = sphere_mass_kg(2500.0, 1e-3)
 KAPPA = 1e4
@@ -16,6 +17,13 @@ def test_mass_and_contact_time():
     # m = rho pi D^3 / 6; t_c = pi sqrt(m / kappa); rtol 1e-15 is round-off
     assert sphere_mass_kg(1000.0, 0.01) == pytest.approx(1000.0 * np.pi * 1e-6 / 6.0, rel=1e-15)
     assert contact_time_s(1.0, 1.0) == pytest.approx(np.pi, rel=1e-15)
+
+
+def test_sphere_diameter_inverts_the_mass():
+    # D = (6 m / (pi rho))^(1/3) of the mass of D: rtol 1e-15 is round-off (a few ulp through the cube root)
+    d = np.array([1e-4, 1e-3, 2e-3, 0.05])
+    assert sphere_diameter_m(2500.0, sphere_mass_kg(2500.0, d)) == pytest.approx(d, rel=1e-15)
+    assert sphere_diameter_m(1000.0 * 6.0 / np.pi, 1.0) == pytest.approx(0.1, rel=1e-15)
 
 
 def test_pi_roundtrip_and_critical():
