@@ -10,7 +10,10 @@ One contract, many implementations:
 * ``mastercurve.pipeline``: what the Snakemake rules call (config, plan, references,
   case table), generic over the registries.
 * ``mastercurve.studies`` and ``mastercurve.plots``: the studies and their figures.
-* ``mastercurve.cli``: the ``mastercurve`` command (``calibrate``, ``check``).
+* ``mastercurve.check``: the library of ``calibrate`` and ``check`` (a deck's contacts,
+  their laws, LIGGGHTS on the scene serving each, the report as values).
+* ``mastercurve.cli``: the ``mastercurve`` command (``calibrate``, ``check``): arguments
+  in, tables out.
 * ``workflow/``: orchestration (Snakemake).
 """
 
