@@ -18,7 +18,7 @@ LIGGGHTS does (``law.from_deck``, ``law.complete_from_deck``,
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -114,37 +114,37 @@ def evaluate_contacts(deck, contacts, error_target=DEFAULT_ERROR_TARGET):
     The contacts of one law and one gravity are evaluated together (vectorised
     over the law's plan-like rows).
     """
-    base, rows = [], []
+    evaluations, rows = [], []
     for k, contact in enumerate(contacts):
         law = contact.law
         rayleigh, hertz = timestep_fractions(deck, contact)
-        fields = dict(stiffness_label=law.stiffness_label, damping_label=law.damping_label, keys={},
-                      dt_fraction_rayleigh=rayleigh, dt_fraction_hertz=hertz)
         try:
             keys, notes = law_keys(deck, contact)
         except LawInputError as err:
-            base.append(fields | {"warnings": [f"not evaluated: {err}"]})
+            evaluations.append(Evaluation(law.stiffness_label, law.damping_label, {}, dt_fraction_rayleigh=rayleigh,
+                                          dt_fraction_hertz=hertz, warnings=(f"not evaluated: {err}",)))
             continue
-        base.append(fields | {"keys": keys, "warnings": list(notes)})
+        evaluations.append(Evaluation(law.stiffness_label, law.damping_label, keys, dt_fraction_rayleigh=rayleigh,
+                                      dt_fraction_hertz=hertz, warnings=tuple(notes)))
         density = contact.density_kg_per_m3[0]
         # the reference problem: one sphere of mass m* and radius R*; Pi from the sphere of mass m* and this density
         row = {"index": k, "model": law.name, "mass": contact.mass_eff_kg, "radius": contact.radius_eff_m,
                "rho": density, "diameter": sphere_diameter_m(density, contact.mass_eff_kg),
                "impact_speed": contact.impact_speed_m_per_s, "limit_force": contact.limit_force,
                "gravity_normal": contact.gravity_normal_m_per_s2}
-        rows.append(row | {law.column_of(k): value for k, value in keys.items()})
+        rows.append(row | {law.column_of(key): value for key, value in keys.items()})
     if rows:
         table = pd.DataFrame(rows)
         for (model, g), part in table.groupby(["model", "gravity_normal"], sort=False):
-            for k, values in _evaluate(LAWS[model], part, float(g), deck.timestep_s, contacts, error_target).items():
-                warnings = values.pop("warnings")
-                base[k] |= values
-                base[k]["warnings"] = base[k]["warnings"] + warnings
-    return [Evaluation(**(fields | {"warnings": tuple(fields["warnings"])})) for fields in base]
+            for k, (values, warnings) in _evaluate(LAWS[model], part, float(g), deck.timestep_s, contacts,
+                                                   error_target).items():
+                evaluations[k] = replace(evaluations[k], **values, warnings=evaluations[k].warnings + warnings)
+    return evaluations
 
 
 def _evaluate(law, rows, g, dt, contacts, error_target):
-    """``{contact index: fields of its Evaluation}``: reference, steps per contact, stability, overlap, warnings."""
+    """``{contact index: (fields of its Evaluation, its warnings)}``: reference, steps per contact, stability,
+    overlap, and the warnings they raise."""
     rows = law.derive(rows)
     ref = law.reference(rows, g)
     ref_ng = law.reference(rows, 0.0) if g else ref
@@ -188,5 +188,5 @@ def _evaluate(law, rows, g, dt, contacts, error_target):
             w.append(f"the deck asks for e = {e_requested:g} but the contact gives {ev['e_exact']:.6g} "
                      f"({'exact' if law.closed_form else 'reference'}{', with ' + ' and '.join(why) if why else ''}) "
                      f"at {contact.impact_speed_m_per_s:g} m/s")
-        out[index] = ev | {"warnings": w}
+        out[index] = (ev, tuple(w))
     return out

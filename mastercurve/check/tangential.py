@@ -21,7 +21,8 @@ The calls for :mod:`mastercurve.check.deck`: :func:`tangential_tables` after
 ``analyse_contacts``, :func:`tangential_plan` into the deck's one LIGGGHTS
 process, :func:`fill_tangential` (new tables) from its states (or
 :func:`tangential_check`, all three with a process of its own); the CLI prints
-them with :func:`format_tangential` (``dataclasses.asdict`` of each table for ``--json``).
+them (:func:`mastercurve.cli.main.format_tangential`; ``dataclasses.asdict`` of
+each table for ``--json``).
 """
 
 from __future__ import annotations
