@@ -1,12 +1,13 @@
-"""End to end: the tangential table of ``mastercurve check`` (mastercurve.cli.friction) on real LIGGGHTS."""
+"""End to end: the tangential table of ``mastercurve check`` (mastercurve.check.tangential) on real LIGGGHTS."""
 
 import math
 
 import numpy as np
 import pytest
 
-from mastercurve.cli.check import analyse_contacts
-from mastercurve.cli.friction import format_tangential, tangential_check
+from mastercurve.check.deck import analyse_contacts
+from mastercurve.check.tangential import tangential_check
+from mastercurve.cli.main import format_tangential
 from mastercurve.io.deckread import read_deck
 
 from conftest import DECKS

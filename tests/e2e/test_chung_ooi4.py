@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from mastercurve.io.impact3d import LawSpec, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.models import replica_kernel
 from mastercurve.physics.linear import sphere_mass_kg

@@ -10,7 +10,7 @@ is capped in every step above the lower angle of eq 7 of sliding.py
 import numpy as np
 import pytest
 
-from mastercurve.io.impact3d import LawSpec, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.models import replica_kernel
 from mastercurve.physics.hooke import KT_TO_KN_USER, hooke_coefficients_3d

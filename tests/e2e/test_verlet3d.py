@@ -13,7 +13,7 @@ operations in the same order; Debian's amd64 build has no FMA contraction).
 import numpy as np
 import pytest
 
-from mastercurve.io.impact3d import LawSpec, run_spheres, run_wall
+from mastercurve.studies.impact3d import LawSpec, run_spheres, run_wall
 from mastercurve.physics import verlet3d as V
 from mastercurve.models import replica_kernel
 from mastercurve.physics.hooke import hooke_coefficients_3d

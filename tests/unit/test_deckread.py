@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from mastercurve.cli.check import analyse_contacts, check_deck
+from mastercurve.check.deck import analyse_contacts, check_deck
 from mastercurve.io.deckexpr import ExpressionError, evaluate
 from mastercurve.io.deckmodel import IssueKind
 from mastercurve.io.deckread import FIX_STYLE_PREFIXES, FIX_STYLES, NEUTRAL_FIXES, DeckReadError, read_deck

@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from mastercurve.cli.check import check_deck
+from mastercurve.check.deck import check_deck
 from mastercurve.io.deckmodel import IssueKind
 from mastercurve.io.deckread import PRIMITIVE_WALL_ARGS, read_deck
 
