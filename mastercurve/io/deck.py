@@ -276,8 +276,8 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
     Each segment is its scene's skeleton ``segment_<k>.in`` and its normal law's
     contact deck ``segment_<k>_contact.in``, which the skeleton includes, and
     the fragment ``segment_<k>_<slot>.in`` of the model of each further slot the
-    scene's skeleton includes (``Scene.fragment_slots``: ``tangential`` for the
-    oblique scenes).
+    scene's skeleton includes (``Scene.slots``: ``tangential`` for the oblique
+    scenes).
     The driver runs ``segment_<k>.in`` for k = 1..n in one LIGGGHTS process.
     """
     workdir = Path(workdir)
@@ -297,7 +297,7 @@ def render_batch(batch_cases, workdir, template_dir=TEMPLATE_DIR):
 
     for (segment, rows), (deck_name, dump_name, contact_name) in zip(by_segment, names):
         law, scene = LAWS[rows["model"].iat[0]], SCENES[rows["scene"].iat[0]]
-        slot_models = {name: segment_model(rows, name) for name in scene.fragment_slots}  # validated first
+        slot_models = {name: segment_model(rows, name) for name in scene.slots}  # validated first
         contact = render(template(law.template), _contact_values(rows, law))
         if scene.deck_values is None:
             values = _segment_values(rows, dump_name, contact_name)

@@ -70,9 +70,9 @@ A scene (:class:`Scene`), every one of them, must supply
    rigid-body limits of the oblique impacts; the 1-D scenes' reference is
    the normal law's own ``reference``);
 5. what it stands for: the deck contacts it ``serves`` in ``check`` and
-   ``calibrate`` (:data:`CONTACT_KINDS`), with friction (``tangential``: its
-   rows name a tangential law whose fragment the skeleton includes after the
-   normal law's) or without.
+   ``calibrate`` (:data:`CONTACT_KINDS`), and the slots beyond the normal one
+   whose fragments its skeleton includes (``slots``: ``("tangential",)`` for
+   the oblique impacts, whose rows name a tangential law).
 
 A scene the planner serves (``plannable``) may add config keys of its own
 (``keys``, e.g. the partner sphere of ``head_on``), may be ``gravity_free``
@@ -249,10 +249,12 @@ class Scene:
     theory: Callable | None = None  # (rows, observables) -> {name: array}: the closed-form limit, where one exists
     own_segment: bool = False  # each case gets a segment of its own (its run ends at its own time)
     # (rows, dump_file, contact_deck, fragments) -> skeleton values, ``fragments`` the file of each of its
-    # fragment_slots' models ({slot: file name}); None: io.deck.segment_values (the wall)
+    # slots' models ({slot: file name}); None: io.deck.segment_values (the wall)
     deck_values: Callable | None = None
     included_decks: tuple = ("place_spheres.in",)  # copied beside the rendered decks as they are
-    tangential: bool = False  # its rows name a tangential law whose fragment the skeleton includes
+    # the slots beyond the normal one whose model's fragment the skeleton includes, after the normal law's
+    # (its rows name a model of each, in the slot's column; io.deck.render_batch)
+    slots: tuple = ()
     atoms_per_case: int = 1  # atoms a case puts in the dump (two for a pair of spheres)
     # (rows, frame columns) -> {state column: array in the rows' order}, checking the atoms; None: atom k is
     # sphere k of type k and the state is its dump columns
@@ -274,9 +276,9 @@ class Scene:
     companion_key: str | None = None
 
     @property
-    def fragment_slots(self):
-        """The slots beyond the normal one whose model's fragment the skeleton includes (its rows name them)."""
-        return ("tangential",) if self.tangential else ()
+    def tangential(self):
+        """Whether its contacts have friction: its rows name a tangential model whose fragment it includes."""
+        return "tangential" in self.slots
 
     @property
     def pair(self):

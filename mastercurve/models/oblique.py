@@ -443,7 +443,7 @@ def pair_theory(rows, observed):
 OBLIQUE_SPHERES = Scene(name="oblique_spheres", summary="two free spheres colliding with speeds and spins",
                         template=PAIR_TEMPLATE, dump_columns=DUMP_COLUMNS, start=start_pair, reduce=reduce_pair,
                         deck_values=pair_deck_values, included_decks=("place_pairs.in",),
-                        observables=pair_observables, replica=pair_replica, theory=pair_theory, tangential=True,
+                        observables=pair_observables, replica=pair_replica, theory=pair_theory, slots=("tangential",),
                         atoms_per_case=2, state_of_frame=pair_state_of_frame, state_names=PAIR_STATE,
                         series=pair_series, plannable=False, segment_shared=SEGMENT_SHARED, serves=(PAIR,))
 
@@ -452,7 +452,7 @@ OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane 
                      template=TEMPLATE, dump_columns=DUMP_COLUMNS, start=start,
                      reduce=reduce_to_wall, own_segment=False, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
-                     theory=theory, tangential=True, series=wall_series, plannable=False,
+                     theory=theory, slots=("tangential",), series=wall_series, plannable=False,
                      segment_shared=SEGMENT_SHARED, serves=(PRIMITIVE_WALL,))
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)

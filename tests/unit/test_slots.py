@@ -50,7 +50,7 @@ def test_every_scene_fulfils_the_whole_contract():
         for duty in (scene.start, scene.reduce, scene.replica, scene.observables):
             assert callable(duty), (scene.name, duty)
         assert scene.template and scene.dump_columns and scene.state_columns
-        assert set(scene.fragment_slots) <= set(SLOTS) - {"normal"}
+        assert set(scene.slots) <= set(SLOTS) - {"normal"}
         assert set(scene.serves) <= set(CONTACT_KINDS)
     assert models.FITTED_SCENES == (models.DEFAULT_SCENE,)
     assert set(models.COMPANION_SCENES) == {"full_drop"}
@@ -81,3 +81,24 @@ def test_a_wall_scene_replica_is_its_observable_of_liggghts_verlet():
     np.testing.assert_array_equal(state["z"], final.z_m)  # the same doubles: tolerance 0
     e = scene.observables(plan, state)["e"]
     assert np.all((e > 0.0) & (e < 1.0))
+
+
+def test_the_config_schema_holds_the_registry_keys_and_names():
+    """The schema repeats the registry's names and keys for its messages; it must not drift from them."""
+    from pathlib import Path
+
+    from mastercurve.pipeline.config import load_schema
+    from mastercurve.pipeline.plan import GROUP_SCENES
+
+    schema = load_schema(Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml")
+    group = schema["properties"]["groups"]["items"]
+    props = group["properties"]
+    assert props["model"]["enum"] == list(LAWS)
+    assert props["scene"]["enum"] == GROUP_SCENES
+    assert {b["properties"]["model"]["const"] for b in group["oneOf"]} == set(LAWS)
+    for law in LAWS.values():
+        assert set(law.keys) <= set(props), law.name
+    for scene in SCENES.values():
+        if scene.plannable:
+            assert set(scene.keys) <= set(props), scene.name
+    assert set(models.COMPANION_SCENES) <= set(props)
