@@ -16,13 +16,8 @@ ROOT = Path(__file__).resolve().parents[2] / PACKAGE
 # lowest first: a module may import its own layer and those before it
 LAYERS = ("physics", "models", "io", "pipeline", "studies", "check", "plots", "jobs", "cli")
 TOP = {PACKAGE, f"{PACKAGE}.__main__"}  # the package's entry points may import any layer
-# Known upward imports, each with its reason; remove an entry when its import goes.
-ALLOWED = {
-    # the Snakemake job glue imports the studies and plots it runs; it moves to mastercurve/jobs/ (issue 20),
-    # and this entry goes with the move
-    ("mastercurve.pipeline.steps", "mastercurve.studies"),
-    ("mastercurve.pipeline.steps", "mastercurve.plots"),
-}
+# Known upward imports, each with its reason (none: add one only with the reason it cannot go)
+ALLOWED = set()
 
 
 def module_name(path, root=ROOT):
