@@ -26,7 +26,8 @@ import pandas as pd
 from ..models import LAWS, LawInputError
 from ..models.base import ERROR_TARGET
 from ..physics.linear import sphere_diameter_m
-from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s, youngs_modulus_eff_Pa
+from ..physics.effective import effective_youngs_modulus_Pa
+from ..physics.timestep_criteria import hertz_time_s, rayleigh_time_s, relative_speed_max_m_per_s
 from .contacts import deck_lookup
 
 DEFAULT_ERROR_TARGET = ERROR_TARGET  # |e - e_ref| a deck's dt should reach
@@ -81,8 +82,8 @@ def timestep_fractions(deck, contact):
             y_t, nu_t = float(y.per_type(p.atom_type)), float(nu.per_type(p.atom_type))
             t_r.append(float(rayleigh_time_s(p.radius_m, p.density_kg_per_m3, y_t, nu_t)))
             v_rel = relative_speed_max_m_per_s(contact.impact_speed_m_per_s)
-            t_h.append(float(hertz_time_s(p.radius_m, p.density_kg_per_m3, youngs_modulus_eff_Pa(y_t, nu_t, y_t, nu_t),
-                                          v_rel)))
+            y_eff = effective_youngs_modulus_Pa(y_t, nu_t, y_t, nu_t)  # the type with itself (Hertz time step)
+            t_h.append(float(hertz_time_s(p.radius_m, p.density_kg_per_m3, y_eff, v_rel)))
     except (IndexError, ValueError, ZeroDivisionError):
         return math.nan, math.nan
     return dt / min(t_r), dt / min(t_h)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields, replace
 
+from ..io.deckmodel import IssueKind
 from .contacts import contact_kind
 
 MEASURED = ("ok", "stuck")  # the statuses of a measurement that gave an e (stuck: e at the end of the run)
@@ -135,7 +136,7 @@ class CheckReport:
     def n_warnings(self):
         """Warnings and uninterpretable items (what ``--strict`` fails on)."""
         return (sum(len(c.warnings) for c in self.contacts) + sum(len(t.warnings) for t in self.tangential)
-                + sum(1 for i in self.issues if i.kind in ("warning", "unsupported")))
+                + sum(1 for i in self.issues if i.kind in (IssueKind.WARNING, IssueKind.UNSUPPORTED)))
 
     def as_dict(self):
         return asdict(self)

@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 
 from ..io.batch import simulate_batch
-from ..models import LAWS, SCENES, TANGENTIAL_LAWS, scene_serving
+from ..models import LAWS, SCENES, SLOTS, TANGENTIAL_LAWS, scene_serving
 from ..models.base import ERROR_TARGET, MESH_WALL, PRIMITIVE_WALL, LawInputError
 from ..physics.sliding import liggghts_sliding_threshold_angle, sliding_threshold_angle
 from ..pipeline.plan import RUN_EXTRA_STEPS
@@ -166,7 +166,7 @@ def tangential_tables(deck, reports, angles_deg=ANGLES_DEG):
         if rep.kind != WALL:  # particle-particle contacts: no tangential table
             continue
         model = _wall_model(deck, rep)
-        if model is None or not model.tangential or model.tangential == "no_history":
+        if model is None or not model.tangential or model.tangential == SLOTS["tangential"].off:
             continue
         base = dict(contact=rep.contact, source=rep.source, source_line=rep.source_line, model=rep.model,
                     tangential=model.tangential, friction=math.nan, settings=dict(model.settings),
@@ -212,7 +212,7 @@ def fill_tangential(tables, plans, states, error_target=ERROR_TARGET):
 def measured_table(table, part, lig, error_target=ERROR_TARGET):
     """``table`` with LIGGGHTS' rows ``lig`` of its plan rows ``part``, the replica's verdict and the warnings."""
     scene = SCENES[part["scene"].iloc[0]]
-    rep = scene.replica(part, TANGENTIAL_LAWS[part["tangential"].iloc[0]])
+    rep = scene.replica(part)
     obs = scene.observables(part, lig)
     theo = scene.theory(part, obs)
     identical = all(np.array_equal(lig[c].to_numpy(), rep[c].to_numpy()) for c in scene.state_columns)

@@ -127,8 +127,9 @@ class ContactModel:
         For a mesh wall: the ``fix mesh/surface`` id of this entry.
     mesh : MeshSurface or None
         For a mesh wall: its geometry and material.
-    cohesion : str
-        The ``cohesion`` model (``"sjkr"``, ...; ``""`` if none or ``off``).
+    cohesion, rolling_friction : str
+        The ``cohesion`` and ``rolling_friction`` models (``"sjkr"``, ``"epsd2"``, ...; ``""`` if none or
+        ``off``).
     """
 
     source: str  # "pair_style gran" or "fix <id> wall/gran" (a mesh wall: "fix <id> wall/gran mesh <mesh id>")
@@ -144,6 +145,7 @@ class ContactModel:
     mesh_id: str = ""
     mesh: MeshSurface | None = None
     cohesion: str = ""
+    rolling_friction: str = ""
 
     @property
     def absolute_damping(self):

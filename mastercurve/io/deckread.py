@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from ..models import LAWS
+from ..models.slots import SURFACE, slot_of_keyword
 from ..physics.wall_geometry import transform_triangles
 from .datafile import DataFileError, read_data_file
 from .deckmodel import ContactModel, DeckModel, Issue, IssueKind, MeshSurface, Property, Species, TimestepCheck
@@ -433,7 +434,8 @@ class _Reader:
             entry = ContactModel(source=f"{source} mesh {mesh_id}", line=number, model=model.model,
                                  tangential=model.tangential, settings=dict(model.settings),
                                  wall_type=mesh.atom_type, wall_style="mesh", group=group, fix_id=fix_id,
-                                 mesh_id=mesh_id, mesh=mesh, cohesion=model.cohesion)
+                                 mesh_id=mesh_id, mesh=mesh, cohesion=model.cohesion,
+                                 rolling_friction=model.rolling_friction)
             self.model.walls.append(entry)
 
     def fix_mesh_surface(self, number, fix_id, group, style, args, directory):
@@ -722,21 +724,17 @@ class _Reader:
                                                       "wrong keyword order', fix_wall_gran_base.h line 131): wall "
                                                       "keywords go before the model's on/off settings")
                 order_warned = True
-            if key in ("model", "tangential", "cohesion", "rolling_friction", "surface") and k + 1 < len(words):
+            slot = slot_of_keyword(key)
+            if (slot is not None or key == SURFACE[0]) and k + 1 < len(words):
                 value = words[k + 1]
-                if key == "model":
-                    found.model = value
-                elif key == "tangential":
-                    found.tangential = value
-                elif key == "cohesion" and value != "off":
-                    found.cohesion = value
-                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: cohesion {value} changes the normal force; "
-                                                              "its effect on e is not included")
-                elif key == "rolling_friction" and value != "off":
-                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: rolling_friction {value} is not interpreted "
-                                                              "(its torque changes the rebound spin, not e)")
-                elif key == "surface" and value != "default":
-                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: surface {value} is not interpreted")
+                if slot is None:
+                    if value != SURFACE[1]:
+                        self.issue(number, IssueKind.UNSUPPORTED, f"{source}: {key} {value} is not interpreted")
+                elif not slot.unread:
+                    setattr(found, slot.column, value)
+                elif value != slot.off:  # a slot whose models check does not measure yet: named, not measured
+                    setattr(found, slot.column, value)
+                    self.issue(number, IssueKind.UNSUPPORTED, f"{source}: {key} {value} {slot.unread}")
                 k += 2
             elif wall and key == "primitive":
                 k = self.primitive(number, source, words, k, found)

@@ -6,7 +6,7 @@ x ``surface``; LIGGGHTS-PUBLIC 3.8.0 ``contact_models.h``, ``doc/pair_gran.txt``
 Each slot here is a registry of models, one module each, in the package of
 the slot's name; :data:`SLOTS` lists them in LIGGGHTS' order.  Only the
 ``surface`` slot is not a registry: every scene and every deck ``check``
-measures uses LIGGGHTS' ``surface default`` (spheres).
+measures uses LIGGGHTS' ``surface default`` (spheres, :data:`SURFACE`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,8 @@ class Slot:
 
     ``off``: LIGGGHTS' model when a deck names none (``tangential no_history``,
     ``cohesion off``, ``rolling_friction off``); None for the normal slot, where
-    a model is required.
+    a model is required.  ``unread``: what a model of the slot does that
+    ``check`` leaves out while the slot holds no model (its message names it).
     """
 
     name: str
@@ -32,13 +33,17 @@ class Slot:
     column: str
     models: Mapping
     off: str | None
+    unread: str = ""
 
 
+SURFACE = ("surface", "default")  # LIGGGHTS' surface keyword and the one model of it that is interpreted
 SLOTS = {slot.name: slot for slot in (
     Slot("normal", "model", "model", normal.MODELS, None),
     Slot("tangential", "tangential", "tangential", tangential.MODELS, "no_history"),
-    Slot("cohesion", "cohesion", "cohesion", cohesion.MODELS, "off"),
-    Slot("rolling_friction", "rolling_friction", "rolling_friction", rolling_friction.MODELS, "off"),
+    Slot("cohesion", "cohesion", "cohesion", cohesion.MODELS, "off",
+         unread="changes the normal force; its effect on e is not included"),
+    Slot("rolling_friction", "rolling_friction", "rolling_friction", rolling_friction.MODELS, "off",
+         unread="is not interpreted (its torque changes the rebound spin, not e)"),
 )}
 
 
