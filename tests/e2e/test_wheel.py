@@ -11,9 +11,10 @@ LIGGGHTS, in a directory outside the repository.  What it prints must be what
 the editable install (``make install``) prints for the same command, exactly:
 the same code, the same LIGGGHTS binary, the same doubles.
 
-Cost: about 70 s, nearly all of it ``pip install`` of the dependencies into the
-new venv (measured 51 s from the pip cache; more when pip downloads them), then
-5 s to build the wheel, 5 s for the venv and 10 s for the commands.
+Cost: one to two minutes (92 s in a whole run of the suite on 2 cores), nearly
+all of it ``pip install`` of the dependencies into the new venv (51 s alone from
+the pip cache, more when pip downloads them); building the wheel and the venv
+take about 5 s each, the commands about 10 s.
 """
 
 import json
