@@ -9,14 +9,22 @@ that level as its parameters move).
 """
 
 import math
+from dataclasses import FrozenInstanceError, fields
 from pathlib import Path
 
 import pytest
 
 from mastercurve.check.calibrate import CalibrationError, Material, calibrate
+from mastercurve.check.contacts import Contact
 from mastercurve.check.deck import analyse_contacts
+from mastercurve.check.evaluate import Evaluation
+from mastercurve.check.measure import SceneCase
+from mastercurve.check.report import COLUMNS, LiggghtsOutcome, not_measured, with_outcome
+from mastercurve.check.tangential import tangential_scene
 from mastercurve.cli.main import main
 from mastercurve.io.deckread import read_deck
+from mastercurve.models import LawInputError, scene_serving
+from mastercurve.models.base import MESH_WALL, PAIR, PRIMITIVE_WALL
 from mastercurve.physics.hertz import (TSUJI_EXPONENT, beta_from_restitution, coefficient_restitution_for,
                                        hertz_contact_time_s, hertz_parameters_from_material,
                                        hertz_rebound, hertz_stiffness_parameters, restitution_hertz)
@@ -155,12 +163,6 @@ def test_cli_calibrate_hertz_input_errors(capsys):
 
 def test_a_report_row_is_its_contact_evaluation_and_outcome_each_column_from_one():
     """Every column of the report comes from exactly one of the three values; a row is frozen."""
-    from dataclasses import FrozenInstanceError, fields
-
-    from mastercurve.check.contacts import Contact
-    from mastercurve.check.evaluate import Evaluation
-    from mastercurve.check.report import COLUMNS, LiggghtsOutcome, not_measured, with_outcome
-
     parts = [{f.name for f in fields(cls)} & set(COLUMNS) for cls in (Contact, Evaluation, LiggghtsOutcome)]
     assert sorted(n for part in parts for n in part) == sorted(COLUMNS)  # each column once
     wall, pair = analyse_contacts(read_deck(DECKS / "hertz_walls.in"), 1.0)
@@ -174,11 +176,6 @@ def test_a_report_row_is_its_contact_evaluation_and_outcome_each_column_from_one
 
 def test_a_contact_runs_on_the_scene_serving_its_kind():
     """The scenes come from the contract (models.scene_serving), never from their names."""
-    from mastercurve.check.measure import SceneCase
-    from mastercurve.check.tangential import tangential_scene
-    from mastercurve.models import LawInputError, scene_serving
-    from mastercurve.models.base import MESH_WALL, PAIR, PRIMITIVE_WALL
-
     wall, pair = analyse_contacts(read_deck(DECKS / "hertz_walls.in"), 1.0)
     assert (wall.contact_kind, pair.contact_kind) == (PRIMITIVE_WALL, PAIR)
     case = SceneCase("hertz", wall.keys, 2500.0, 1e-3, 1.0)
