@@ -21,6 +21,11 @@ STEP_PREFIXES = ("PMI_", "PMIX_")
 # MPI_Init without them, 0.04 s with them (README "Speed").  A variable the user has set wins.
 SINGLETON_MCA = {"OMPI_MCA_ess_singleton_isolated": "1", "OMPI_MCA_pml": "ob1", "OMPI_MCA_osc": "^ucx",
                  "OMPI_MCA_btl": "self"}
+# Open MPI's session directory: each run gets one of its own.  Singletons started at once share
+# /tmp/ompi.<host>.<uid> and race on creating and removing it: "orte_init failed ... orte_session_dir
+# failed", then "Local abort before MPI_INIT".  Measured with 6 x 80 concurrent `liggghts -h`: 7 of 480
+# runs aborted with the shared directory, 0 of 480 with one each.  A value the user has set wins.
+SESSION_DIR_MCA = "OMPI_MCA_orte_tmpdir_base"
 
 
 class LiggghtsError(RuntimeError):
@@ -67,9 +72,20 @@ def singleton_env(environ=None):
             if key not in STEP_VARIABLES and not key.startswith(STEP_PREFIXES)}
 
 
-def liggghts_env(environ=None):
-    """The environment LIGGGHTS runs in: :func:`singleton_env`, with ``SINGLETON_MCA`` where unset."""
-    return {**SINGLETON_MCA, **singleton_env(environ)}
+def liggghts_env(environ=None, session_dir=None):
+    """The environment LIGGGHTS runs in: :func:`singleton_env`, with ``SINGLETON_MCA`` where unset and Open
+    MPI's session directory under ``session_dir`` (:data:`SESSION_DIR_MCA`) unless the user set one."""
+    env = {**SINGLETON_MCA, **singleton_env(environ)}
+    if session_dir is not None:
+        env.setdefault(SESSION_DIR_MCA, str(session_dir))
+    return env
+
+
+def _run(cmd, cwd):
+    """``subprocess.run`` of one LIGGGHTS process in an Open MPI session directory of its own (removed after)."""
+    with tempfile.TemporaryDirectory(prefix="ompi") as session_dir:
+        return subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              env=liggghts_env(session_dir=session_dir))
 
 
 def screen_path(log_path):
@@ -101,8 +117,7 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", str(screen_path(log_path)),
            "-nocite"]
     try:
-        proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env=liggghts_env())
+        proc = _run(cmd, workdir)
     except OSError as err:  # found but not executable, not a program, ...
         raise LiggghtsError(f"{label}: cannot run LIGGGHTS {exe!r}: {err}; log: {log_path} (not written)") from None
     error = first_error_line(log_path)
@@ -131,8 +146,7 @@ def liggghts_version(binary=None):
     """
     exe = resolve_binary(binary)
     with tempfile.TemporaryDirectory() as scratch:
-        proc = subprocess.run([exe, "-h"], cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env=liggghts_env())
+        proc = _run([exe, "-h"], scratch)
     for line in proc.stdout.splitlines():
         if line.startswith("LIGGGHTS (Version"):
             return {"binary": exe, "version": line.strip()}

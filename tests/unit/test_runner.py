@@ -28,3 +28,11 @@ def test_liggghts_env_adds_singleton_settings_the_user_has_not_set():
     for key, value in SINGLETON_MCA.items():
         if key != "OMPI_MCA_btl":
             assert env[key] == value
+
+
+def test_each_run_gets_an_open_mpi_session_directory_of_its_own_unless_the_user_set_one():
+    from mastercurve.io.runner import SESSION_DIR_MCA
+
+    assert liggghts_env({"PATH": "/usr/bin"}, session_dir="/tmp/ompiX")[SESSION_DIR_MCA] == "/tmp/ompiX"
+    assert liggghts_env({SESSION_DIR_MCA: "/scratch"}, session_dir="/tmp/ompiX")[SESSION_DIR_MCA] == "/scratch"
+    assert SESSION_DIR_MCA not in liggghts_env({"PATH": "/usr/bin"})
