@@ -22,8 +22,14 @@ import numpy as np
 import pandas as pd
 
 from ..io.batch import simulate_batch
+from ..models import scene_serving
+from ..models.base import PAIR, PRIMITIVE_WALL
 from ..models.oblique import pair_positions, positions
 from ..physics.linear import sphere_mass_kg
+
+WALL_SCENE = scene_serving(PRIMITIVE_WALL, tangential=True).name  # a sphere on a plane, with friction
+PAIR_SCENE = scene_serving(PAIR, tangential=True).name  # two free spheres, with friction
+TANGENTIAL = "history"  # the tangential model these runs are about (LIGGGHTS' tangential history)
 
 
 class LawSpec(NamedTuple):
@@ -62,7 +68,7 @@ def wall_rows(spec, diameter_m, density_kg_per_m3, z0_m, v0_m_per_s, omega0_rad_
     w0 = np.array(np.broadcast_to(omega0_rad_per_s, (n, 3)), dtype=float)
     rho = np.broadcast_to(np.asarray(density_kg_per_m3, dtype=float), (n,))
     return pd.DataFrame({
-        "case_id": np.arange(n), "scene": "oblique_wall", "model": spec.model, "tangential": "history",
+        "case_id": np.arange(n), "scene": WALL_SCENE, "model": spec.model, "tangential": TANGENTIAL,
         "rho": rho, "diameter": d, "radius": 0.5 * d, "mass": sphere_mass_kg(rho, d),
         "limit_force": bool(spec.limit_force), "youngs_modulus": float(spec.youngs), "poisson_ratio": float(spec.poisson),
         "youngs_modulus_wall": float(spec.youngs_wall), "poisson_ratio_wall": float(spec.poisson_wall),
@@ -98,7 +104,7 @@ def sphere_rows(spec, diameter_i, density_i, diameter_j, density_j, xrel_j_m, v0
     vecs = {name: np.array(np.broadcast_to(a, (n, 3)), dtype=float)
             for name, a in (("v0_i", v0_i), ("w0_i", w0_i), ("v0_j", v0_j), ("w0_j", w0_j))}
     rows = pd.DataFrame({
-        "case_id": np.arange(n), "scene": "oblique_spheres", "model": spec.model, "tangential": "history",
+        "case_id": np.arange(n), "scene": PAIR_SCENE, "model": spec.model, "tangential": TANGENTIAL,
         "radius_i": 0.5 * di, "radius_j": 0.5 * dj, "rho_i": rho_i, "rho_j": rho_j, "mass_i": mi, "mass_j": mj,
         "mass": mi * mj / (mi + mj), "radius": 0.25 * di * dj / (0.5 * di + 0.5 * dj), "rho": rho_i,
         "limit_force": bool(spec.limit_force), "youngs_modulus": float(spec.youngs),
