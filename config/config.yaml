@@ -4,8 +4,8 @@
 # SI units: kappa N/m, rho kg/m^3, diameter m, eta N s/m, h0 m.
 h0: 1.0
 gravity: 9.81
-# timestep: {steps_per_contact: 6144} is the default (mastercurve.plan.DEFAULT_STEPS_PER_CONTACT,
-# chosen by the precision study, README "Choosing the time step"). It is left to the planner so
+# timestep: {steps_per_contact: 6144} is the default (mastercurve.pipeline.plan.DEFAULT_STEPS_PER_CONTACT,
+# chosen by the precision study, docs/accuracy.md "Choosing the time step"). It is left to the planner so
 # that a --configfile can set either steps_per_contact or dt_s (s) without the two being merged.
 limit_force: false
 batch_size: 2000

@@ -1,6 +1,7 @@
 # The Hertzian master curve (docs/hertz.md): snakemake --cores 2 hertz
-# Runs as its own pipeline in results/hertz/ (like the regression), then
-# results/hertz.csv, results/master_curve_hertz.png and the Hertz work-precision.
+# A study of the one DAG (workflow/rules/common.smk): merged onto config/config.yaml and planned in
+# results/hertz/ (plan, batches, references, cases; like the regression), then results/hertz.csv,
+# results/master_curve_hertz.png and the Hertz work-precision.
 # SI units: youngs_modulus Pa, rho kg/m^3, diameter m, h0 m, kn Pa, gamman 1/(m s).
 h0: 1.0
 gravity: 9.81
