@@ -18,7 +18,7 @@ STEP_VARIABLES = ("SLURM_STEP_ID", "SLURM_STEPID")
 STEP_PREFIXES = ("PMI_", "PMIX_")
 # Open MPI settings for a one-rank LIGGGHTS (every run here is one): no orted daemon for the
 # singleton, and no UCX probing.  Debian's Open MPI 4.1 spends about 0.3 s of wall time in
-# MPI_Init without them, 0.04 s with them (README "Speed").  A variable the user has set wins.
+# MPI_Init without them, 0.04 s with them (docs/performance.md).  A variable the user has set wins.
 SINGLETON_MCA = {"OMPI_MCA_ess_singleton_isolated": "1", "OMPI_MCA_pml": "ob1", "OMPI_MCA_osc": "^ucx",
                  "OMPI_MCA_btl": "self"}
 # Open MPI's session directory: each run gets one of its own.  Singletons started at once share

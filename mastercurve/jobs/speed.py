@@ -1,7 +1,7 @@
 """Tuning of the Snakemake process, called from ``onstart``/``onsuccess``/``onerror`` (common.smk).
 
 Every job of the pipeline runs inside the Snakemake process (``run:`` with
-force-use-threads, README "Speed"), so the process itself is part of the run's
+force-use-threads, docs/performance.md), so the process itself is part of the run's
 time.  Two hooks:
 
 * :func:`start_running` (``onstart``, a real run, not a dry run): stop the garbage

@@ -1,4 +1,4 @@
-"""The pipeline's jobs, run inside the Snakemake process (``run:``, README "Speed").
+"""The pipeline's jobs, run inside the Snakemake process (``run:``, docs/performance.md).
 
 The plan, the LIGGGHTS batches of every study, the references, the case table, the
 fit and the figures (the three drawn by one job, with Fig. 3's offsets).  Each small

@@ -14,7 +14,7 @@ their kernels in :mod:`mastercurve.physics.hooke` and
 :mod:`mastercurve.physics.hertz`), with ``tangential history`` and
 ``coefficientFriction``, the switches ``tangential_damping``, ``limitForce``
 and (``hooke`` only) ``ktToKnUser``.  This module has no table of models: the
-caller passes the kernel the law declares (``ContactLaw.kernel_3d`` in
+caller passes the kernel the law declares (``ContactLaw.replica_3d.kernel`` in
 :mod:`mastercurve.models`).
 Every operation below is the one of the LIGGGHTS source, in its order, so the
 same doubles go through the same IEEE operations and the final velocities and
@@ -200,7 +200,7 @@ def material_coefficients(kernel, youngs_i, poisson_i, youngs_j, poisson_j, rest
     Parameters
     ----------
     kernel : NormalKernel
-        The normal model's kernel (``ContactLaw.kernel_3d`` of the registry: ``model hooke``, ``model hertz``).
+        The normal model's kernel (``ContactLaw.replica_3d.kernel`` of the registry: ``model hooke``, ``model hertz``).
     youngs_i, poisson_i, youngs_j, poisson_j : array_like, shape (n,)
         ``youngsModulus`` (Pa) and ``poissonsRatio`` of the two atom types
         (for a wall: the wall's type, e.g. :data:`RIGID_WALL_YOUNGS_PA`).
@@ -212,7 +212,7 @@ def material_coefficients(kernel, youngs_i, poisson_i, youngs_j, poisson_j, rest
         The model switches ``ktToKnUser`` (``hooke`` only), ``tangential_damping``, ``limitForce``.
     """
     if not isinstance(kernel, NormalKernel):
-        raise TypeError(f"kernel {kernel!r}: a NormalKernel (the ContactLaw.kernel_3d of a normal law)")
+        raise TypeError(f"kernel {kernel!r}: a NormalKernel (the ContactLaw.replica_3d.kernel of a normal law)")
     y = effective_youngs_modulus_Pa(youngs_i, poisson_i, youngs_j, poisson_j)
     n = np.broadcast_shapes(y.shape, np.shape(restitution), np.shape(friction), np.shape(char_vel_m_per_s),
                             np.shape(kt_to_kn), np.shape(tangential_damping), np.shape(limit_force))

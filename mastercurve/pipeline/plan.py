@@ -32,7 +32,7 @@ from .errors import ConfigError
 
 MIN_STEPS_PER_CONTACT = 8  # below this the rebound is not resolved (and may be unstable)
 # Smallest steps per contact keeping max |e_liggghts - e_exact| <= 1e-4 over the paper grid
-# (precision study, README "Choosing the time step"): the error is about 0.58 / N.
+# (precision study, docs/accuracy.md, "Choosing the time step"): the error is about 0.58 / N.
 DEFAULT_STEPS_PER_CONTACT = 6144
 MAX_SPHERES_PER_SEGMENT = 64  # peratomtypepair tables grow as (spheres + 1)^2
 DT_BIN_RATIO = 1.25  # cases whose dt differ by less than this share a segment (at the smaller dt)

@@ -1,4 +1,4 @@
-"""Load the plotting machinery in the background while LIGGGHTS runs (README "Speed").
+"""Load the plotting machinery in the background while LIGGGHTS runs (docs/performance.md).
 
 The figures job runs last, on one core, after the final LIGGGHTS batch.  Its
 first figure used to pay, on that critical path, for importing matplotlib and

@@ -62,7 +62,7 @@ COST_BASIS = {"liggghts": "LIGGGHTS loop time (its log's 'Loop time of ... for N
               "numpy_replica": "wall time of the NumPy call",
               "numpy_rk4_event": "wall time of the NumPy call"}
 # Rungs of the ladder the cost slope is fitted on: from here up the stepping dominates
-# LIGGGHTS' per-run loop overhead (measured: see README, "Speed against error").
+# LIGGGHTS' per-run loop overhead (measured: see docs/accuracy.md, "Speed against error").
 COST_SLOPE_MIN_STEPS = 256
 # Candidate defaults: powers of two and 1.5 times powers of two.
 DEFAULT_CANDIDATES = (1024, 1536, 2048, 3072, 4096, 5120, 6144, 8192)

@@ -1,7 +1,7 @@
 """End to end: the `mastercurve` console script (calibrate, check) with the real LIGGGHTS binary.
 
 Tolerances follow from the steps per contact N: LIGGGHTS' scheme is first
-order, |e - e_exact| is about 0.6 / N (README, "Accuracy"), so 1 / N is used.
+order, |e - e_exact| is about 0.6 / N (docs/accuracy.md), so 1 / N is used.
 Where two LIGGGHTS runs simulate the same contact with the same doubles (the
 test deck itself, and our single-sphere scene built from what `check` read)
 they agree to round-off: 1e-12 (measured: 3e-14; the scene's drop height

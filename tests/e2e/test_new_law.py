@@ -11,7 +11,7 @@ replica, the reference, the case table and ``check`` all serve it.
 
 Tolerances: the replica reproduces LIGGGHTS bit for bit (``==``, as for every
 shipped law); LIGGGHTS against the exact solution within ``C / N`` with the
-law's ``C = 0.6`` at ``N = 512`` (measured constant 0.58, README "Accuracy").
+law's ``C = 0.6`` at ``N = 512`` (measured constant 0.58, docs/accuracy.md).
 """
 
 import copy

@@ -15,7 +15,7 @@ from conftest import REPO
 TINY = Path(__file__).with_name("tiny.yaml")
 STEPS_PER_CONTACT = 512  # as in tiny.yaml
 # LIGGGHTS' scheme is first order in dt: |e - e_exact| ~ C / N with C about 0.6
-# measured over the paper's ranges (README, "Accuracy"); 1 / N leaves a margin.
+# measured over the paper's ranges (docs/accuracy.md); 1 / N leaves a margin.
 TOLERANCE_EXACT = 1.0 / STEPS_PER_CONTACT
 
 pytestmark = pytest.mark.liggghts

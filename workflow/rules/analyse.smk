@@ -1,7 +1,7 @@
 # References, the case table and the fit of every master-curve study ({study}: results,
 # results/hertz, results/regression; common.smk), and the run's figures.
 # These jobs run inside the Snakemake process (`run:`, with force-use-threads in
-# profiles/default), so none pays a Python start-up (README "Speed").
+# profiles/default), so none pays a Python start-up (docs/performance.md).
 from mastercurve.jobs.steps import (
     draw_figures,
     write_case_table,

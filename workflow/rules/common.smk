@@ -67,7 +67,9 @@ def study_states(wildcards):
     try:
         return study.states()
     except ConfigError as err:
-        raise WorkflowError(f"the {study.name} study ({study.directory}): {err}") from None
+        raise WorkflowError(
+            f"the {study.name} study ({study.directory}): {err}"
+        ) from None
 
 
 onstart:

@@ -45,7 +45,7 @@ rule plot_work_precision:
         "../../scripts/plot_work_precision.py"
 
 
-# What error in e do 10 %, 20 % and 40 % of the Rayleigh time give (README "Time step in Rayleigh units")
+# What error in e do 10 %, 20 % and 40 % of the Rayleigh time give (docs/accuracy.md, the Rayleigh study)
 rule rayleigh:
     output:
         records="results/rayleigh.csv",

@@ -21,7 +21,7 @@ from ...physics.stability import is_stable, largest_stable_dt_s
 from ..base import NON_NEGATIVE, POSITIVE, ContactLaw, by_criterion, column
 
 # LIGGGHTS' scheme is first order: |e - e_exact| is about 0.6 / N at N steps per contact, measured over
-# the paper's grid (README "Accuracy": 0.58, rounded up)
+# the paper's grid (docs/accuracy.md: 0.58, rounded up)
 SCHEME_ERROR_COEFFICIENT = 0.6
 
 
@@ -172,6 +172,6 @@ LAW = ContactLaw(
     settings_used=("absolute_damping", "limitForce"),
     settings_refused=(),
     product_order=("h0", "scene", "kappa", "rho", "diameter", "damping"),
-    # soft/stiff, light/heavy, small/large, low/mid/high damping (README "Speed against error")
+    # soft/stiff, light/heavy, small/large, low/mid/high damping (docs/accuracy.md, "Speed against error")
     representative=dict(kappa=[1.0e3, 1.0e5], rho=[500.0, 5000.0], diameter=[1.0e-4, 1.0e-2], Pi=[0.1, 0.5, 0.9]),
 )
