@@ -283,7 +283,7 @@ class Scene:
     @property
     def pair(self):
         """Whether a case is two free spheres (a particle-particle contact) rather than a sphere and a wall."""
-        return PAIR in self.serves or self.atoms_per_case == 2
+        return PAIR in self.serves
 
     @property
     def state_columns(self):
