@@ -37,7 +37,7 @@ import pandas as pd
 
 from ..io.batch import simulate_batch
 from ..models import LAWS, SCENES, SLOTS, TANGENTIAL_LAWS, scene_serving
-from ..models.base import ERROR_TARGET, MESH_WALL, PRIMITIVE_WALL, LawInputError
+from ..models.base import ERROR_TARGET, LawInputError
 from ..physics.sliding import liggghts_sliding_threshold_angle, sliding_threshold_angle
 from ..pipeline.plan import RUN_EXTRA_STEPS
 from .contacts import WALL, deck_lookup
@@ -47,18 +47,9 @@ SLIDING_MARGIN_DEG = 5.0  # rows this far above the rigid threshold are compared
 
 
 def tangential_scene(kind):
-    """The registry's scene that measures a wall contact of ``kind`` with friction.
-
-    A mesh wall without a scene of its own with friction is measured on the
-    primitive wall's: a mesh face is a plane to a sphere that stays away from
-    its edges (its normal part does run on the mesh scene).
-    """
-    try:
-        return scene_serving(kind, tangential=True)
-    except LawInputError:
-        if kind != MESH_WALL:
-            raise
-        return scene_serving(PRIMITIVE_WALL, tangential=True)
+    """The registry's scene that measures a wall contact of ``kind`` with friction (a mesh wall's is the
+    plane's: ``oblique_wall`` serves both)."""
+    return scene_serving(kind, tangential=True)
 
 
 @dataclass(frozen=True)

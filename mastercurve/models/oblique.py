@@ -65,7 +65,7 @@ from ..physics import verlet3d
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.sliding import rigid_pair_rebound, rigid_rebound
 from . import wall
-from .base import PAIR, PRIMITIVE_WALL, LawInputError, Scene, column, pair_rows_checked
+from .base import MESH_WALL, PAIR, PRIMITIVE_WALL, LawInputError, Scene, column, pair_rows_checked
 from .slots import model_of
 
 TEMPLATE = "oblique_wall.in"
@@ -453,6 +453,9 @@ OBLIQUE_WALL = Scene(name="oblique_wall", summary="sphere hitting a rigid plane 
                      reduce=reduce_to_wall, own_segment=False, deck_values=deck_values,
                      included_decks=("place_spheres_moving.in",), observables=observables, replica=replica,
                      theory=theory, slots=("tangential",), series=wall_series, plannable=False,
-                     segment_shared=SEGMENT_SHARED, serves=(PRIMITIVE_WALL,))
+                     segment_shared=SEGMENT_SHARED,
+                     # a mesh face is a plane to a sphere that stays away from its edges: check measures a mesh
+                     # wall's friction here (its normal part runs on mesh_contact)
+                     serves=(PRIMITIVE_WALL, MESH_WALL))
 SCENES = (OBLIQUE_WALL, OBLIQUE_SPHERES)
 RIGID_WALL_YOUNGS_PA = verlet3d.RIGID_WALL_YOUNGS_PA  # the plane's youngsModulus (rigid to the last bit)

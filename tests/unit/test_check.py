@@ -186,7 +186,7 @@ def test_a_contact_runs_on_the_scene_serving_its_kind():
         SceneCase("hertz", pair.keys, 2500.0, 1e-3, 1.0, kind=PAIR)
     with pytest.raises(ValueError, match="names its partner"):
         SceneCase("hertz", wall.keys, 2500.0, 1e-3, 1.0, partner=(2500.0, 1e-3))
-    # a mesh wall's tangential table: the primitive wall's scene with friction (no mesh scene has friction)
+    # a mesh wall's tangential table: the scene with friction that serves it is the plane's (oblique_wall)
     assert tangential_scene(MESH_WALL) is tangential_scene(PRIMITIVE_WALL) is scene_serving(PRIMITIVE_WALL, True)
     with pytest.raises(LawInputError, match="no scene serves a cone contact"):
         tangential_scene("cone")

@@ -60,12 +60,11 @@ def test_every_scene_fulfils_the_whole_contract():
 def test_the_scene_of_a_deck_contact_comes_from_what_scenes_serve(kind):
     scene = scene_serving(kind)
     assert kind in scene.serves and not scene.tangential and scene.pair == (kind == PAIR)
-    if kind in (PRIMITIVE_WALL, PAIR):  # with friction: the oblique scenes
-        with_friction = scene_serving(kind, tangential=True)
-        assert with_friction.tangential and kind in with_friction.serves
-    else:
-        with pytest.raises(LawInputError, match="no scene serves a mesh wall contact"):
-            scene_serving(kind, tangential=True)
+    with_friction = scene_serving(kind, tangential=True)  # the oblique scenes (a mesh face is a plane)
+    assert with_friction.tangential and kind in with_friction.serves
+    assert with_friction.pair == (kind == PAIR)
+    with pytest.raises(LawInputError, match="no scene serves a kind 'x' contact"):
+        scene_serving("kind 'x'")
 
 
 def test_a_wall_scene_replica_is_its_observable_of_liggghts_verlet():
