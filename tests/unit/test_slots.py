@@ -7,7 +7,7 @@ import pytest
 from mastercurve import models
 from mastercurve.models import (LAWS, REPLICA_3D_LAWS, SCENES, SLOTS, TANGENTIAL_LAWS, LawInputError, replica_kernel,
                                 scene_serving)
-from mastercurve.models.base import CONTACT_KINDS, PAIR, PRIMITIVE_WALL
+from mastercurve.models.base import CONTACT_KINDS, PAIR
 from mastercurve.models.slots import model_of, slot_of_keyword
 from mastercurve.physics import verlet3d
 
