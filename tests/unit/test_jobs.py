@@ -8,7 +8,6 @@ the one attribute it reads (``dag.needrun_jobs()``).
 import gc
 import re
 import threading
-from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -20,7 +19,8 @@ from mastercurve.pipeline.config import ConfigError, load_schema, validated_conf
 from mastercurve.pipeline.plan import batch_names, plan_cases
 from mastercurve.plots import warm
 
-REPO = Path(__file__).resolve().parents[2]
+from conftest import REPO
+
 BASE = REPO / "config" / "config.yaml"
 SCHEMA = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
 

@@ -9,10 +9,11 @@ a cycle at run time is still an edge here.
 from __future__ import annotations
 
 import ast
-from pathlib import Path
+
+from conftest import REPO
 
 PACKAGE = "mastercurve"
-ROOT = Path(__file__).resolve().parents[2] / PACKAGE
+ROOT = REPO / PACKAGE
 # lowest first: a module may import its own layer and those before it
 LAYERS = ("physics", "models", "io", "pipeline", "studies", "check", "plots", "jobs", "cli")
 TOP = {PACKAGE, f"{PACKAGE}.__main__"}  # the package's entry points may import any layer

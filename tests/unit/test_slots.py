@@ -84,12 +84,12 @@ def test_a_wall_scene_replica_is_its_observable_of_liggghts_verlet():
 
 def test_the_config_schema_holds_the_registry_keys_and_names():
     """The schema repeats the registry's names and keys for its messages; it must not drift from them."""
-    from pathlib import Path
+    from conftest import REPO
 
     from mastercurve.pipeline.config import load_schema
     from mastercurve.pipeline.plan import GROUP_SCENES
 
-    schema = load_schema(Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml")
+    schema = load_schema(REPO / "workflow" / "schemas" / "config.schema.yaml")
     group = schema["properties"]["groups"]["items"]
     props = group["properties"]
     assert props["model"]["enum"] == list(LAWS)
