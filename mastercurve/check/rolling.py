@@ -38,6 +38,7 @@ SLOPES_OF_CRITICAL = (0.8, 1.2)
 SERIES_EVERY = 10
 RUN_FACTOR = 1.6  # rigid stopping times
 MIN_STEPS_PER_ROLLING_PERIOD = 10  # below this the rolling spring's period is not resolved
+MAX_ROLLING_STEPS = 20_000  # per launch at the deck's dt; a slower launch keeps the replica's cost near LIGGGHTS'
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,7 @@ class RollingTable:
     properties: dict
     launch_speed_m_per_s: float
     timestep_s: float
+    launch_note: str = ""  # why the launch is slower than the deck's impact speed (empty if it is not)
     critical_slope_deg: float = math.nan
     critical_slope_rigid_deg: float = math.nan
     rolling_period_s: float = math.nan  # the slow rocking mode at rest (rolling_theory.rocking_modes)
@@ -95,6 +97,29 @@ def _rows(index, rep, wall, law, props, v0, gravity, dt):
     rows = plan_cases(pd.DataFrame(cases), gravity, dt_s=dt, run_factor=RUN_FACTOR, series_every=SERIES_EVERY)
     rows["group"] = [f"check/{g}" for g in rows["group"]]
     return rows
+
+
+def launch_speed(impact_speed_m_per_s, gravity_m_per_s2, rolling_coefficient, timestep_s,
+                 max_steps=MAX_ROLLING_STEPS):
+    """``(v0, note)``: the rolling launch speed [m/s] of a check and why it is not the deck's impact speed.
+
+    A rigid sphere rolling against a constant torque ``mu_r m g R`` decelerates at ``a = (5/7) mu_r g``
+    (``rolling_theory.rolling_stop``), so a launch at ``v`` is run ``RUN_FACTOR v / a`` seconds.  Where that
+    is more than ``max_steps`` steps of the deck's dt, the launch is slowed to the speed that stops within
+    them: the stopping time scales as ``v0`` and the distance as ``v0^2`` (constant torque), and the rest,
+    the critical slope and rocking do not depend on ``v0``.  ``note`` names both speeds and the step count
+    a launch at the impact speed would take (empty when no slowing is needed)."""
+    v, g, mu_r, dt = (float(x) for x in (impact_speed_m_per_s, gravity_m_per_s2, rolling_coefficient, timestep_s))
+    if not (v > 0.0 and g > 0.0 and mu_r > 0.0 and dt > 0.0):
+        return v, ""
+    steps = RUN_FACTOR * v / (5.0 / 7.0 * mu_r * g) / dt
+    if steps <= max_steps:
+        return v, ""
+    v0 = v * max_steps / steps
+    note = (f"launched at {v0:.4g} m/s, not the impact speed {v:.4g} m/s: a roll from {v:.4g} m/s lasts "
+            f"{steps:.3g} steps at this dt (the check runs at most {max_steps}); the stop time grows as v0 and "
+            f"the distance as v0^2")
+    return v0, note
 
 
 def rolling_tables(deck, reports):
@@ -142,15 +167,16 @@ def rolling_tables(deck, reports):
                 props["rolling_damping"] = look.pair("coefficientRollingViscousDamping")
             if "rollingStiffness" in law.properties:
                 props["rolling_stiffness"] = look.scalar("rollingStiffness")
-            rows = _rows(len(plans), rep, wall, law, props, rep.impact_speed_m_per_s, rep.gravity_normal_m_per_s2,
-                         deck.timestep_s)
+            v0, note = launch_speed(rep.impact_speed_m_per_s, rep.gravity_normal_m_per_s2,
+                                    float(props["rolling_coefficient"]), deck.timestep_s)
+            rows = _rows(len(plans), rep, wall, law, props, v0, rep.gravity_normal_m_per_s2, deck.timestep_s)
             law.validate(rows)
         except LawInputError as err:
             tables.append(RollingTable(**base, status="not measured", warnings=(str(err),)))
             continue
         shown = {k: v for k, v in props.items() if k != "friction"}
         tables.append(RollingTable(**{**base, "rolling_coefficient": float(props["rolling_coefficient"]),
-                                      "properties": shown}))
+                                      "properties": shown, "launch_speed_m_per_s": v0, "launch_note": note}))
         plans.append((len(tables) - 1, rows))
     return tables, plans
 

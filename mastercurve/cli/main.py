@@ -335,6 +335,8 @@ def format_rolling(tables):
         lines.append(f"  v0 = {t.launch_speed_m_per_s:g} m/s, dt = {t.timestep_s:.3g} s; critical slope "
                      f"{t.critical_slope_deg:.3f} deg (LIGGGHTS' lever arm) / {t.critical_slope_rigid_deg:.3f} deg "
                      f"(rigid){period}")
+        if t.launch_note:
+            lines.append(f"  note: {t.launch_note}")
         lines.append(f"  {'launch':>6}  {'slope':>7}  {'stop [s]':>10}  {'theory':>10}  {'distance [m]':>12}  "
                      f"{'theory':>10}  {'rigid':>10}  {'after the stop':<14}  replica")
         for r in t.rows:
