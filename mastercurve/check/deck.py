@@ -25,6 +25,7 @@ from ..io.restart import read_restart_particles
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
 from .contacts import WALL, contacts_of
 from .evaluate import DEFAULT_ERROR_TARGET, evaluate_contacts
+from .impact import deck_impact_speed
 from .measure import SceneCase, plan_restitution, restitution_results
 from .report import (MEASURED, CheckReport, Stopwatch, contact_report, not_measured, outcome_of, timed,
                      with_outcome)
@@ -146,16 +147,29 @@ def timestep_warning(report, timestep_s):
 
 
 def impact_speed(deck, given_m_per_s=None):
-    """``(speed, source, notes)``: ``given_m_per_s`` if given, else the deck's ``characteristicVelocity``, else
-    ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``)."""
+    """``(speed, source, notes)``: ``given_m_per_s`` if given, else the speed the deck's particle velocities give
+    (:func:`mastercurve.check.impact.deck_impact_speed`), else the deck's ``characteristicVelocity``, else
+    ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``).
+
+    The deck's velocities come before ``characteristicVelocity``: they are how
+    fast its particles move, where ``characteristicVelocity`` is a parameter of
+    the hooke law's stiffness (``normal_model_hooke.h`` line 269) that decks
+    without hooke often leave at 1.
+    """
     cv = deck.properties.get("characteristicVelocity")
     cv_value = cv.values[0] if cv is not None and cv.style == "scalar" and cv.values else None
     if given_m_per_s is not None:
         return float(given_m_per_s), "given (--impact-velocity)", []
+    from_deck, source, notes = deck_impact_speed(deck)
+    if from_deck is not None and not from_deck <= MAX_IMPACT_SPEED_M_PER_S:
+        notes = [f"the deck's particle velocities give {from_deck:.6g} m/s ({source}), faster than "
+                 f"{MAX_IMPACT_SPEED_M_PER_S:g} m/s: not used"]
+    elif from_deck is not None:
+        return from_deck, source, notes
     if cv_value is not None and math.isfinite(cv_value) and cv_value > 0:
-        return float(cv_value), f"characteristicVelocity (line {cv.line})", []
+        return float(cv_value), f"characteristicVelocity (line {cv.line})", notes
     v = DEFAULT_IMPACT_SPEED_M_PER_S
-    return v, "default (the deck states no characteristicVelocity)", [
+    return v, "default (the deck states no characteristicVelocity)", notes + [
         f"impact speed {v:g} m/s assumed: the deck states no characteristicVelocity (give --impact-velocity)"]
 
 
@@ -163,8 +177,9 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
                workdir=None):
     """Read the deck at ``path`` and report every contact; see :class:`~mastercurve.check.report.CheckReport`.
 
-    The impact speed is ``impact_speed_m_per_s`` if given, else the deck's
-    ``characteristicVelocity``, else ``DEFAULT_IMPACT_SPEED_M_PER_S`` (said so in ``notes``).
+    The impact speed is ``impact_speed_m_per_s`` if given, else what the deck's
+    particle velocities give, else its ``characteristicVelocity``, else
+    ``DEFAULT_IMPACT_SPEED_M_PER_S`` (:func:`impact_speed`).
     """
     if impact_speed_m_per_s is not None and not (
             math.isfinite(impact_speed_m_per_s) and 0 < impact_speed_m_per_s <= MAX_IMPACT_SPEED_M_PER_S):

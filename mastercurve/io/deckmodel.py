@@ -211,6 +211,23 @@ class Species:
 
 
 @dataclass
+class ParticleMotion:
+    """A velocity the deck gives particles: atoms (``set atom``/``set group`` ``vx vy vz``, ``velocity G set``)
+    or inserted ones (``fix insert/* ... vel constant``, ``fix pour ... vel``).
+
+    ``position_m`` and ``radius_m`` are known for atoms of ``create_atoms T
+    single x y z units box`` only (None otherwise: then only the speed is known).
+    """
+
+    label: str  # "atom 2", "fix ins"
+    line: int  # the line that gave the velocity
+    source: str  # "set atom", "velocity", "insert/pack", "pour"
+    velocity_m_per_s: tuple  # (vx, vy, vz)
+    position_m: tuple | None = None
+    radius_m: float | None = None
+
+
+@dataclass
 class TimestepCheck:
     """A ``fix check/timestep/gran ID group N fraction_rayleigh fraction_hertz [warn ..] [error ..] [vmax v]``."""
 
@@ -244,5 +261,6 @@ class DeckModel:
     meshes: dict = field(default_factory=dict)  # fix id -> MeshSurface
     data_files: list = field(default_factory=list)  # DataFile of each read_data that could be read
     timestep_checks: list = field(default_factory=list)  # TimestepCheck of each fix check/timestep/gran
+    motions: list = field(default_factory=list)  # ParticleMotion of each velocity the deck gives particles
 
 

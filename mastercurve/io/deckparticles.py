@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .deckmodel import IssueKind, Species
+from .deckmodel import IssueKind, ParticleMotion, Species
 
 MAX_DATA_DENSITIES = 8  # a data-file type with more distinct densities is analysed at its extremes
 POUR_DEFAULT_DIAMETER_M = 1.0  # fix_pour.cpp line 73 (2.3.8): radius_lo = radius_hi = 0.5
@@ -63,6 +63,14 @@ def species_of_atoms(reader, number, label, source, types, radii_m, densities_kg
     return out
 
 
+def _float(word):
+    try:
+        value = float(word)
+    except ValueError:
+        return None
+    return value if np.isfinite(value) and abs(value) <= 1e100 else None
+
+
 def _ids(words):
     """Atom ids of ``group ... id`` words (``3``, ``1:4``, ``<> 1 4``, ``< 3``...), or None if not plain."""
     try:
@@ -91,6 +99,8 @@ class ParticleBook:
     def __init__(self, reader):
         self.reader = reader
         self.atoms = {}  # atom id -> (type, line) of create_atoms single
+        self.positions = {}  # atom id -> (x, y, z) of create_atoms single ... units box
+        self.motions = []  # ParticleMotion of inserted particles (fix insert/*, fix pour 'vel')
         self.ids_known = True  # False once atoms come whose ids the reader cannot follow
         self.unknown_types = set()  # types with atoms beyond self.atoms
         self.groups = {}  # group name -> set of atom ids, or None (not known here: region, ...)
@@ -103,6 +113,10 @@ class ParticleBook:
             self.ids_known = False  # ids follow the data/restart atoms, which the reader does not number
         if rest[:1] == ["single"] and self.ids_known and atom_type is not None:
             self.atoms[len(self.atoms) + 1] = (atom_type, number)
+            box = "units" in rest and rest[rest.index("units") + 1:rest.index("units") + 2] == ["box"]
+            xyz = [_float(w) for w in rest[1:4]]
+            if box and len(xyz) == 3 and None not in xyz:  # LIGGGHTS' default is lattice units: then not known
+                self.positions[len(self.atoms)] = tuple(xyz)
         else:
             self.ids_known = False
             if atom_type is not None:
@@ -182,11 +196,70 @@ class ParticleBook:
                     for i in ids:
                         vel = self.values.setdefault(i, {}).setdefault("velocity", [0.0, 0.0, 0.0])
                         vel["xyz".index(key[1])] = v
-                    r.issue(number, IssueKind.INFO, f"set {target} {ident} {key}: the particle velocity is read; the "
-                                                    "impact speed of check is characteristicVelocity or "
-                                                    "--impact-velocity")
+                        self.values[i]["velocity_line"] = number
+                        self.values[i]["velocity_source"] = "set atom" if target == "atom" else "set group"
+                    r.issue(number, IssueKind.INFO, f"set {target} {ident} {key}: the particle velocity is read (the "
+                                                    "impact speed of check: see its header)")
             else:
                 r.issue(number, IssueKind.INFO, f"set {key}: not used by the contact analysis")
+
+    def velocity(self, number, args):
+        """``velocity G set vx vy vz [keyword value ...]``: the atoms of ``G`` existing now get that velocity.
+
+        ``NULL`` leaves a component as it is (LAMMPS/LIGGGHTS ``velocity.cpp``
+        ``set``); other styles (``create``, ``ramp``, ``zero``, ``scale``) are
+        named and not read.  The values are read in m/s: with the default
+        ``units lattice`` LIGGGHTS scales them by the lattice spacing (one line says so).
+        """
+        r = self.reader
+        if len(args) < 2:
+            r.issue(number, IssueKind.WARNING, "velocity: needs a group and a style; not interpreted")
+            return
+        group, style = args[0], args[1]
+        if style != "set" or len(args) < 5:
+            r.issue(number, IssueKind.INFO, f"velocity {group} {style}: not used by the contact analysis (only "
+                                            "'velocity G set vx vy vz')")
+            return
+        if group == "all":
+            ids = sorted(self.atoms) if self.ids_known else None
+        else:
+            ids = self.groups.get(group)
+        if ids is None:
+            r.issue(number, IssueKind.UNSUPPORTED, f"velocity {group} set: the atoms of group {group} are not known "
+                                                   "here; not interpreted")
+            return
+        values = [None if w == "NULL" else r.number(number, w, "velocity set", sane="property") for w in args[2:5]]
+        if any(v is None and w != "NULL" for v, w in zip(values, args[2:5])):
+            return
+        rest = args[5:]
+        if not ("units" in rest and rest[rest.index("units") + 1:rest.index("units") + 2] == ["box"]):
+            r.issue(number, IssueKind.INFO, f"velocity {group} set: no 'units box' (LIGGGHTS' default is lattice "
+                                            "units, scaled by the lattice spacing); read as m/s")
+        for i in ids:
+            vel = self.values.setdefault(i, {}).setdefault("velocity", [0.0, 0.0, 0.0])
+            for axis, v in enumerate(values):
+                if v is not None:
+                    vel[axis] = v
+            self.values[i]["velocity_line"] = number
+            self.values[i]["velocity_source"] = "velocity"
+
+    def insertion_velocity(self, number, fix_id, style, velocity):
+        """The velocity ``(vx, vy, vz)`` that ``fix ID insert/* ... vel ...`` or ``fix pour ... vel`` gives."""
+        self.motions.append(ParticleMotion(label=f"fix {fix_id}", line=number, source=style,
+                                           velocity_m_per_s=tuple(float(v) for v in velocity)))
+
+    def atom_motions(self, type_sizes):
+        """A :class:`ParticleMotion` per atom given a velocity (``set``, ``velocity``), in id order."""
+        out = []
+        for i, (t, _) in self.atoms.items():
+            own = self.values.get(i, {})
+            if "velocity" not in own:
+                continue
+            d = own.get("diameter", type_sizes.get(t, {}).get("diameter"))
+            out.append(ParticleMotion(label=f"atom {i}", line=own["velocity_line"], source=own["velocity_source"],
+                                      velocity_m_per_s=tuple(own["velocity"]), position_m=self.positions.get(i),
+                                      radius_m=None if d is None else 0.5 * d))
+        return out + self.motions
 
     def type_set(self, types, key):
         """A ``set type``/``set group all`` of ``key``: it overrides the atoms' own values of those types."""
@@ -246,7 +319,11 @@ class ParticleBook:
             elif key == "dens" and k + 2 < len(args):
                 densities = [r.number(number, w, f"{where} dens", sane="density") for w in args[k + 1:k + 3]]
                 k += 3
-            elif key == "vel" and k + 5 < len(args):
+            elif key == "vel" and k + 5 < len(args):  # 3d: vxlo vxhi vylo vyhi vz (fix_pour.cpp lines 108-116)
+                vals = [r.number(number, w, f"{where} vel", sane="property") for w in args[k + 1:k + 6]]
+                if None not in vals:  # the fastest corner of the range
+                    self.insertion_velocity(number, fix_id, style, (max(vals[:2], key=abs), max(vals[2:4], key=abs),
+                                                                    vals[4]))
                 k += 6
             elif key in POUR_KEYWORD_ARGS and k + POUR_KEYWORD_ARGS[key] < len(args):
                 k += 1 + POUR_KEYWORD_ARGS[key]

@@ -405,6 +405,9 @@ class _Reader:
             self.type_sizes.setdefault(t, {"line": number})
         self.book.create_atoms(number, t, args[1:])
 
+    def cmd_velocity(self, number, args, directory):
+        self.book.velocity(number, args)
+
     def cmd_group(self, number, args, directory):
         self.book.group(number, args)
 
@@ -446,14 +449,25 @@ class _Reader:
             self.issue(number, IssueKind.INFO, compat.omp_message(f"fix {fix_id} {style}", serial))
             style = serial
         if style in compat.LEGACY_WALL_STYLES:
-            rest = self.legacy_style(number, f"fix {fix_id} {style}", compat.LEGACY_WALL_STYLES[style], rest,
-                                     wall=True)
-            if rest is None:
-                return
-            style = "wall/gran"
+            walls = self.legacy_style(number, f"fix {fix_id} {style}", compat.LEGACY_WALL_STYLES[style], rest,
+                                      wall=True)
+            for words in walls or ():  # a 1.x 'zplane lo hi' is two walls
+                self.fix_wall_gran(number, fix_id, group, "wall/gran", words, directory)
+            return
         elif style in compat.LEGACY_FIX_STYLES:
             new, version = compat.LEGACY_FIX_STYLES[style]
-            self.issue(number, IssueKind.INFO, f"fix {fix_id} {style} ({version}) read as {new}")
+            if style == "mesh/gran" and rest and rest[0] not in ("file", "fix", "generate"):
+                rest, notes = compat.legacy_1x_mesh(rest)  # LIGGGHTS 1.x: filename walltype scale offsets angles
+                for kind, text in notes:
+                    self.issue(number, IssueKind.WARNING if kind == "warning" else IssueKind.INFO,
+                               f"fix {fix_id} {style}: {text}")
+                if rest is None:
+                    return
+                version = f"{compat.LEGACY_1X_VERSION} positional form, fix_meshGran.cpp lines 60-72 of 1.1.7"
+                self.issue(number, IssueKind.INFO, f"fix {fix_id} {style} ({version}) read as {new} "
+                                                   f"'{' '.join(rest)}'")
+            else:
+                self.issue(number, IssueKind.INFO, f"fix {fix_id} {style} ({version}) read as {new}")
             style = new
         outside = compat.outside_of(compat.OUTSIDE_FIX_STYLES, style)
         if outside is not None:
@@ -470,24 +484,73 @@ class _Reader:
         handler(self, number, fix_id, group, style, rest, directory)
 
     def legacy_style(self, number, where, law, args, wall=False):
-        """The 3.x arguments of a LIGGGHTS 2.x pair or wall style (one INFO line naming the mapping), or None."""
+        """The 3.x arguments of a LIGGGHTS 1.x or 2.x pair or wall style (one INFO line naming the mapping).
+
+        A pair style gives its ``pair_style gran`` words, a wall style a list of
+        the words of each of its walls (a 1.x ``zplane lo hi`` gives two); None
+        (or no walls) if not interpreted.
+        """
         model, tangential = law
-        if args and not wall and _is_number(args[0]):
-            self.issue(number, IssueKind.UNSUPPORTED, f"{where} {' '.join(args)[:40]}: positional arguments (LIGGGHTS "
-                                                      "1.x, before 2.0: no sources of it were available to map them) "
-                                                      "are not interpreted")
-            return None
+        if args and _is_number(args[0]):
+            return self.legacy_1x_style(number, where, law, args, wall)
         self.issue(number, IssueKind.INFO, compat.legacy_message(where, model, tangential))
         words, notes = compat.legacy_arguments(where, model, tangential, args, wall=wall)
         for kind, text in notes:
             self.issue(number, IssueKind.UNSUPPORTED if kind == "unsupported" else IssueKind.INFO, f"{where}: {text}")
         if any(kind == "unsupported" for kind, _ in notes):
             return None
-        return words if wall else ["gran", *words]
+        return [words] if wall else ["gran", *words]
+
+    def legacy_1x_style(self, number, where, law, args, wall):
+        """The positional forms: LIGGGHTS 1.x ``dampflag cohesionflag [wall args]`` (read), LAMMPS' ``Kn Kt ...``
+        (named, not read); see :func:`mastercurve.io.deckcompat.legacy_1x_flags`."""
+        model, tangential = law
+        shown = f"{where} {' '.join(args)[:48]}"
+        if not wall and compat.is_lammps_form(args):
+            self.issue(number, IssueKind.UNSUPPORTED, f"{shown}: LAMMPS' positional form 'Kn Kt gamma_n gamma_t xmu "
+                                                      "dampflag' (explicit coefficients, LAMMPS src/GRANULAR/"
+                                                      "pair_gran_hooke_history.cpp settings()), neither LIGGGHTS 1.x "
+                                                      "('dampflag cohesionflag') nor 3.x; not interpreted")
+            return None
+        flags = compat.legacy_1x_flags(args)
+        if flags is None or (not wall and len(args) != 2):
+            self.issue(number, IssueKind.WARNING, f"{shown}: LIGGGHTS 1.x takes 'dampflag cohesionflag' (dampflag "
+                                                  "0..3, cohesionflag 0 or 1: 'Illegal pair_style command' "
+                                                  "otherwise); not interpreted")
+            return None
+        words, settings = compat.legacy_1x_model_words(model, tangential, flags)
+        if flags[1] and not wall:
+            self.issue(number, IssueKind.INFO, f"{where}: 1.2's pair rolling torque is mu_r kn delta R_i along "
+                                               "(R_i w_i + R_j w_j)/r, 3.x cdt's mu_r kn delta R* along w_i - w_j "
+                                               "(rolling_model_cdt.h lines 135-145); analysed as 3.x cdt")
+        if not wall:
+            self.issue(number, IssueKind.INFO, compat.legacy_1x_message(where, model, tangential, flags,
+                                                                        ["gran", *words, *settings]))
+            return ["gran", *words, *settings]
+        walls, notes = compat.legacy_1x_wall(args[2:])
+        kinds = {"info": IssueKind.INFO, "unsupported": IssueKind.UNSUPPORTED, "warning": IssueKind.WARNING}
+        for kind, text in notes:
+            self.issue(number, kinds[kind], f"{where}: {text}")
+        if any(kind != "info" for kind, _ in notes):
+            return None
+        out = [[*words, *w, *settings] for w in walls]
+        for w in out:
+            self.issue(number, IssueKind.INFO, compat.legacy_1x_message(where, model, tangential, flags, w))
+        return out
 
     # ---- fix styles: handler(number, fix id, group, style, the words after the style, the deck's folder) ------
     def fix_neutral(self, number, fix_id, group, style, args, directory):
         """A fix that does not change the normal contact, its time step or the particle sizes."""
+
+    def fix_insert(self, number, fix_id, group, style, args, directory):
+        """``fix ID G insert/pack|stream|rate/region ... vel constant vx vy vz`` (``vel uniform|gaussian vx vy vz
+        ...``: its mean): the velocity of the inserted particles (fix_insert.cpp lines 222-250 of 3.8.0)."""
+        for k, key in enumerate(args):
+            if key == "vel" and k + 4 < len(args) and args[k + 1] in ("constant", "uniform", "gaussian"):
+                vals = [self.number(number, w, f"fix {fix_id} {style} vel", sane="property") for w in args[k + 2:k + 5]]
+                if None not in vals:
+                    self.book.insertion_velocity(number, fix_id, style, vals)
+                return
 
     def fix_wall_gran(self, number, fix_id, group, style, args, directory):
         """One :class:`ContactModel` per primitive, or per mesh of ``meshes id ...``, into ``DeckModel.walls``."""
@@ -965,6 +1028,7 @@ class _Reader:
                                      radius_max_m=0.5 * d, density_kg_per_m3=rho, line=sizes["line"],
                                      source="create_atoms"))
         m.species += self.book.species(self.type_sizes)
+        m.motions = self.book.atom_motions(self.type_sizes)
         if m.units is None:
             self.issue(0, IssueKind.WARNING, "no 'units' command: LIGGGHTS defaults to lj, the numbers are read as SI")
         if m.timestep_s is None:
@@ -988,6 +1052,7 @@ FIX_STYLES = {
     "pour": _Reader.fix_pour,
     "pour/legacy": _Reader.fix_pour,
     **dict.fromkeys(sorted(NEUTRAL_FIXES), _Reader.fix_neutral),
+    **dict.fromkeys(("insert/pack", "insert/stream", "insert/rate/region"), _Reader.fix_insert),
 }
 # families of fix styles, by the start of the style: other LIGGGHTS versions add suffixes
 # (mesh/surface/stress, mesh/surface/stress/servo, particledistribution/discrete/massbased)

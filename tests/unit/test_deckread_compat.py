@@ -110,13 +110,13 @@ def test_legacy_cohesion_uses_the_slot_and_its_message(tmp_path):
 
 def test_legacy_refusals(tmp_path):
     deck = read_deck(deck_of(tmp_path, "pair_style gran/hooke/history viscous stokes\n"
-                                       "pair_style gran/hertz/history 1 0\n"))
+                                       "pair_style gran/hertz/history 200000.0 NULL 50.0 NULL 0.5 1\n"))
     assert deck.pair is None
     assert (IssueKind.UNSUPPORTED, "pair_style gran/hooke/history: viscous stokes (2.x): 'viscous stokes' makes the "
                                    "restitution depend on a Stokes number; not interpreted") in lines_at(deck,
                                                                                                           N_HEAD + 1)
     (line,) = lines_at(deck, N_HEAD + 2)
-    assert line[0] == IssueKind.UNSUPPORTED and "positional arguments (LIGGGHTS 1.x" in line[1]
+    assert line[0] == IssueKind.UNSUPPORTED and "LAMMPS' positional form 'Kn Kt gamma_n gamma_t xmu" in line[1]
 
 
 # ---- OpenMP variants ----------------------------------------------------------------------------------
