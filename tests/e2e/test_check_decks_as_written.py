@@ -8,6 +8,7 @@ RK4 reference's own error, for Hertz), and the one line naming each new construc
 """
 
 import json
+import math
 import shutil
 import subprocess
 import sys
@@ -25,6 +26,9 @@ pytestmark = pytest.mark.liggghts
 EXE = Path(sys.executable).with_name("mastercurve")
 # deck -> (contacts found, a line the report must hold)
 DECKS_AS_WRITTEN = {
+    "legacy_1x.in": (9, "pair_style gran/hertz/history (LIGGGHTS 1.x positional form, dampflag 1 = tangential "
+                        "damping on; cohesionflag 0) read as 3.x 'gran model hertz tangential history "
+                        "tangential_damping on'"),
     "legacy_2x.in": (3, "pair_style gran/hertz/history (LIGGGHTS 2.x) read as 3.x 'model hertz tangential history'"),
     "omp.in": (2, "pair_style gran/omp read as pair_style gran"),
     "set_atom_pair.in": (3, "set atom 2 vz: the particle velocity is read"),
@@ -63,6 +67,26 @@ def test_check_measures_the_decks_as_written(liggghts, tmp_path, name):
     report = check_json(DECKS / name, tmp_path)
     assert_measured(report, n_contacts)
     assert any(line in m for m in messages(report)), messages(report)
+
+
+# deck -> (the impact speed its particle velocities give, the start of the header's source); closed forms of
+# free flight from the deck's numbers, compared with rel = 1e-12 (a few float operations of order-1 values)
+DECK_SPEEDS = {
+    # atom 2: thrown down at 2 m/s from a gap of 10 mm - 1 mm = 9 mm above the floor at z = 0 under 9.81 m/s^2
+    "legacy_1x.in": (math.sqrt(2.0 ** 2 + 2 * 9.81 * 0.009), "atom 2 onto the zplane of fix zwalls (set atom, line "),
+    # atom 1 at +0.5 m/s, atom 2 at -0.5 m/s along their line of centres, no gravity
+    "set_atom_pair.in": (1.0, "atom 1 and atom 2 heading for each other (set group, line "),
+}
+
+
+@pytest.mark.parametrize("name", sorted(DECK_SPEEDS))
+def test_check_runs_at_the_speed_the_decks_velocities_give(liggghts, tmp_path, name):
+    speed, source = DECK_SPEEDS[name]
+    report = check_json(DECKS / name, tmp_path)
+    assert report["impact_speed_m_per_s"] == pytest.approx(speed, rel=1e-12)
+    assert report["impact_speed_source"].startswith(source), report["impact_speed_source"]
+    assert all(c["impact_speed_m_per_s"] == report["impact_speed_m_per_s"] for c in report["contacts"])
+    assert all(c["liggghts_status"] == "ok" for c in report["contacts"])
 
 
 def test_cfdem_init_and_run_pair_with_its_restart(liggghts, tmp_path):

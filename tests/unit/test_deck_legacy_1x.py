@@ -139,7 +139,7 @@ def test_the_1x_fixture_deck():
         ("zwalls", "zplane", "sjkr", "", {"tangential_damping": True, "tangential_reduce": True}),
         ("zwalls", "zplane", "sjkr", "", {"tangential_damping": True, "tangential_reduce": True}),
         ("cylwall", "zcylinder", "", "", {"tangential_damping": False}),
-        ("meshwall", "mesh", "", "cdt", {"tangential_damping": True}),
+        ("meshwall", "mesh", "", "", {"tangential_damping": True}),
     ]
     assert deck.meshes["cad"].transforms == [("move", (0.0, 0.0, -0.05))]
     assert not [i for i in deck.issues if i.kind == IssueKind.WARNING]

@@ -203,8 +203,8 @@ def test_fuzz_check_as_a_command(workspace):
 
 
 # ---- every line of the decks as written (2.x styles, /omp, set atom, pour, restart, fork models, multisphere) ----
-WRITTEN = ("legacy_1x.in", "legacy_2x.in", "omp.in", "set_atom_pair.in", "pour.in", "fork_model.in", "multisphere.in",
-           "cfdem/in.liggghts_init", "cfdem/in.liggghts_run")
+WRITTEN = ("legacy_1x.in", "legacy_2x.in", "omp.in", "set_atom_pair.in", "pour.in", "fork_model.in",
+           "multisphere.in", "cfdem/in.liggghts_init", "cfdem/in.liggghts_run")
 
 
 def line_mutations(rng, lines, k):
