@@ -26,7 +26,7 @@ from .report import MEASURED
 DECK_PATTERNS = ("*.in", "in.*", "*.liggghts", "*.lmp")
 SUMMARY_COLUMNS = ("deck", "path", "contacts", "measured", "warnings", "unsupported", "status")
 CHECK_KEYS = {"decks": "a list of deck files and folders", "impact_velocity": "m/s, a number > 0 (default: each "
-              "deck's characteristicVelocity)", "error_target": "a number > 0"}
+              "deck's particle velocities, else its characteristicVelocity)", "error_target": "a number > 0"}
 
 
 class CheckConfigError(ValueError):

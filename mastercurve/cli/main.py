@@ -107,7 +107,8 @@ def build_parser():
     chk.add_argument("deck", nargs="+", help="LIGGGHTS input script(s); several give one report each and a summary")
     chk.add_argument("--strict", action="store_true", help="exit 1 on any warning or uninterpreted item")
     chk.add_argument("--impact-velocity", type=_finite,
-                     help="impact speed, m/s (default: the deck's characteristicVelocity)")
+                     help="impact speed, m/s (default: what the deck's particle velocities give, else its "
+                          "characteristicVelocity)")
     chk.add_argument("--error-target", type=_finite, default=DEFAULT_ERROR_TARGET,
                      help=f"|e error| the deck's dt should reach (default {DEFAULT_ERROR_TARGET:g})")
     _common(chk)

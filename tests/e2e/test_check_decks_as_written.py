@@ -76,6 +76,11 @@ DECK_SPEEDS = {
     "legacy_1x.in": (math.sqrt(2.0 ** 2 + 2 * 9.81 * 0.009), "atom 2 onto the zplane of fix zwalls (set atom, line "),
     # atom 1 at +0.5 m/s, atom 2 at -0.5 m/s along their line of centres, no gravity
     "set_atom_pair.in": (1.0, "atom 1 and atom 2 heading for each other (set group, line "),
+    # 'velocity all set 0 0 -v' on a sphere started touching the floor: |v| (tests/e2e/test_cli.py runs these decks
+    # themselves at that speed and finds check's e to round-off)
+    "hooke.in": (1.0, "atom 1 onto the zplane of fix wall (velocity, line 29)"),
+    "hooke_stiffness_mass.in": (2.0, "atom 1 onto the zplane of fix wall (velocity, line 32)"),
+    "hooke_stiffness_abs.in": (1.0, "atom 1 onto the zplane of fix wall (velocity, line 38)"),
 }
 
 
