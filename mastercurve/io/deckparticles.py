@@ -243,6 +243,29 @@ class ParticleBook:
             self.values[i]["velocity_line"] = number
             self.values[i]["velocity_source"] = "velocity"
 
+    def type_velocity(self, number, where, types, axis, value):
+        """``set type T vz v`` / ``set group all vz v``: the atoms of ``types`` existing now get that component.
+
+        Atoms the reader follows (``create_atoms T single``) get it as their own
+        velocity; a type with atoms it does not follow (``create_atoms ... region``,
+        ``read_data``) gets one :class:`ParticleMotion` of unknown position.
+        """
+        for i, (t, _) in self.atoms.items():
+            if t in types:
+                vel = self.values.setdefault(i, {}).setdefault("velocity", [0.0, 0.0, 0.0])
+                vel[axis] = value
+                self.values[i]["velocity_line"] = number
+                self.values[i]["velocity_source"] = where.split()[0] + " " + where.split()[1]
+        for t in types:
+            if t in self.unknown_types or not self.ids_known:
+                known = next((m for m in self.motions if m.label == f"type {t}" and m.source == where), None)
+                vel = list(known.velocity_m_per_s) if known else [0.0, 0.0, 0.0]
+                vel[axis] = value
+                if known:
+                    self.motions.remove(known)
+                self.motions.append(ParticleMotion(label=f"type {t}", line=number, source=where,
+                                                   velocity_m_per_s=tuple(vel)))
+
     def insertion_velocity(self, number, fix_id, style, velocity):
         """The velocity ``(vx, vy, vz)`` that ``fix ID insert/* ... vel ...`` or ``fix pour ... vel`` gives."""
         self.motions.append(ParticleMotion(label=f"fix {fix_id}", line=number, source=style,

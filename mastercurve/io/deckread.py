@@ -435,6 +435,10 @@ class _Reader:
                     for t in types:
                         self.type_sizes.setdefault(t, {"line": number})[key] = x
                     self.book.type_set(types, key)
+            elif key in ("vx", "vy", "vz"):
+                v = self.number(number, value, f"set {key}", sane="property")
+                if v is not None:
+                    self.book.type_velocity(number, f"set {target} {ident}", types, "xyz".index(key[1]), v)
             else:
                 self.issue(number, IssueKind.INFO, f"set {key}: not used by the contact analysis")
 

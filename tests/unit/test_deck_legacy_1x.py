@@ -217,3 +217,20 @@ def test_deck_speed_none_heading_anywhere_keeps_characteristic_velocity(tmp_path
     assert (v, source) == (1.0, f"characteristicVelocity (line {N_HEAD - 1})")
     assert notes == ["the deck's particle velocities head for no plane wall and no other particle: the impact "
                      "speed is not taken from them"]
+
+
+def test_deck_speed_from_set_type_on_followed_and_unfollowed_atoms(tmp_path):
+    deck = deck_of(tmp_path, "pair_style gran model hooke tangential history\n"
+                             "fix zw all wall/gran model hooke tangential history primitive type 2 zplane 0.0\n"
+                             "create_atoms 1 single 0.0 0.0 0.0015 units box\n"
+                             "set type 1 diameter 0.003 density 2500.0 vz -0.7\n")
+    v, source, _ = impact_speed(deck)
+    assert v == pytest.approx(0.7, rel=REL)  # started touching the floor, no gravity: |vz|
+    assert source.startswith("atom 1 onto the zplane of fix zw (set type, line ")
+    # atoms of a region: positions not followed, the velocity's magnitude
+    deck = deck_of(tmp_path, "pair_style gran model hooke tangential history\n"
+                             "create_atoms 1 region domain\n"
+                             "set type 1 diameter 0.003 density 2500.0 vx 0.3 vz -0.4\n")
+    v, source, _ = impact_speed(deck)
+    assert v == pytest.approx(0.5, rel=REL)
+    assert source.startswith("the velocity of type 1 (set type 1, line ")
