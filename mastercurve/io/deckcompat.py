@@ -194,6 +194,7 @@ LEGACY_1X_TRAILING = {"wiggle": 3, "shear": 2, "temperature": 1}  # fix_wall_gra
 # LAMMPS' own positional form (LAMMPS src/GRANULAR/pair_gran_hooke_history.cpp settings(): 'Kn Kt gamma_n
 # gamma_t xmu dampflag [limit_damping]', Kt and gamma_t may be NULL): explicit coefficients, not LIGGGHTS'
 LAMMPS_GRAN_ARGS = 6
+LAMMPS_WALL_STYLES = ("hooke", "hooke/history", "hertz/history", "granular")  # fix wall/gran <style> Kn ... (LAMMPS)
 
 
 def _flag(word, allowed):

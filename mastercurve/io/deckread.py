@@ -473,6 +473,12 @@ class _Reader:
             else:
                 self.issue(number, IssueKind.INFO, f"fix {fix_id} {style} ({version}) read as {new}")
             style = new
+        if style == "wall/gran" and rest and (rest[0] in compat.LAMMPS_WALL_STYLES or _is_number(rest[0])):
+            self.issue(number, IssueKind.UNSUPPORTED, f"fix {fix_id} wall/gran {' '.join(rest)[:48]}: LAMMPS' form "
+                                                      "'wall/gran [hooke|hooke/history|hertz/history] Kn Kt gamma_n "
+                                                      "gamma_t xmu dampflag wallstyle ...' (LAMMPS src/GRANULAR/"
+                                                      "fix_wall_gran.cpp), not LIGGGHTS'; not interpreted")
+            return
         outside = compat.outside_of(compat.OUTSIDE_FIX_STYLES, style)
         if outside is not None:
             self.issue(number, IssueKind.UNSUPPORTED, compat.outside_message(f"fix {fix_id} {style}", outside))
@@ -510,7 +516,7 @@ class _Reader:
         (named, not read); see :func:`mastercurve.io.deckcompat.legacy_1x_flags`."""
         model, tangential = law
         shown = f"{where} {' '.join(args)[:48]}"
-        if not wall and compat.is_lammps_form(args):
+        if compat.is_lammps_form(args):
             self.issue(number, IssueKind.UNSUPPORTED, f"{shown}: LAMMPS' positional form 'Kn Kt gamma_n gamma_t xmu "
                                                       "dampflag' (explicit coefficients, LAMMPS src/GRANULAR/"
                                                       "pair_gran_hooke_history.cpp settings()), neither LIGGGHTS 1.x "

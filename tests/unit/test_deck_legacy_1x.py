@@ -100,6 +100,15 @@ def test_1x_malformed_and_lammps_forms_are_named_not_read(tmp_path, line, words)
     assert any(words in m for m in messages(deck))
 
 
+@pytest.mark.parametrize("line", ["fix w all wall/gran hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL",
+                                  "fix w all wall/gran 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL",
+                                  "fix w all wall/gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0 zplane 0.0 NULL"])
+def test_lammps_wall_forms_are_named_not_read(tmp_path, line):
+    deck = deck_of(tmp_path, line + "\n")
+    assert deck.walls == []
+    assert any("LAMMPS' " in m and "form" in m for m in messages(deck, IssueKind.UNSUPPORTED)), messages(deck)
+
+
 def test_1x_plane_lo_hi_is_two_walls(tmp_path):
     deck = deck_of(tmp_path, "fix zw all wall/gran/hertz/history 1 0 zplane 0.0 0.04 2\n"
                              "fix xw all wall/gran/hertz/history 1 0 xplane NULL 0.05 2\n")
