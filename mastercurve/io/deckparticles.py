@@ -220,10 +220,7 @@ class ParticleBook:
             r.issue(number, IssueKind.INFO, f"velocity {group} {style}: not used by the contact analysis (only "
                                             "'velocity G set vx vy vz')")
             return
-        if group == "all":
-            ids = sorted(self.atoms) if self.ids_known else None
-        else:
-            ids = self.groups.get(group)
+        ids = sorted(self.atoms) if group == "all" else self.groups.get(group)
         if ids is None:
             r.issue(number, IssueKind.UNSUPPORTED, f"velocity {group} set: the atoms of group {group} are not known "
                                                    "here; not interpreted")
@@ -235,13 +232,17 @@ class ParticleBook:
         if not ("units" in rest and rest[rest.index("units") + 1:rest.index("units") + 2] == ["box"]):
             r.issue(number, IssueKind.INFO, f"velocity {group} set: no 'units box' (LIGGGHTS' default is lattice "
                                             "units, scaled by the lattice spacing); read as m/s")
+        add = "sum" in rest and rest[rest.index("sum") + 1:rest.index("sum") + 2] == ["yes"]  # velocity.cpp 'sum'
         for i in ids:
             vel = self.values.setdefault(i, {}).setdefault("velocity", [0.0, 0.0, 0.0])
             for axis, v in enumerate(values):
                 if v is not None:
-                    vel[axis] = v
+                    vel[axis] = vel[axis] + v if add else v
             self.values[i]["velocity_line"] = number
             self.values[i]["velocity_source"] = "velocity"
+        if group == "all" and (self.unknown_types or not self.ids_known):  # atoms the reader does not follow
+            self.motions.append(ParticleMotion(label="all atoms", line=number, source="velocity",
+                                               velocity_m_per_s=tuple(v or 0.0 for v in values)))
 
     def type_velocity(self, number, where, types, axis, value):
         """``set type T vz v`` / ``set group all vz v``: the atoms of ``types`` existing now get that component.

@@ -243,3 +243,17 @@ def test_deck_speed_from_set_type_on_followed_and_unfollowed_atoms(tmp_path):
     v, source, _ = impact_speed(deck)
     assert v == pytest.approx(0.5, rel=REL)
     assert source.startswith("the velocity of type 1 (set type 1, line ")
+
+
+def test_velocity_all_set_on_atoms_not_followed_and_sum(tmp_path):
+    deck = deck_of(tmp_path, "pair_style gran model hooke tangential history\n"
+                             "create_atoms 1 region domain\n"
+                             "set type 1 diameter 0.003 density 2500.0\n"
+                             "velocity all set 0.0 0.0 -1.5 units box\n")
+    v, source, _ = impact_speed(deck)
+    assert v == pytest.approx(1.5, rel=REL)
+    assert source.startswith("the velocity of all atoms (velocity, line ")
+    deck = deck_of(tmp_path, ATOMS + "velocity all set 0.0 0.0 -0.5 units box\n"
+                                     "velocity all set 0.0 0.0 -0.3 sum yes units box\n")
+    (m1, m2) = deck.motions
+    assert m1.velocity_m_per_s == (0.0, 0.0, -0.8) and m2.velocity_m_per_s == (0.0, 0.0, -0.8)
