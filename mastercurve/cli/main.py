@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 from ..check.calibrate import DEFAULT_H0_M, CalibrationError, Material, calibrate, default_steps_per_contact
+from . import calibrate_cohesion
 from ..check.deck import DEFAULT_ERROR_TARGET, CheckInputError, check_deck
 from ..check.many import (SUMMARY_COLUMNS, deck_names, failure_record, report_json, report_record, summary_row,
                           to_json)
@@ -100,6 +101,7 @@ def build_parser():
     cal.add_argument("--steps-per-contact", type=_finite, default=None,
                      help="recommended dt = t_c / this (default: the law's C / 1e-4, " + ", ".join(
                          f"{law.name} {default_steps_per_contact(law):g}" for law in LAWS.values()) + ")")
+    calibrate_cohesion.add_arguments(cal)
 
     chk = sub.add_parser("check", help="read (never run) a LIGGGHTS deck and report the e of every contact",
                          description="Reads a LIGGGHTS input script without running it and reports, per contact, "
@@ -235,6 +237,11 @@ def print_calibration(results, out):
 
 
 def run_calibrate(args, out):
+    if args.cohesion is not None:  # cohesion: cli/calibrate_cohesion.py (gravity 0 unless given)
+        try:
+            return calibrate_cohesion.run(args, out)
+        except (CalibrationError, LawInputError, ValueError) as err:
+            raise InputError(str(err)) from None
     g = STANDARD_GRAVITY_M_PER_S2 if args.gravity is None else args.gravity
     if not g > 0:
         raise InputError(f"--gravity = {g!r}: must be > 0 m/s^2")
