@@ -19,7 +19,8 @@ from .deck import read_template, render
 from .dump import DumpError, read_frames, read_last_frame
 from .runner import LiggghtsError, run_liggghts
 
-SKELETONS = {"wall": "cohesion_wall.in", "pair": "cohesion_pair.in", "wall_friction": "cohesion_wall_friction.in"}
+SKELETONS = {"wall": "cohesion_wall.in", "pair": "cohesion_pair.in", "wall_friction": "cohesion_wall_friction.in",
+             "wall_mesh": "cohesion_wall_mesh.in"}  # wall_mesh reads plane.stl from the run directory
 
 
 def run_cohesion_deck(workdir, scene, scene_values, contact_template, contact_values, cohesion_template,
