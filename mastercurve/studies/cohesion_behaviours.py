@@ -23,6 +23,7 @@ import pandas as pd
 from ..io.cohesion_run import fragments, run_cohesion_deck, run_pair_rows, run_wall_friction_rows, run_wall_rows
 from ..io.resources import templates_dir
 from ..io.runner import LiggghtsError
+from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import prepared
 from ..physics import cohesion as C
 
@@ -66,9 +67,10 @@ def _pair_series(rows, workdir):
 
 
 def _contact_force(cohesion, workdir, speed=0.0, radius=R, law=HERTZ):
-    """LIGGGHTS' force on sphere i of a pair placed touching (overlap 1e-12 m, the elastic force 1e-13 of the
+    """LIGGGHTS' force on sphere i of a pair placed touching (overlap 1e-15 m, the elastic force 1e-13 of the
     capillary one) after one step: the cohesion model's force at contact (attractive: positive along +x)."""
-    rows = _pair_rows(cohesion, speed, 1e-9, 1, law=dict(law, e_requested=1.0), radius=radius, gap0=-1e-12)
+    with np.errstate(divide="ignore"):  # at rest: the law's contact time at speed 0 is infinite (unused here)
+        rows = _pair_rows(cohesion, speed, 1e-9, 1, law=dict(law, e_requested=1.0), radius=radius, gap0=-1e-15)
     _, f = _pair_series(rows, workdir)
     return float(f[1])
 
@@ -109,6 +111,23 @@ def _e_mesh(rows, workdir):
     return float(last.columns["vz"][0]) / float(rows["impact_speed"].iat[0]), float(last.columns["z"][0])
 
 
+def _e_replica_close_on_wall(cohesion, speed, dt=1e-8, n_steps=40000):
+    """e of the 1-D replica with the wall's close path of the source (``close_on_wall=True``: the bridge across
+    the gap, ``fix_wall_gran.cpp:1066``), which Debian's binary does not apply."""
+    from ..models import LAWS
+    from ..models.base import column
+    from ..physics.integrator import liggghts_verlet
+    rows = _wall_rows(cohesion, speed, dt, n_steps)
+    law, coh = LAWS[rows["model"].iat[0]], COHESION_MODELS[rows["cohesion"].iat[0]]
+    p1, p2 = (column(rows, c) for c in law.force_columns)
+    wall = C.WallCohesion1D(coh.kernel, coh.params(rows), close_on_wall=True)
+    r = column(rows, "radius")
+    st = liggghts_verlet(column(rows, "mass"), r, p1, p2, r.copy(), -column(rows, "impact_speed"), column(rows, "dt"),
+                         rows["n_steps"].to_numpy(dtype=np.int64), gravity_m_per_s2=0.0, limit_force=False,
+                         replay=True, normal_force=law.liggghts_force, cohesion=wall)
+    return float(st.vz_m_per_s[0]) / speed
+
+
 def _error_line(err):
     text = str(err)
     for line in text.splitlines():
@@ -141,6 +160,7 @@ def measure_walls(workdir):
     v_b = 0.5 * C.liquid_volume_1000(R, 0.01)  # a wall takes half of the sphere's liquid (easo :202-204)
     theta = float(C.contact_angle_eff_rad(p.contact_angle_i_rad, p.contact_angle_j_rad)[0])
     rupture = min(float(C.lian_rupture_distance_m(np.array([v_b]), theta)[0]), 2 * 0.1 * R, (1.1 * 1.1 - 1) * R)
+    out["easo wall"]["e_source"] = _e_replica_close_on_wall(dict(WATER, cohesion=EASO), 0.05)
     rows = []
 
     def size(key, extra=""):
@@ -151,8 +171,11 @@ def measure_walls(workdir):
 
     rows.append({"behaviour": "easo/capillary/viscous on a primitive wall: the bridge pulls only while touching "
                               "(documented pair-only; the source's bridge across the gap never acts)",
-                 "size measured": size("easo wall", f"; across the gap 0 N up to the source's rupture gap "
-                                                    f"{rupture:.3g} m"),
+                 "size measured": size("easo wall", f"; across the gap 0 N where the source's bridge acts up to "
+                                                    f"{rupture:.4g} m: with it (the replica, close path on) the "
+                                                    + (f"sphere stays bridged (vz = {out['easo wall']['e_source']:.3f}"
+                                                       " v after 0.4 ms)" if out['easo wall']['e_source'] < 0 else
+                                                       f"rebound is e = {out['easo wall']['e_source']:.6f}")),
                  "source": "cohesion_model_easo_capillary_viscous.h:107-108, 274-472; fix_wall_gran.cpp:1066",
                  "what removes it / what to do": "liquid bridges between particles only: use sjkr/sjkr2 or no "
                                                  "cohesion on the wall line"})
@@ -165,7 +188,7 @@ def measure_walls(workdir):
     for name in ("easo", "washino"):
         rows.append({"behaviour": f"{name} on a mesh wall (fix mesh/surface + wall/gran mesh)",
                      "size measured": size(f"{name} mesh"),
-                     "source": f"cohesion_model_{name}_capillary_viscous.h (mesh path: fix_wall_gran.cpp)",
+                     "source": "fix_wall_gran.cpp:987 (the mesh's close path, as :1066 on a primitive wall)",
                      "what removes it / what to do": "as on a primitive wall" if not out[f"{name} mesh"]["error"]
                      else "no liquid-bridge model on mesh walls with this binary"})
     return rows, out
@@ -238,23 +261,31 @@ def measure_contact_angle(workdir):
                  "binary_formula_N": {a: binary(a) for a in f}}
 
 
+def _rupture_gap(cohesion, workdir, speed=2.0, law=HOOKE):
+    """``(last gap with a bridge force, first gap without)`` of a head-on pair leaving at ``speed`` (2 m/s: the
+    pair leaves fast enough for the bridge to break, hooke e 0.5); RuntimeError if it did not break."""
+    rows = _pair_rows(cohesion, speed, 1e-7, 20000, law=law, gap0=1e-4)
+    gaps, forces = _pair_series(rows, workdir)
+    after = np.arange(gaps.size) > np.argmin(gaps)
+    apart = np.flatnonzero(after & (gaps > 0))
+    last = apart[forces[apart] != 0.0].max()
+    if last + 1 >= gaps.size or np.any(forces[last + 1:] != 0.0):
+        raise RuntimeError(f"the bridge did not break within the run (gap {gaps[-1]:.3g} m at the end)")
+    return float(gaps[last]), float(gaps[last + 1])
+
+
 def measure_liquid_content(workdir):
     """The force at contact and the rupture gap of an easo pair with surfaceLiquidContentInitial 0.01 and 1 (a
     user who reads the documentation's % and means 1 %)."""
     coh = dict(WATER, cohesion=EASO, fluid_viscosity=0.0, max_separation_ratio=2.0)
     f = {c: _contact_force(dict(coh, liquid_content=c), Path(workdir) / f"force_c{c}") for c in (0.01, 1.0)}
-    gap = {}
-    for c in (0.01, 1.0):
-        rows = _pair_rows(dict(coh, liquid_content=c, fluid_viscosity=1e-4), 0.5, 1e-7, 20000, law=HOOKE, gap0=1e-4)
-        gaps, forces = _pair_series(rows, Path(workdir) / f"rupture_c{c}")
-        after = np.arange(gaps.size) > np.argmin(gaps)
-        apart = np.flatnonzero(after & (gaps > 0))
-        gap[c] = float(gaps[apart[forces[apart] != 0.0].max()])
+    gap = {c: _rupture_gap(dict(coh, liquid_content=c, fluid_viscosity=1e-4), Path(workdir) / f"rupture_c{c}")
+           for c in (0.01, 1.0)}
     row = {"behaviour": "surfaceLiquidContent is a fraction of the solid volume, documented as %",
            "size measured": f"easo pair, R = 0.5 mm: 0.01 (1 %) gives {f[0.01]:.4e} N at contact and a bridge to a "
-                            f"gap of {gap[0.01]:.3e} m; 1 (1 % read as per cent) gives {f[1.0]:.4e} N "
-                            f"({f[1.0] / f[0.01] - 1:+.0%}) and {gap[1.0]:.3e} m (x{gap[1.0] / gap[0.01]:.2f}): "
-                            "100 times the liquid",
+                            f"gap of {gap[0.01][0]:.4e} m; 1 (what '1 %' becomes if the documented unit is believed) "
+                            f"gives {f[1.0]:.4e} N ({f[1.0] / f[0.01] - 1:+.1%}) and a bridge to {gap[1.0][0]:.4e} m "
+                            f"(x{gap[1.0][0] / gap[0.01][0]:.2f}; 100 times the liquid, Lian's V^(1/3): x4.64)",
            "source": "cohesion_model_easo_capillary_viscous.h:200, 218, 310 (doc :110-111)",
            "what removes it / what to do": "give the fraction (0.01 for 1 %)"}
     return row, {"force_N": f, "rupture_gap_m": gap}
@@ -271,12 +302,8 @@ def measure_separation_ratios(workdir):
         f_rest = _contact_force(dict(coh, min_separation_ratio=ms), Path(workdir) / f"min{ms}_0")
         visc[ms] = f_rest - f_moving  # the viscous force opposes the approach: along -x on sphere i
     stokes = 6.0 * math.pi * 1.0e-3 * 0.5 * R * 0.01
-    rows = _pair_rows(dict(coh, liquid_content=0.1, max_separation_ratio=1.05, fluid_viscosity=1e-4), 0.5, 1e-7,
-                      20000, law=HOOKE, gap0=1e-4)
-    gaps, forces = _pair_series(rows, Path(workdir) / "max")
-    after = np.arange(gaps.size) > np.argmin(gaps)
-    apart = np.flatnonzero(after & (gaps > 0))
-    last = apart[forces[apart] != 0.0].max()
+    brk = _rupture_gap(dict(coh, liquid_content=0.1, max_separation_ratio=1.05, fluid_viscosity=1e-4),
+                       Path(workdir) / "max")
     cap = 0.05 * 2 * R
     row = {"behaviour": "minSeparationDistanceRatio is the smallest gap over R* of the viscous force (documented "
                         "as a distance ratio with 1.01 recommended); maxSeparationDistanceRatio caps the rupture "
@@ -284,12 +311,12 @@ def measure_separation_ratios(workdir):
            "size measured": f"viscous force at contact, 0.01 m/s, R* = 0.25 mm, 1 mPa s: minSep 1.01 gives "
                             f"{visc[1.01]:.4e} N = Stokes 6 pi eta R* v / 1.01 ({visc[1.01] * 1.01 / stokes:.4f} of "
                             f"Stokes); 0.01 gives {visc[0.01]:.4e} N (x{visc[0.01] / visc[1.01]:.1f}); maxSep 1.05: "
-                            f"bridge breaks between gaps {gaps[last]:.4e} and {gaps[last + 1]:.4e} m, cap "
+                            f"bridge breaks between gaps {brk[0]:.4e} and {brk[1]:.4e} m, cap "
                             f"{cap:.4e} m (Lian's distance is larger)",
            "source": "cohesion_model_easo_capillary_viscous.h:225-226, 397-398 (min), 315 (max), 174 (cdf 1.1 maxSep)",
            "what removes it / what to do": "minSep is a gap/R*: 1.01 means a lubrication force floored at 1 R* of gap "
                                            "(no lubrication); use e.g. 0.01; keep maxSep above 1 + Lian/(R_i+R_j)"}
-    return row, {"viscous_N": visc, "stokes_N": stokes, "break": (float(gaps[last]), float(gaps[last + 1])), "cap_m": cap}
+    return row, {"viscous_N": visc, "stokes_N": stokes, "break": brk, "cap_m": cap}
 
 
 def measure_tangential_reduce(workdir):
@@ -306,8 +333,8 @@ def measure_tangential_reduce(workdir):
     row = {"behaviour": "tangential_reduce: documented 'on' = the tangential model does not see the cohesive "
                         "force; the code's 'on' adds it to the Fn of the Coulomb cap (backwards)",
            "size measured": f"oblique hertz + sjkr impact: tangential rebound speed {out[False]:.6f} m/s off, "
-                            f"{out[True]:.6f} m/s on ({out[True] / out[False] - 1:+.2%}); the cap uses |Fn + F_coh|, "
-                            "so an attractive net force raises it",
+                            f"{out[True]:.6f} m/s on ({out[True] / out[False] - 1:+.2%}); the cap is mu abs(Fn + F_coh): "
+                            "lower while the elastic force dominates, higher where the net force is attractive",
            "source": "cohesion_model_sjkr.h:72, 100; tangential_model_history.h:175 (doc gran_cohesion_sjkr.txt:16-18)",
            "what removes it / what to do": "read 'on' as 'the Coulomb cap sees cohesion'; default off: mu Fn of "
                                            "the elastic force alone"}
