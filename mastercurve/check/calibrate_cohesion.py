@@ -558,7 +558,7 @@ def snippet(mat, e_requested, cohesion_keys, dt, speed, res, kind):
     law = LAWS[mat.model]
     rows = rows_of(mat, e_requested, speed, cohesion_keys)
     row = rows.iloc[0].copy()
-    row["e_target"] = e_requested  # the law's particle-particle entry: the same setting (cohesion calibrated on the wall)
+    row["e_target"] = e_requested  # the particle-particle entry: the same setting (calibrated on the wall)
     lines = [line for line in law.snippet(row) if not line.startswith("# particle-particle")
              and not line.startswith("# kn and gamman")]
     lines = [line.replace("tangential no_history", f"tangential no_history cohesion {mat.cohesion}")

@@ -97,7 +97,8 @@ def run(args, out):
             raise CalibrationError(f"--sticking-speed calibrates cohesionEnergyDensity: --cohesion must be "
                                    f"{' or '.join(ENERGY_DENSITY_MODELS)}, got {args.cohesion!r}")
         if args.restitution_setting is None:
-            raise CalibrationError("--sticking-speed needs --restitution-setting (the contact's coefficientRestitution)")
+            raise CalibrationError("--sticking-speed needs --restitution-setting (the contact's "
+                                   "coefficientRestitution)")
         mat = _material(args, law, g, "cohesion_energy_density")
         res = calibrate_energy_density(mat, args.sticking_speed, args.restitution_setting, **common)
         printer = print_energy_density

@@ -155,7 +155,8 @@ def measure_walls(workdir):
             except (LiggghtsError, RuntimeError) as err:
                 out[key] = {"e": math.nan, "e_dry": math.nan, "error": _error_line(err)}
     # the source's wall bridge across the gap (surfacesClose, fix_wall_gran.cpp:1066), easo: rupture distance
-    p = C.cohesion_params(1, contact_angle_i_rad=C.contact_angle_rad(20.0), contact_angle_j_rad=C.contact_angle_rad(40.0),
+    p = C.cohesion_params(1, contact_angle_i_rad=C.contact_angle_rad(20.0),
+                          contact_angle_j_rad=C.contact_angle_rad(40.0),
                           liquid_i=0.01)
     v_b = 0.5 * C.liquid_volume_1000(R, 0.01)  # a wall takes half of the sphere's liquid (easo :202-204)
     theta = float(C.contact_angle_eff_rad(p.contact_angle_i_rad, p.contact_angle_j_rad)[0])
@@ -250,7 +251,8 @@ def measure_contact_angle(workdir):
                             f"source's {source(20.0):.4e} N ({f[20.0] / source(20.0) - 1:+.1%}); 40/40 deg "
                             f"{f[40.0]:.4e} N against {source(40.0):.4e} N ({f[40.0] / source(40.0) - 1:+.1%}); "
                             f"20 deg given as 0.349 (radians) {f[math.radians(20.0)]:.4e} N "
-                            f"({f[math.radians(20.0)] / f[20.0] - 1:+.1%} against 20 deg); all three equal the formula with "
+                            f"({f[math.radians(20.0)] / f[20.0] - 1:+.1%} against 20 deg); all three equal the formula "
+                            "with "
                             f"0.5 theta_i theta_j to {max(abs(f[a] / binary(a) - 1) for a in f):.0e}",
            "source": "global_properties.cpp:723-727; cohesion_model_easo_capillary_viscous.h:210, 309; "
                      "cohesion_model_washino_capillary_viscous.h:272, 368",
@@ -333,7 +335,8 @@ def measure_tangential_reduce(workdir):
     row = {"behaviour": "tangential_reduce: documented 'on' = the tangential model does not see the cohesive "
                         "force; the code's 'on' adds it to the Fn of the Coulomb cap (backwards)",
            "size measured": f"oblique hertz + sjkr impact: tangential rebound speed {out[False]:.6f} m/s off, "
-                            f"{out[True]:.6f} m/s on ({out[True] / out[False] - 1:+.2%}); the cap is mu abs(Fn + F_coh): "
+                            f"{out[True]:.6f} m/s on ({out[True] / out[False] - 1:+.2%}); the cap is "
+                            "mu abs(Fn + F_coh): "
                             "lower while the elastic force dominates, higher where the net force is attractive",
            "source": "cohesion_model_sjkr.h:72, 100; tangential_model_history.h:175 (doc gran_cohesion_sjkr.txt:16-18)",
            "what removes it / what to do": "read 'on' as 'the Coulomb cap sees cohesion'; default off: mu Fn of "

@@ -20,7 +20,7 @@ CAPILLARY = dict(surface_tension=0.072, contact_angle=20.0, contact_angle_j=40.0
 
 @pytest.mark.parametrize("model, cohesion, g, v, e_set", [
     ("hertz", "sjkr2", 0.0, 0.05, 0.5),   # measured error 2.1e-4 at N = 3072 (|error| N = 0.66)
-    ("hertz", "sjkr", 0.0, 0.05, 0.5),    # 2.2e-4 (0.67)
+    ("hertz", "sjkr", 0.0, 0.05, 0.5),    # 2.1e-4 (0.66)
     ("hooke", "sjkr2", 9.81, 0.01, 0.5),  # 2.8e-4 at N = 6144 (1.7): the sticking speed of hooke needs gravity
 ])
 def test_sticking_speed_calibration_holds_in_liggghts(model, cohesion, g, v, e_set, tmp_path):
