@@ -310,7 +310,7 @@ def reference_sticking_speed(mat, e_requested, k, v_guess, pair=False):
             continue
         break
     v, _ = sticking_speed(imp, lo, hi, speed_rtol=1e-10)
-    return v
+    return float(v)
 
 
 def resting_overlap_m(mat, e_requested, k):

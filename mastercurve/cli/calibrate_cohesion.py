@@ -142,7 +142,8 @@ def print_energy_density(res, out):
           f" from {res.start_route}; bisection on {res.reference_impacts} reference impacts)", file=out)
     print(f"reference sticking speed at it: {res.v_stick_reference_m_per_s:.10g} m/s (error "
           f"{res.v_stick_reference_error:.2g}); resting overlap {res.resting_overlap_m:.6g} m; two such particles "
-          f"meeting stick below {res.v_stick_pair_m_per_s:.6g} m/s", file=out)
+          + (f"meeting stick below {res.v_stick_pair_m_per_s:.6g} m/s" if math.isfinite(res.v_stick_pair_m_per_s)
+             else "meeting: no sticking speed (model hooke without gravity)"), file=out)
     if res.liggghts_runs and math.isfinite(res.v_stick_liggghts_m_per_s):
         print(f"LIGGGHTS (dt = {res.dt_recommended_s:.6g} s = t_c / {res.steps_per_contact:g}, bisection of "
               f"{res.liggghts_runs} runs): sticking speed {res.v_stick_liggghts_m_per_s:.8g} m/s, error "

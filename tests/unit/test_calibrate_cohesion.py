@@ -126,3 +126,22 @@ def test_cli_damping_without_liggghts_prints_the_calibration(capsys):
     assert "coefficientRestitution = 0.51174701" in out  # the reference value (test above: to 1e-12 in e)
     assert "pair_style gran model hertz tangential no_history cohesion sjkr2 limitForce off" in out
     assert "fix c1 all property/global cohesionEnergyDensity peratomtypepair 2 300000.0" in out
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_bridge_threshold_radius_is_where_the_easo_kernel_skips(wall):
+    # studies.cohesion_behaviours.bridge_threshold_radius_m against physics.cohesion's skip (1000 V_b < 1e-14):
+    # 0.1 % either side of the radius the force switches on (the radius is exact to rounding)
+    import numpy as np
+    from mastercurve.physics import cohesion as C
+    from mastercurve.studies.cohesion_behaviours import bridge_threshold_radius_m
+    r0 = bridge_threshold_radius_m(0.01, 0.5 if wall else 1.0 - np.sqrt(3.0) / 2.0)
+    forces = []
+    for r in (0.999 * r0, 1.001 * r0):
+        one = np.array([r])
+        p = C.cohesion_params(1, surface_tension=0.072, liquid_i=0.01, liquid_j=0.01, min_separation_ratio=0.01,
+                              max_separation_ratio=1.1)
+        contact = C.Contact(wall, one, 0.0 * one if wall else one, one if wall else 2 * one,
+                            one if wall else 2 * one, 0.0 * one)
+        forces.append(float(C.EASO.touching(p, contact, np.ones(1)).fn[0]))
+    assert forces[0] == 0.0 and forces[1] < 0.0
