@@ -15,8 +15,11 @@ SNAKEMAKE = $(VENV)/bin/snakemake
 
 install: liggghts $(VENV)/.installed
 
+# liggghts-doc: its tutorial decks (cohesion/in.cohesion) are decks check is tested on (tests/e2e/test_check_cohesion.py)
+LIGGGHTS_TUTORIAL = /usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public/cohesion/in.cohesion
 liggghts:
 	@command -v liggghts >/dev/null 2>&1 || { $(SUDO) apt-get update && $(SUDO) apt-get install -y liggghts; }
+	@[ -f $(LIGGGHTS_TUTORIAL) ] || { $(SUDO) apt-get update && $(SUDO) apt-get install -y liggghts-doc; }
 
 # make slurm: what the Slurm route and its test need.  The Slurm test (tests/e2e/test_slurm.py)
 # starts its own throwaway cluster from these packages and runs $(SLURM_VENV)/bin/snakemake;

@@ -23,6 +23,7 @@ from ..io.batch import simulate_plans
 from ..io.deckread import read_deck
 from ..io.restart import read_restart_particles
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
+from .cohesion import cohesion_tables, measure_cohesion
 from .contacts import WALL, contacts_of
 from .evaluate import DEFAULT_ERROR_TARGET, evaluate_contacts
 from .impact import deck_impact_speed
@@ -208,12 +209,23 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
         tables, tangential_plans = tangential_tables(deck, reports)
         rolling = rolling_tables(deck, reports)
     roll_tables = rolling[0]
+    with timed(clock, "planning_s"):
+        coh_tables, coh_inputs = cohesion_tables(deck, reports)
+    if coh_tables:
+        notes.append("cohesion: the contact table's e ref and e LIGGGHTS are without cohesion; each 'cohesion:' "
+                     "table gives e with it (LIGGGHTS on a cohesion deck of the contact, its replica, the DP5 "
+                     "reference), the sticking speed and the resting overlap")
     if run_liggghts:
         reports, tables, roll_tables = measure_deck(deck, reports, (tables, tangential_plans), binary=binary,
                                                     workdir=workdir, error_target=error_target, clock=clock,
                                                     rolling=rolling)
     else:
         reports = [with_outcome(rep, not_measured("--no-liggghts", status="not run")) for rep in reports]
+    if coh_tables:
+        measured = measure_cohesion(coh_tables, coh_inputs, deck, binary=binary, workdir=workdir, clock=clock,
+                                    run_liggghts=run_liggghts)
+        by_contact = {(t.kind, t.contact): t for t in measured}
+        reports = [replace(rep, cohesion=by_contact.get((rep.kind, rep.contact))) for rep in reports]
     return CheckReport(deck=str(path), units=deck.units, timestep_s=deck.timestep_s,
                        gravity_m_per_s2=deck.gravity_m_per_s2, impact_speed_m_per_s=v, impact_speed_source=source,
                        error_target=error_target, contacts=tuple(reports), issues=tuple(deck.issues),

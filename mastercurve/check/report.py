@@ -131,6 +131,7 @@ class ContactReport:
     overlap_max_over_radius: float
     walls: tuple  # wall contacts: the wall/gran fixes (and meshes) of this row
     warnings: tuple
+    cohesion: object = None  # a check.cohesion.CohesionTable where the contact has a cohesion model (filled last)
 
     @property
     def contact_kind(self):
@@ -180,6 +181,7 @@ class CheckReport:
         """Warnings and uninterpretable items (what ``--strict`` fails on)."""
         return (sum(len(c.warnings) for c in self.contacts) + sum(len(t.warnings) for t in self.tangential)
                 + sum(len(t.warnings) for t in self.rolling)
+                + sum(len(c.cohesion.warnings) for c in self.contacts if c.cohesion is not None)
                 + sum(1 for i in self.issues if i.kind in (IssueKind.WARNING, IssueKind.UNSUPPORTED)))
 
     def as_dict(self):

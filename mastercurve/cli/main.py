@@ -301,6 +301,9 @@ def print_check(report, out):
         print(format_tangential(report.tangential), file=out)
     if report.rolling:
         print(format_rolling(report.rolling), file=out)
+    cohesive = [c.cohesion for c in report.contacts if c.cohesion is not None]
+    if cohesive:
+        print(format_cohesion(cohesive), file=out)
     print(f"{report.n_warnings()} warning(s)", file=out)
 
 
@@ -351,6 +354,37 @@ def format_rolling(tables):
             lines.append(f"  {r.launch:>6}  {r.slope_deg:7.3f}  {r.stop_time_s:10.4g}  {r.stop_time_theory_s:10.4g}  "
                          f"{r.stop_distance_m:12.4g}  {r.stop_distance_theory_m:10.4g}  {r.stop_distance_rigid_m:10.4g}"
                          f"  {r.after_stop:<14}  {'bit-identical' if r.replica_identical else 'DIFFERS'}")
+        lines += [f"  WARNING: {w}" for w in t.warnings]
+    return "\n".join(lines)
+
+
+def format_cohesion(tables):
+    """Text of the cohesion tables (one block per contact with a cohesion model)."""
+    lines = []
+    for t in tables:
+        props = ", ".join(f"{k} {v:g}" for k, v in t.properties.items() if not isinstance(v, bool))
+        on = [k for k, v in t.properties.items() if v is True]
+        lines.append(f"cohesion: {t.contact}: model {t.model} cohesion {t.cohesion} ({t.source}, line "
+                     f"{t.source_line}){'; ' + props if props else ''}{''.join(f', {k} on' for k in on)}")
+        if t.status != "ok":
+            lines += [f"  {t.status}: {w}" for w in t.warnings]
+            continue
+        verdict = ("not compared" if t.replica_identical is None else
+                   "bit-identical" if t.replica_identical else "DIFFERS")
+        lig = _g(t.e_liggghts, 6) if t.liggghts_status in ("ok", "stuck") else t.liggghts_status
+        lines.append(f"  v0 = {t.impact_speed_m_per_s:g} m/s, dt = {t.timestep_s:.3g} s ({t.n_steps} steps); "
+                     f"LIGGGHTS {t.liggghts_status}, replica {verdict}")
+        lines.append(f"  {'':<26}{'LIGGGHTS':>12}  {'replica':>12}  {'reference':>12}")
+        lines.append(f"  {'e with cohesion':<26}{lig:>12}  {_g(t.e_replica, 6):>12}  {_g(t.e_reference, 6):>12}")
+        lines.append(f"  {'sticking speed [m/s]':<26}{_g(t.sticking_speed_dt_m_per_s, 6):>12}  "
+                     f"{'(at the dt)':>12}  {_g(t.sticking_speed_reference_m_per_s, 6):>12}")
+        closed = ("" if math.isnan(t.resting_overlap_closed_form_m) else
+                  f"  (closed form {_g(t.resting_overlap_closed_form_m, 6)})")
+        lines.append(f"  {'resting overlap [m]':<26}{'':>12}  {'':>12}  {_g(t.resting_overlap_m, 6):>12}{closed}")
+        if not math.isnan(t.rupture_distance_m):
+            lines.append(f"  {'rupture distance [m]':<26}{'':>12}  {'':>12}  {_g(t.rupture_distance_m, 6):>12}")
+        if t.liggghts_reason:
+            lines.append(f"  LIGGGHTS: {t.liggghts_status}: {t.liggghts_reason}")
         lines += [f"  WARNING: {w}" for w in t.warnings]
     return "\n".join(lines)
 

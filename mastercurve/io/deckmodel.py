@@ -262,5 +262,7 @@ class DeckModel:
     data_files: list = field(default_factory=list)  # DataFile of each read_data that could be read
     timestep_checks: list = field(default_factory=list)  # TimestepCheck of each fix check/timestep/gran
     motions: list = field(default_factory=list)  # ParticleMotion of each velocity the deck gives particles
+    neighbor_skin_m: float | None = None  # 'neighbor <skin> <style>' (the last one)
+    contact_distance_factor: float | None = None  # 'neigh_modify ... contact_distance_factor <f>' (neighbor.cpp:1917)
 
 

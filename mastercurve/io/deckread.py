@@ -98,7 +98,9 @@ MESH_STYLES_DEBIAN = ("mesh/surface", "mesh/surface/planar")  # what Debian's LI
 CONTACT_PROPERTIES = ("kn", "kt", "gamman", "gamman_abs", "gammat", "gammat_abs", "youngsModulus",
                       "poissonsRatio", "coefficientRestitution", "coefficientFriction", "characteristicVelocity")
 # read and kept, used by cohesion models (cohesion sjkr: cohesionEnergyDensity) or rolling friction
-MODEL_PROPERTIES = ("cohesionEnergyDensity", "coefficientRollingFriction", "coefficientRollingViscousDamping")
+MODEL_PROPERTIES = ("cohesionEnergyDensity", "coefficientRollingFriction", "coefficientRollingViscousDamping",
+                    "surfaceTension", "contactAngle", "surfaceLiquidContentInitial", "fluidViscosity",
+                    "minSeparationDistanceRatio", "maxSeparationDistanceRatio")
 # Commands that do not change the normal contact, its time step or the particles.
 NEUTRAL_COMMANDS = {
     "atom_style", "atom_modify", "boundary", "newton", "processors", "region", "neighbor", "neigh_modify",
@@ -247,6 +249,17 @@ class _Reader:
         if args[0] != "si":
             self.issue(number, IssueKind.UNSUPPORTED, f"units {args[0]}: only 'units si' is interpreted; the numbers "
                                                       "of this deck are not in SI")
+
+    def cmd_neighbor(self, number, args, directory):
+        """``neighbor skin style``: the skin (what a wall's neighbour list and a liquid bridge reach)."""
+        if args:
+            self.model.neighbor_skin_m = self.number(number, args[0], "neighbor skin")
+
+    def cmd_neigh_modify(self, number, args, directory):
+        """``neigh_modify ... contact_distance_factor f`` (neighbor.cpp:1917-1920); the rest is neutral."""
+        if "contact_distance_factor" in args[:-1]:
+            word = args[args.index("contact_distance_factor") + 1]
+            self.model.contact_distance_factor = self.number(number, word, "neigh_modify contact_distance_factor")
 
     def cmd_timestep(self, number, args, directory):
         if len(args) != 1:

@@ -40,8 +40,7 @@ SURFACE = ("surface", "default")  # LIGGGHTS' surface keyword and the one model 
 SLOTS = {slot.name: slot for slot in (
     Slot("normal", "model", "model", normal.MODELS, None),
     Slot("tangential", "tangential", "tangential", tangential.MODELS, "no_history"),
-    Slot("cohesion", "cohesion", "cohesion", cohesion.MODELS, "off",
-         unread="changes the normal force; its effect on e is not included"),
+    Slot("cohesion", "cohesion", "cohesion", cohesion.MODELS, "off"),  # check.cohesion measures it
     Slot("rolling_friction", "rolling_friction", "rolling_friction", rolling_friction.MODELS, "off"),
 )}
 

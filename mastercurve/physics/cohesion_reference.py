@@ -281,3 +281,40 @@ def sticking_speed(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9):
         else:
             hi = mid
     return 0.5 * (lo + hi), steps
+
+
+def rupture_gap_m(imp):
+    """The gap at which the bridge of ``imp`` breaks by the cohesion kernel's own rule (``physics.cohesion``:
+    ``min((1 + theta/2) V_b^(1/3), (maxSep - 1)(R_i + R_j))``, easo ``:310-322``); None where no force acts across
+    a gap (sjkr, sjkr2; a primitive wall unless ``close_on_wall``)."""
+    return _rupture_gap(imp)
+
+
+RESTING_SCAN_POINTS = 400  # overlaps scanned, geometric from 1e-12 R to R, for the last sign change
+
+
+def resting_overlap_m(imp):
+    """The resting overlap: the largest ``delta`` in ``(0, R_i]`` where the static force balances,
+    ``Fn(delta, 0) + F_coh(delta, 0) = m g`` (the normal law as LIGGGHTS computes it, the cohesion kernel's
+    touching force, gravity into the wall), the force repulsive just above it (a stable rest).  0 when the
+    force is repulsive at every overlap and there is no gravity (nothing holds the bodies together); NaN when
+    it is attractive up to ``R_i`` (the body sinks: a linear spring softened past zero)."""
+    r = imp.radius_i
+    net = lambda d: _force(imp, "contact", d, 0.0) - imp.mass * imp.gravity
+    deltas = np.geomspace(1e-12 * r, r, RESTING_SCAN_POINTS)
+    values = np.array([net(d) for d in deltas])
+    if values[-1] <= 0.0:
+        return np.nan
+    below = np.flatnonzero(values <= 0.0)
+    if below.size == 0:
+        return 0.0
+    lo, hi = deltas[below[-1]], deltas[below[-1] + 1]
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if net(mid) <= 0.0:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= 1e-15 * hi:
+            break
+    return 0.5 * (lo + hi)

@@ -1,0 +1,458 @@
+"""``mastercurve check``'s cohesion table: what a deck's ``cohesion`` model does to the impact of each contact.
+
+For each contact (particle-wall and particle-particle) whose wall fix or ``pair_style gran`` names a model of
+the ``cohesion`` slot (:data:`mastercurve.models.cohesion.MODELS`), with the deck's materials, cohesion
+properties, time step and impact speed:
+
+* e **with** cohesion at the impact speed from LIGGGHTS (one cohesion deck per contact,
+  :mod:`mastercurve.io.cohesion_run`: a sphere on the primitive plane under the contact's gravity, or the two
+  spheres head-on without gravity; a crash of one contact's run is that row's result, the other contacts are
+  still run), from the replica (:mod:`mastercurve.models.cohesion_cases`, compared bit for bit) and from the
+  reference (:func:`mastercurve.physics.cohesion_reference.impact`, DP5 with events);
+* the sticking speed: the reference's by bisection, and LIGGGHTS' at the deck's dt (by bisection on its
+  bit-identical replica, all trial speeds in one vectorised run);
+* the resting overlap (static balance of the normal law, the cohesion force and the gravity into the wall;
+  the closed form of hertz + sjkr2 without gravity beside it), and the rupture distance of the capillary
+  models (the code's rule, ``physics.cohesion``);
+* warnings: a sticking impact speed, a neighbour skin or close window shorter than the rupture distance, a
+  pair-only model on a wall (docs/cohesion.md: LIGGGHTS' primitive walls give no force across a gap), a
+  linear spring softened (past zero) by sjkr/sjkr2, and the documentation-against-code departures of
+  docs/cohesion.md that the deck's settings meet.
+
+Calls for :mod:`mastercurve.check.deck`: :func:`cohesion_tables`, :func:`measure_cohesion`.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..io.cohesion_run import run_pair_rows, run_wall_rows
+from ..io.deckcompat import fork_of
+from ..models import LAWS
+from ..models.base import LawInputError
+from ..models.cohesion import MODELS as COHESION_MODELS
+from ..models.cohesion_cases import pair_replica, prepared, wall_replica
+from ..physics import cohesion as C
+from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed
+from .contacts import WALL, deck_lookup
+from .report import timed
+from .tangential import _wall_model
+
+CAPILLARY = ("easo/capillary/viscous", "washino/capillary/viscous")
+LINEAR_SPRINGS = ("hooke", "hooke/stiffness")
+REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 from 1e-10: docs/cohesion.md)
+STICK_REFERENCE_RTOL = 1e-7  # DP5 tolerance in the bisection (in.cohesion: the same bisection as at 1e-10)
+STICK_SPEED_RTOL = 1e-5  # relative bisection width of the reference's sticking speed
+STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
+REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
+REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
+REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
+RUN_MARGIN = 2.0  # LIGGGHTS runs RUN_MARGIN times the reference's time from touch to exit (or rupture)
+MIN_RUN_STEPS = 50
+MAX_RUN_STEPS = 5_000_000
+WASHINO_START_GAP = 1.05  # a washino pair starts at this times its rupture distance: the bridge forms on approach
+
+
+@dataclass(frozen=True)
+class CohesionTable:
+    """The cohesive impact of one contact of the deck (SI units; NaN where not computed, ``warnings`` say why).
+
+    ``e_*``: e with cohesion at ``impact_speed_m_per_s`` (0: the bodies are trapped), from LIGGGHTS, the
+    replica and the reference; ``sticking_speed_reference_m_per_s`` by bisection on the reference (0: the
+    contact never traps), ``sticking_speed_dt_m_per_s`` LIGGGHTS' at the deck's dt (its replica's, bit for bit);
+    ``resting_overlap_m`` the static balance (``resting_overlap_closed_form_m`` for hertz + sjkr2 without
+    gravity); ``rupture_distance_m`` the gap at which a capillary bridge breaks (NaN for sjkr, sjkr2).
+    """
+
+    kind: str
+    contact: str
+    source: str
+    source_line: int
+    model: str
+    cohesion: str
+    properties: dict
+    impact_speed_m_per_s: float
+    timestep_s: float
+    e_liggghts: float = math.nan
+    e_replica: float = math.nan
+    e_reference: float = math.nan
+    liggghts_status: str = "not run"  # ok, stuck, not ended, crashed, not measured, not run
+    liggghts_reason: str = ""
+    replica_identical: bool | None = None
+    trapped_reference: bool | None = None
+    sticking_speed_reference_m_per_s: float = math.nan
+    sticking_speed_dt_m_per_s: float = math.nan
+    resting_overlap_m: float = math.nan
+    resting_overlap_closed_form_m: float = math.nan
+    rupture_distance_m: float = math.nan
+    n_steps: int = 0
+    status: str = "not run"  # ok, not measured, not interpreted, not run
+    warnings: tuple = ()
+
+
+# ---------------------------------------------------------------------------------------------- pure helpers
+def rebound(kind, state, v0, radius_i, radius_j=0.0, gravity=0.0, rupture=0.0):
+    """``(e, status)`` from a final state: wall ``state = (z, vz)`` (plane ``z = 0``), pair
+    ``(x_i, vx_i, x_j, vx_j)`` (sphere i launched at ``v0`` towards j).
+
+    Wall: above the plane (``z > R``) the sphere has left; its exit speed is ``sqrt(vz^2 + 2 g (z - R))`` (free
+    flight under ``gravity`` since the exit), ``e`` that over ``v0``; touching at the end: ``stuck`` (e = 0).
+    Pair: apart by more than ``rupture`` (0 without a bridge) and separating: ``e = (vx_j - vx_i) / v0``;
+    within the bridge's reach and separating: ``not ended``; else ``stuck`` (e = 0).  Not finite: ``not finite``.
+    """
+    if not np.all(np.isfinite(state)):
+        return math.nan, "not finite"
+    if kind == WALL:
+        z, vz = state
+        if z > radius_i:
+            return math.sqrt(vz * vz + 2.0 * gravity * (z - radius_i)) / v0, "ok"
+        return 0.0, "stuck"
+    x_i, vx_i, x_j, vx_j = state
+    gap, v_sep = x_j - x_i - radius_i - radius_j, vx_j - vx_i
+    if v_sep > 0.0 and gap > rupture:
+        return v_sep / v0, "ok"
+    if v_sep > 0.0 and gap > 0.0:
+        return math.nan, "not ended"
+    return 0.0, "stuck"
+
+
+def softening_ratio(cohesion, kind, kn_N_per_m, energy_density_J_per_m3, radius_i_m, radius_j_m=None):
+    """``kc / kn``: the stiffness sjkr2 (sjkr to first order in ``delta / R``) takes from a linear spring ``kn``
+    (docs/cohesion.md, ``cohesion_model_sjkr2.h:96-100``); >= 1: the net spring is attractive."""
+    if cohesion not in ("sjkr", "sjkr2"):
+        return math.nan
+    kc = (C.sjkr2_wall_stiffness_N_per_m(energy_density_J_per_m3, radius_i_m) if kind == WALL
+          else C.sjkr2_pair_stiffness_N_per_m(energy_density_J_per_m3, radius_i_m, radius_j_m))
+    return float(kc / kn_N_per_m)
+
+
+def effective_contact_distance_factor(deck_factor, cohesion_factor):
+    """LIGGGHTS' contact distance factor: the largest of 1, the deck's ``neigh_modify contact_distance_factor``
+    and the one the model registers (``neighbor.h:141-142``, ``neighbor.cpp:122, 1917-1920``)."""
+    return max(1.0, deck_factor or 1.0, cohesion_factor or 1.0)
+
+
+# --------------------------------------------------------------------------------------------- the deck side
+def _cohesion_keys(law, look, settings):
+    """The cohesion model's config keys from the deck's property tables (``docs/cohesion.md``)."""
+    keys = {"tangential_reduce": bool(settings.get("tangential_reduce", False))}
+    if law.name in ("sjkr", "sjkr2"):
+        return keys | {"cohesion_energy_density": look.pair("cohesionEnergyDensity")}
+    angle_i, angle_j = look.per_type("contactAngle")
+    return keys | {"surface_tension": look.scalar("surfaceTension"), "contact_angle": angle_i,
+                   "contact_angle_j": angle_j, "liquid_content": look.scalar("surfaceLiquidContentInitial"),
+                   "fluid_viscosity": look.scalar("fluidViscosity"),
+                   "min_separation_ratio": look.scalar("minSeparationDistanceRatio"),
+                   "max_separation_ratio": look.scalar("maxSeparationDistanceRatio")}
+
+
+def _rows(rep, cohesion_keys, speed, dt, n_steps=1, gap0=0.0):
+    """The prepared plan row(s) of one contact (``speed`` may be an array: one row per speed)."""
+    law = LAWS[rep.model]
+    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    base = dict(model=rep.model, cohesion=cohesion_keys["cohesion"], rho=rep.density_kg_per_m3[0],
+                diameter=2.0 * rep.radius_m[0], gap0=gap0, dt=dt, n_steps=int(n_steps),
+                limit_force=bool(rep.limit_force),
+                **{law.column_of(k): v for k, v in rep.keys.items()},
+                **{k: v for k, v in cohesion_keys.items() if k != "cohesion"})
+    pair = rep.kind != WALL
+    if pair:
+        base |= dict(rho_j=rep.density_kg_per_m3[1], diameter_j=2.0 * rep.radius_m[1], gravity=0.0)
+    else:
+        base |= dict(gravity=float(rep.gravity_normal_m_per_s2 or 0.0))
+    return prepared(pd.DataFrame([dict(base, impact_speed=v) for v in speeds]), pair=pair)
+
+
+def reference_problem(rows, kind):
+    """The :class:`~mastercurve.physics.cohesion_reference.CohesiveImpact` of the first prepared row."""
+    law, cl = LAWS[rows["model"].iat[0]], COHESION_MODELS[rows["cohesion"].iat[0]]
+    first = rows.iloc[[0]]
+    p1, p2 = (float(first[c].iat[0]) for c in law.force_columns)
+    r_i = 0.5 * float(first["diameter"].iat[0])
+    r_j = None if kind == WALL else 0.5 * float(first["diameter_j"].iat[0])
+    return CohesiveImpact(float(first["mass"].iat[0]), r_i, r_j, law.liggghts_force, p1, p2,
+                          float(first["radius"].iat[0]), bool(first["limit_force"].iat[0]), cl.kernel,
+                          cl.params(first), gravity=float(first["gravity"].iat[0]))
+
+
+def cohesion_tables(deck, reports):
+    """``(tables, inputs)``: a :class:`CohesionTable` per contact with a cohesion model (not yet measured) and
+    ``inputs[k]`` = ``(report, cohesion keys)`` of the measurable ones (None for the others)."""
+    tables, inputs = [], []
+    for rep in reports:
+        model = deck.pair if rep.kind != WALL else _wall_model(deck, rep)
+        if model is None or not model.cohesion:
+            continue
+        base = dict(kind=rep.kind, contact=rep.contact, source=rep.source, source_line=rep.source_line,
+                    model=rep.model, cohesion=model.cohesion, properties={},
+                    impact_speed_m_per_s=rep.impact_speed_m_per_s, timestep_s=deck.timestep_s or math.nan)
+        law = COHESION_MODELS.get(model.cohesion)
+        if law is None:
+            fork = fork_of("cohesion", model.cohesion)
+            where = f" (it comes from {fork})" if fork else ""
+            tables.append(CohesionTable(**base, status="not interpreted", warnings=(
+                f"cohesion {model.cohesion} is not in LIGGGHTS-PUBLIC 3.8.0{where}",)))
+            inputs.append(None)
+            continue
+        why = ""
+        if not rep.keys:
+            why = "the normal contact was not evaluated (see its row's warnings)"
+        elif deck.timestep_s is None:
+            why = "the deck's time step is not known"
+        elif law.name == "washino/capillary/viscous" and any(
+                model.settings.get(s) for s in ("limitLiquidContent", "modifyLbVolume")):
+            why = "washino with limitLiquidContent or modifyLbVolume on is not interpreted"
+        keys = {}
+        if not why:
+            try:
+                keys = _cohesion_keys(law, deck_lookup(deck, model, *rep.types), model.settings)
+                _rows(rep, dict(keys, cohesion=law.name), rep.impact_speed_m_per_s, deck.timestep_s)
+            except LawInputError as err:
+                why = str(err)
+        if why:
+            tables.append(CohesionTable(**base, status="not measured", warnings=(why,)))
+            inputs.append(None)
+            continue
+        tables.append(CohesionTable(**{**base, "properties": keys}))
+        inputs.append((rep, dict(keys, cohesion=law.name)))
+    return tables, inputs
+
+
+# ---------------------------------------------------------------------------------------------- measuring
+def _sticking_reference(imp, v0, outcome_v0):
+    """The reference's sticking speed: 0 if nothing traps down to ``STICK_BRACKET[0] v0``, inf if everything
+    does up to ``STICK_BRACKET[1] v0``; else bisection (``sticking_speed``, DP5 at STICK_REFERENCE_RTOL, to
+    STICK_SPEED_RTOL) on the factor-2 bracket found by stepping from ``v0``."""
+    v, trapped = v0, bool(outcome_v0.trapped)
+    step = 0.5 if not trapped else 2.0
+    while True:
+        w = v * step
+        if not STICK_BRACKET[0] * v0 <= w <= STICK_BRACKET[1] * v0:
+            return 0.0 if not trapped else math.inf
+        if impact(imp, w, rtol=STICK_REFERENCE_RTOL).trapped != trapped:
+            lo, hi = (w, v) if not trapped else (v, w)
+            break
+        v = w
+    speed, _ = sticking_speed(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL)
+    return speed
+
+
+def _run_steps(imp, speed, dt, gap0):
+    """Steps that cover the approach over ``gap0`` and RUN_MARGIN times the reference's time to exit/rupture."""
+    out = impact(imp, speed, rtol=REFERENCE_RTOL)
+    t = gap0 / speed + RUN_MARGIN * out.t_end_s
+    return int(min(MAX_RUN_STEPS, max(MIN_RUN_STEPS, math.ceil(t / dt) + 10)))
+
+
+def _replica_state(rows, kind):
+    if kind == WALL:
+        rep = wall_replica(rows)
+        return rep[["z", "vz"]].to_numpy()
+    rep = pair_replica(rows)
+    return rep[["x_i", "vx_i", "x_j", "vx_j"]].to_numpy()
+
+
+def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
+    """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
+    REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together; each run lasts RUN_MARGIN times
+    the reference's time to exit at 1.05 ``v_ref`` (a body still touching at the end counts as trapped)."""
+    if not (0.0 < v_ref < math.inf):
+        return v_ref
+    r_i = rep.radius_m[0]
+    r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+    g = 0.0 if rep.kind != WALL else float(rep.gravity_normal_m_per_s2 or 0.0)
+    n = _run_steps(imp, 1.05 * v_ref, dt, gap0)
+
+    def first_leaving(trial):
+        state = _replica_state(_rows(rep, keys, trial, dt, n, gap0), rep.kind)
+        left = np.array([rebound(rep.kind, s, v, r_i, r_j, g, rupture)[0] > 0.0 for s, v in zip(state, trial)])
+        return None if left.all() or not left.any() else int(np.argmax(left))
+
+    for low, high in REPLICA_BRACKETS:
+        trial = np.geomspace(low * v_ref, high * v_ref, REPLICA_TRIALS + 2)
+        k = first_leaving(trial)
+        if k is not None and k > 0:
+            break
+    else:
+        return math.nan  # no bracket holds the replica's threshold
+    lo, hi = trial[k - 1], trial[k]
+    for _ in range(REPLICA_ROUNDS - 1):
+        trial = np.geomspace(lo, hi, REPLICA_TRIALS + 2)
+        k = first_leaving(trial)
+        if k is None or k == 0:
+            return math.nan
+        lo, hi = trial[k - 1], trial[k]
+    return float(math.sqrt(lo * hi))
+
+
+def _warnings(table, rep, rows, deck, imp, rupture_rule, v_stick_ref):
+    """The table's warnings (docs/cohesion.md for each)."""
+    out = []
+    v0, name, law = table.impact_speed_m_per_s, table.cohesion, LAWS[table.model]
+    if table.trapped_reference:
+        out.append(f"particles stick at this impact speed: {v0:g} m/s is below the sticking speed "
+                   f"{v_stick_ref:.4g} m/s (reference)")
+    elif 0.0 < v_stick_ref < math.inf and v0 < 2.0 * v_stick_ref:
+        out.append(f"the impact speed {v0:g} m/s is within a factor 2 of the sticking speed {v_stick_ref:.4g} m/s: "
+                   "slower particles stick")
+    wall = rep.kind == WALL
+    if wall and name in CAPILLARY:
+        if name.startswith("easo"):
+            out.append("easo/capillary/viscous on a wall: documented as pair only (doc/gran_cohesion_easo_capillary_"
+                       "viscous.txt:142); LIGGGHTS runs it ('only supports dry walls', :107-108), half the sphere's "
+                       "liquid in the bridge (:202-204), and on a primitive wall the bridge pulls only while "
+                       "touching: no force across the gap (measured on Debian's binary)")
+        else:
+            out.append("washino/capillary/viscous on a wall: a touching wall contact gets no force (sidata.radj = 0, "
+                       "contact_interface.h:105) and a primitive wall none across the gap: cohesion has no effect "
+                       "here")
+    if wall and any(w.get("style") == "mesh" for w in rep.walls):
+        out.append("mesh wall: measured on a primitive plane of the same material (a mesh face's area_ratio and a "
+                   "bridge across the gap on a mesh are not covered)")
+    if name in CAPILLARY:
+        p = COHESION_MODELS[name].params(rows.iloc[[0]])
+        cdf = effective_contact_distance_factor(deck.contact_distance_factor,
+                                                float(C.capillary_contact_distance_factor(p.max_separation_ratio)[0]))
+        r_i = rep.radius_m[0]
+        window = float(C.close_window_gap_m(cdf, r_i, None if wall else rep.radius_m[1]))
+        if np.isfinite(rupture_rule) and window < rupture_rule:
+            out.append(f"the close window (contact distance factor {cdf:.4g}: gap < {window:.3g} m) is shorter than "
+                       f"the bridge's rupture distance {rupture_rule:.3g} m: LIGGGHTS cuts the bridge at the window "
+                       "(fix_wall_gran.cpp:1031, pair_gran_base.h:224)")
+        skin = deck.neighbor_skin_m
+        if wall and skin is not None and skin < rupture_rule:
+            out.append(f"neighbor skin {skin:g} m < the bridge's rupture distance {rupture_rule:.3g} m: a wall's "
+                       "neighbour list holds the spheres within the skin (fix_wall_gran.cpp:726), a bridge reaching "
+                       "farther is lost at the next rebuild without a break event")
+        vb = _bond_volume_1000(name, p, rep)
+        if vb < 1e-14:
+            out.append(f"the bridge volume {vb / 1000:.3g} m^3 is below 1e-17 m^3: LIGGGHTS silently skips the "
+                       "bridge force (easo :207, washino :269)")
+        if float(rows["liquid_content"].iat[0]) > 0.5:
+            out.append(f"surfaceLiquidContentInitial = {float(rows['liquid_content'].iat[0]):g}: LIGGGHTS reads it "
+                       "as a fraction of the solid volume, not in % as documented (easo :200, :218)")
+        out.append("contact angle: Debian's binary averages it as 0.5 theta_i theta_j (radians), not the source's "
+                   "0.5 (theta_i + theta_j) (docs/cohesion.md); the replica and the reference follow the binary")
+    if name in ("sjkr", "sjkr2") and law.name in LINEAR_SPRINGS:
+        kn = float(rows[law.force_columns[0]].iat[0])
+        ratio = softening_ratio(name, rep.kind, kn, float(rows["cohesion_energy_density"].iat[0]), rep.radius_m[0],
+                                None if wall else rep.radius_m[1])
+        if ratio >= 1.0:
+            out.append(f"model {law.name} softened past zero stiffness by {name}: kc = {ratio:.3g} kn, the net spring "
+                       "is attractive and the sphere sinks without bound (cohesion_model_sjkr2.h:98-100)")
+        else:
+            out.append(f"model {law.name} with {name} (documented for hertz): cohesion only lowers the spring to "
+                       f"{1.0 - ratio:.4g} kn{' (to first order in delta/R)' if name == 'sjkr' else ''}; "
+                       "particles never stick")
+    if table.properties.get("tangential_reduce"):
+        out.append("tangential_reduce on: the Coulomb cap sees the cohesive force (the documentation says the "
+                   "opposite; cohesion_model_sjkr.h:100, tangential_model_history.h:175)")
+    return out
+
+
+def _bond_volume_1000(name, p, rep):
+    r_i = np.array([rep.radius_m[0]])
+    r_j = r_i if rep.kind == WALL else np.array([rep.radius_m[1]])
+    v_i = C.liquid_volume_1000(r_i, p.liquid_i)
+    v_j = np.zeros(1) if rep.kind == WALL else C.liquid_volume_1000(r_j, p.liquid_j)
+    if name.startswith("easo"):
+        radsum = r_i if rep.kind == WALL else r_i + r_j
+        return float(C.easo_bond_volumes_1000(r_i, r_j, radsum, v_i, v_j)[2][0])
+    return float(C.washino_bond_volume_1000(v_i, v_j, p.bond_fraction)[0])
+
+
+def _closed_form_rest(rows, rep, name, law_name):
+    if law_name != "hertz" or name != "sjkr2" or (rep.kind == WALL and rep.gravity_normal_m_per_s2):
+        return math.nan
+    k = float(rows["cohesion_energy_density"].iat[0])
+    kc = (C.sjkr2_wall_stiffness_N_per_m(k, rep.radius_m[0]) if rep.kind == WALL
+          else C.sjkr2_pair_stiffness_N_per_m(k, rep.radius_m[0], rep.radius_m[1]))
+    return float(C.hertz_sjkr2_resting_overlap_m(float(rows["youngs_effective"].iat[0]),
+                                                 float(rows["radius"].iat[0]), kc))
+
+
+def _prepare(table, item, deck, clock):
+    """Everything but LIGGGHTS: the reference, the run's rows, the replica's sticking speed, the warnings."""
+    rep, keys = item
+    dt, v0 = deck.timestep_s, table.impact_speed_m_per_s
+    with timed(clock, "references_s"):
+        rows1 = _rows(rep, keys, v0, dt)
+        imp = reference_problem(rows1, rep.kind)
+        rupture = rupture_gap_m(imp)  # None: no force across a gap (sjkr, sjkr2, primitive walls)
+        rupture_rule = rupture_gap_m(imp._replace(close_on_wall=True)) if rep.kind == WALL else rupture
+        gap0 = 0.0
+        if rep.kind != WALL:
+            gap0 = max(2.0 * v0 * dt, WASHINO_START_GAP * rupture if keys["cohesion"].startswith("washino") else 0.0)
+        ref = impact(imp, v0, rtol=REFERENCE_RTOL)
+        v_stick = _sticking_reference(imp, v0, ref)
+        rest = resting_overlap_m(imp)
+        n_steps = _run_steps(imp, v0, dt, gap0)
+    rows = _rows(rep, keys, v0, dt, n_steps, gap0)
+    table = replace(table, e_reference=float(ref.e), trapped_reference=bool(ref.trapped),
+                    sticking_speed_reference_m_per_s=float(v_stick), resting_overlap_m=float(rest),
+                    resting_overlap_closed_form_m=_closed_form_rest(rows, rep, keys["cohesion"], table.model),
+                    rupture_distance_m=float(rupture) if rupture is not None else math.nan, n_steps=n_steps)
+    warnings = _warnings(table, rep, rows, deck, imp, rupture_rule if rupture_rule is not None else math.nan,
+                         v_stick)
+    with timed(clock, "replicas_s"):
+        try:
+            v_dt = sticking_speed_at_dt(rep, keys, dt, v_stick, imp, gap0, rupture or 0.0)
+        except LawInputError as err:  # no replica for this normal law on this contact
+            v_dt = math.nan
+            warnings.append(f"no replica: {err}")
+    return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows, rupture or 0.0
+
+
+def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True):
+    """``tables`` measured: each contact's reference and replica figures, and LIGGGHTS' run of its cohesion deck
+    (one LIGGGHTS process per contact, in ``workdir/cohesion/<k>``: a crash stays in its row)."""
+    out = list(tables)
+    with tempfile.TemporaryDirectory(prefix="mastercurve-cohesion-") as tmp:
+        root = Path(workdir or tmp) / "cohesion"
+        for k, (table, item) in enumerate(zip(tables, inputs)):
+            if item is None:
+                continue
+            rep = item[0]
+            table, rows, rupture = _prepare(table, item, deck, clock)
+            r_i = rep.radius_m[0]
+            r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+            g = float(rows["gravity"].iat[0])
+            v0 = table.impact_speed_m_per_s
+            with timed(clock, "replicas_s"):
+                try:
+                    replica = _replica_state(rows, rep.kind)[0]
+                    e_rep = rebound(rep.kind, replica, v0, r_i, r_j, g, rupture)[0]
+                except LawInputError:
+                    replica, e_rep = None, math.nan
+            table = replace(table, e_replica=float(e_rep), status="ok")
+            if not run_liggghts:
+                out[k] = table
+                continue
+            if clock is not None:
+                with clock("liggghts_s"):
+                    lig = (run_wall_rows if rep.kind == WALL else run_pair_rows)(rows, root / str(k), binary=binary)
+            else:
+                lig = (run_wall_rows if rep.kind == WALL else run_pair_rows)(rows, root / str(k), binary=binary)
+            error = str(lig["error"].iat[0])
+            if error:
+                out[k] = replace(table, liggghts_status="crashed", liggghts_reason=error.strip().splitlines()[-1][:300])
+                continue
+            cols = ["z", "vz"] if rep.kind == WALL else ["x_i", "vx_i", "x_j", "vx_j"]
+            state = lig[cols].to_numpy()[0]
+            e_lig, status = rebound(rep.kind, state, v0, r_i, r_j, g, rupture)
+            same = None if replica is None else bool(np.array_equal(state, replica))
+            reason = {"not ended": "the bodies are apart but within the bridge's reach at the end of the run",
+                      "stuck": "still in contact at the end of the run",
+                      "not finite": "LIGGGHTS' final state is not finite"}.get(status, "")
+            warnings = list(table.warnings)
+            if same is False:
+                warnings.append("the replica differs from LIGGGHTS (report this deck)")
+            out[k] = replace(table, e_liggghts=float(e_lig), liggghts_status=status, liggghts_reason=reason,
+                             replica_identical=same, warnings=tuple(warnings))
+    return out
