@@ -53,6 +53,7 @@ STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times t
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
 REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
+REPLICA_STEP_BUDGET = 20_000  # steps of the vectorised replica runs of one contact's search (~ seconds)
 RUN_MARGIN = 2.0  # LIGGGHTS runs RUN_MARGIN times the reference's time from touch to exit (or rupture)
 MIN_RUN_STEPS = 50
 MAX_RUN_STEPS = 5_000_000
@@ -212,7 +213,8 @@ def cohesion_tables(deck, reports):
         if not why:
             try:
                 keys = _cohesion_keys(law, deck_lookup(deck, model, *rep.types), model.settings)
-                _rows(rep, dict(keys, cohesion=law.name), rep.impact_speed_m_per_s, deck.timestep_s)
+                rows = _rows(rep, dict(keys, cohesion=law.name), rep.impact_speed_m_per_s, deck.timestep_s)
+                why = _sinks(rep, law.name, rows)
             except LawInputError as err:
                 why = str(err)
         if why:
@@ -222,6 +224,21 @@ def cohesion_tables(deck, reports):
         tables.append(CohesionTable(**{**base, "properties": keys}))
         inputs.append((rep, dict(keys, cohesion=law.name)))
     return tables, inputs
+
+
+def _sinks(rep, name, rows):
+    """The warning of a linear spring that sjkr/sjkr2 soften past zero stiffness (nothing to measure), or ""."""
+    normal = LAWS[rep.model]
+    if name not in ("sjkr", "sjkr2") or normal.name not in LINEAR_SPRINGS:
+        return ""
+    kn = float(rows[normal.force_columns[0]].iat[0])
+    ratio = softening_ratio(name, rep.kind, kn, float(rows["cohesion_energy_density"].iat[0]), rep.radius_m[0],
+                            None if rep.kind == WALL else rep.radius_m[1])
+    if ratio < 1.0:
+        return ""
+    return (f"model {normal.name} softened past zero stiffness by {name}: kc = {ratio:.3g} kn, the net spring is "
+            "attractive and the sphere sinks without bound (docs/cohesion.md, cohesion_model_sjkr2.h:98-100): "
+            "no e, no sticking speed, no resting overlap")
 
 
 # ---------------------------------------------------------------------------------------------- measuring
@@ -258,6 +275,10 @@ def _replica_state(rows, kind):
     return rep[["x_i", "vx_i", "x_j", "vx_j"]].to_numpy()
 
 
+class SearchTooCostly(Exception):
+    """The replica's sticking-speed search would take more than REPLICA_STEP_BUDGET steps; the message says so."""
+
+
 def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together; each run lasts RUN_MARGIN times
@@ -268,6 +289,10 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
     r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
     g = 0.0 if rep.kind != WALL else float(rep.gravity_normal_m_per_s2 or 0.0)
     n = _run_steps(imp, 1.05 * v_ref, dt, gap0)
+    if n * REPLICA_ROUNDS > REPLICA_STEP_BUDGET:
+        raise SearchTooCostly(f"LIGGGHTS' sticking speed at the deck's dt not searched: {REPLICA_ROUNDS} rounds of "
+                              f"{n} steps near the sticking speed (> {REPLICA_STEP_BUDGET} steps; the reference's "
+                              "is given)")
 
     def first_leaving(trial):
         state = _replica_state(_rows(rep, keys, trial, dt, n, gap0), rep.kind)
@@ -406,6 +431,9 @@ def _prepare(table, item, deck, clock):
         except LawInputError as err:  # no replica for this normal law on this contact
             v_dt = math.nan
             warnings.append(f"no replica: {err}")
+        except SearchTooCostly as err:
+            v_dt = math.nan
+            warnings.append(str(err))
     return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows, rupture or 0.0
 
 

@@ -164,7 +164,8 @@ def test_cli_calibrate_hertz_input_errors(capsys):
 def test_a_report_row_is_its_contact_evaluation_and_outcome_each_column_from_one():
     """Every column of the report comes from exactly one of the three values; a row is frozen."""
     parts = [{f.name for f in fields(cls)} & set(COLUMNS) for cls in (Contact, Evaluation, LiggghtsOutcome)]
-    assert sorted(n for part in parts for n in part) == sorted(COLUMNS)  # each column once
+    # each column once; cohesion (the contact's check.cohesion table) is filled after all contacts are measured
+    assert sorted([n for part in parts for n in part] + ["cohesion"]) == sorted(COLUMNS)
     wall, pair = analyse_contacts(read_deck(DECKS / "hertz_walls.in"), 1.0)
     assert (wall.liggghts_status, wall.liggghts_scene) == ("not run", "")
     refused = with_outcome(wall, not_measured("contact or timestep not known"))

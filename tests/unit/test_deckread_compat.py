@@ -101,11 +101,11 @@ def test_legacy_keywords():
                      ("info", "sanity_checks on (2.x) is not used by the contact analysis")]
 
 
-def test_legacy_cohesion_uses_the_slot_and_its_message(tmp_path):
+def test_legacy_cohesion_uses_the_slot(tmp_path):
+    """check measures the cohesion slot (check.cohesion): the reader keeps the model and names nothing unsupported."""
     deck = read_deck(deck_of(tmp_path, "pair_style gran/hertz/history cohesion sjkr\n"))
     assert (deck.pair.model, deck.pair.cohesion) == ("hertz", "sjkr")
-    assert (IssueKind.UNSUPPORTED, "pair_style gran: cohesion sjkr changes the normal force; its effect on e is not "
-                                   "included") in lines_at(deck, N_HEAD + 1)
+    assert not [m for kind, m in lines_at(deck, N_HEAD + 1) if kind == IssueKind.UNSUPPORTED]
 
 
 def test_legacy_refusals(tmp_path):

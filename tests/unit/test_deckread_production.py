@@ -61,13 +61,12 @@ def test_box_with_six_plane_walls_no_gravity_cohesion():
     assert [w.primitive_args for w in deck.walls] == [(-0.01,), (0.01,)] * 3
     assert {(w.wall_type, w.model, w.cohesion) for w in deck.walls} == {(3, "hertz", "sjkr")}
     assert deck.pair.cohesion == "sjkr"
-    assert any("cohesion sjkr changes the normal force" in m for m in issues_at(deck, 23))
+    assert not any("cohesion" in m for m in issues_at(deck, 23))  # check measures the cohesion slot
     assert deck.properties["cohesionEnergyDensity"].pair(1, 3) == 2e4
     assert [(s.label, s.atom_type, s.radius_min_m) for s in deck.species] == [
         ("pts1", 1, 0.0002), ("pts2", 1, 0.00025), ("pts3", 2, 0.0003)]
     assert deck.timestep_checks[0].vmax_m_per_s == 0.5
-    # only the cohesion lines are named as not analysed
-    assert {line for line, _ in no_problems(deck)} == {23, 25, 26, 27, 28, 29, 30}
+    assert not no_problems(deck)  # the cohesion lines are measured by check (check.cohesion)
 
 
 def test_read_data_deck():

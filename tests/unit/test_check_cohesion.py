@@ -1,0 +1,71 @@
+"""Pure functions of check.cohesion and the resting overlap of physics.cohesion_reference (no LIGGGHTS)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mastercurve.check.cohesion import effective_contact_distance_factor, rebound, softening_ratio
+from mastercurve.physics import cohesion as C
+from mastercurve.physics.cohesion_reference import CohesiveImpact, resting_overlap_m
+from mastercurve.physics.cohesion import cohesion_params
+
+
+def test_rebound_wall_corrects_the_free_flight_under_gravity():
+    r, g, v0 = 1e-3, 9.81, 0.1
+    # left the plane at 0.05 m/s, then flew 1e-4 m up: vz^2 = 0.05^2 - 2 g h; exact to rounding (1e-12)
+    h = 1e-4
+    e, status = rebound("wall", (r + h, math.sqrt(0.05 ** 2 - 2 * g * h)), v0, r, gravity=g)
+    assert status == "ok" and abs(e - 0.5) < 1e-12
+    assert rebound("wall", (r - 1e-9, 0.01), v0, r, gravity=g) == (0.0, "stuck")
+    assert rebound("wall", (math.nan, 0.0), v0, r)[1] == "not finite"
+
+
+def test_rebound_pair_needs_the_bridge_broken():
+    r = 1e-3
+    state = (0.0, -0.1, 2 * r + 5e-5, 0.2)  # separating at 0.3 m/s, 5e-5 m apart
+    assert rebound("pair", state, 1.0, r, r, rupture=1e-4)[1] == "not ended"
+    e, status = rebound("pair", state, 1.0, r, r, rupture=1e-5)
+    assert status == "ok" and e == pytest.approx(0.3, rel=1e-15)  # 0.2 - (-0.1) in floating point
+    assert rebound("pair", (0.0, 0.1, 2 * r - 1e-7, 0.0), 1.0, r, r) == (0.0, "stuck")
+
+
+def test_softening_ratio_is_kc_over_kn():
+    # wall: kc = 2 pi R k (cohesion_model_sjkr2.h:96); pair: 2 pi (2 R*) k (:98); exact arithmetic to 1e-15
+    assert softening_ratio("sjkr2", "wall", 2 * math.pi * 1e-3 * 1e5, 1e5, 1e-3) == pytest.approx(1.0, rel=1e-15)
+    assert softening_ratio("sjkr", "pair", 1.0, 1.0, 1e-3, 1e-3) == pytest.approx(2 * math.pi * 1e-3, rel=1e-15)
+    assert math.isnan(softening_ratio("easo/capillary/viscous", "wall", 1.0, 1.0, 1e-3))
+
+
+def test_contact_distance_factor_is_the_largest():
+    assert effective_contact_distance_factor(None, None) == 1.0
+    assert effective_contact_distance_factor(1.5, 1.21) == 1.5
+    assert effective_contact_distance_factor(None, 1.21) == 1.21
+
+
+def _hertz(delta, vn, p1, p2, radius, mass):
+    """4/3 Y* sqrt(R) delta^1.5, no damping (p1 = Y*)."""
+    return 4.0 / 3.0 * p1 * np.sqrt(radius) * np.maximum(delta, 0.0) ** 1.5
+
+
+def test_resting_overlap_hertz_sjkr2_is_the_closed_form():
+    """Without gravity the static root equals (3 kc / (4 Y* sqrt R))^2 to the bisection's 1e-15 (1e-12 here)."""
+    r, y, k = 5e-4, 3e7, 3e5
+    imp = CohesiveImpact(1e-6, r, None, _hertz, y, 0.0, r, False, C.SJKR2, cohesion_params(1, energy_density=k))
+    closed = C.hertz_sjkr2_resting_overlap_m(y, r, C.sjkr2_wall_stiffness_N_per_m(k, r))
+    assert resting_overlap_m(imp) == pytest.approx(closed, rel=1e-12)
+
+
+def test_resting_overlap_without_attraction_or_when_sinking():
+    r = 5e-4
+    linear = lambda d, vn, p1, p2, radius, mass: p1 * np.maximum(d, 0.0)
+    none = CohesiveImpact(1e-6, r, None, linear, 100.0, 0.0, r, False, C.SJKR2, cohesion_params(1, energy_density=0.0))
+    assert resting_overlap_m(none) == 0.0  # nothing pulls: no rest inside the contact
+    # gravity on a linear spring: m g / kn (to the bisection's 1e-15; 1e-12 here)
+    heavy = none._replace(gravity=9.81)
+    assert resting_overlap_m(heavy) == pytest.approx(1e-6 * 9.81 / 100.0, rel=1e-12)
+    kc = C.sjkr2_wall_stiffness_N_per_m(1e6, r)  # 3141.6 N/m > kn = 100 N/m: attractive everywhere
+    sinking = none._replace(params=cohesion_params(1, energy_density=1e6))
+    assert kc > 100.0 and math.isnan(resting_overlap_m(sinking))
