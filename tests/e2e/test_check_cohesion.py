@@ -117,3 +117,20 @@ def test_hooke_softened_past_zero_is_named_not_run(tmp_path):
     t = _table(report, "wall")
     assert t.status == "not measured"
     assert "softened past zero stiffness" in t.warnings[0]
+
+
+def test_a_crash_on_one_contact_keeps_the_others(tmp_path, monkeypatch):
+    """LIGGGHTS fails on the wall contact's cohesion deck (an unknown command appended by the wrapper): that row
+    says so, the pair's row is measured as without the fault (the same bits)."""
+    clean = check_deck(DECKS / "cohesion_sjkr2_hertz.in", workdir=tmp_path / "clean")
+    monkeypatch.setenv("FAULT_CONTACT", "0")
+    faulty = check_deck(DECKS / "cohesion_sjkr2_hertz.in", workdir=tmp_path / "fault",
+                        binary=str(Path(__file__).parent / "liggghts_cohesion_fault.sh"))
+    wall, pair = _table(faulty, "wall"), _table(faulty, "pair")
+    assert wall.liggghts_status == "crashed" and "this_is_not_a_command" in wall.liggghts_reason
+    assert math.isnan(wall.e_liggghts) and wall.e_reference == _table(clean, "wall").e_reference
+    assert pair.liggghts_status == "stuck" and pair.replica_identical is True
+    assert (pair.e_liggghts, pair.sticking_speed_dt_m_per_s) == (_table(clean, "pair").e_liggghts,
+                                                                _table(clean, "pair").sticking_speed_dt_m_per_s)
+    # the contact rows are measured as without the fault (bit for bit: tolerance 0)
+    assert [c.e_liggghts for c in faulty.contacts] == [c.e_liggghts for c in clean.contacts]
