@@ -47,7 +47,9 @@ from .tangential import _wall_model
 CAPILLARY = ("easo/capillary/viscous", "washino/capillary/viscous")
 LINEAR_SPRINGS = ("hooke", "hooke/stiffness")
 REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 from 1e-10: docs/cohesion.md)
-STICK_REFERENCE_RTOL = 1e-7  # DP5 tolerance in the bisection (in.cohesion: the same bisection as at 1e-10)
+# DP5 tolerance in the bisection; against 1e-9 the sticking speed moves by 0 (in.cohesion), 5e-6 (sjkr wall of
+# box_cohesion.in), 2e-4 (easo wall of cohesion_easo_hooke.in)
+STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-5  # relative bisection width of the reference's sticking speed
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
