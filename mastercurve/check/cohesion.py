@@ -4,10 +4,10 @@ For each contact (particle-wall and particle-particle) whose wall fix or ``pair_
 the ``cohesion`` slot (:data:`mastercurve.models.cohesion.MODELS`), with the deck's materials, cohesion
 properties, time step and impact speed:
 
-* e **with** cohesion at the impact speed from LIGGGHTS (one cohesion deck per contact,
+* e **with** cohesion at the impact speed from LIGGGHTS (a cohesion deck per contact,
   :mod:`mastercurve.io.cohesion_run`: a sphere on the primitive plane under the contact's gravity, or the two
-  spheres head-on without gravity; a crash of one contact's run is that row's result, the other contacts are
-  still run), from the replica (:mod:`mastercurve.models.cohesion_cases`, compared bit for bit) and from the
+  spheres head-on without gravity; all in one LIGGGHTS process, run again one by one if it fails, so a crash
+  is that row's result and the other contacts are still measured), from the replica (:mod:`mastercurve.models.cohesion_cases`, compared bit for bit) and from the
   reference (:func:`mastercurve.physics.cohesion_reference.impact`, DP5 with events);
 * the sticking speed: the reference's by bisection, and LIGGGHTS' at the deck's dt (by bisection on its
   bit-identical replica, all trial speeds in one vectorised run);
@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..io.cohesion_run import run_pair_rows, run_wall_rows
+from ..io.cohesion_run import run_batched
 from ..io.deckcompat import fork_of
 from ..models import LAWS
 from ..models.base import LawInputError
@@ -440,49 +440,52 @@ def _prepare(table, item, deck, clock):
 
 
 def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True):
-    """``tables`` measured: each contact's reference and replica figures, and LIGGGHTS' run of its cohesion deck
-    (one LIGGGHTS process per contact, in ``workdir/cohesion/<k>``: a crash stays in its row)."""
-    out = list(tables)
+    """``tables`` measured: each contact's reference and replica figures, and LIGGGHTS' run of its cohesion deck,
+    all contacts in one LIGGGHTS process (:func:`mastercurve.io.cohesion_run.run_batched`, in
+    ``workdir/cohesion``; if that process fails, each contact runs alone and a crash stays in its row)."""
+    out, parts, done = list(tables), [], []
+    for k, (table, item) in enumerate(zip(tables, inputs)):
+        if item is None:
+            continue
+        rep = item[0]
+        table, rows, rupture = _prepare(table, item, deck, clock)
+        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+        g, v0 = float(rows["gravity"].iat[0]), table.impact_speed_m_per_s
+        with timed(clock, "replicas_s"):
+            try:
+                replica = _replica_state(rows, rep.kind)[0]
+                e_rep = rebound(rep.kind, replica, v0, rep.radius_m[0], r_j, g, rupture)[0]
+            except LawInputError:
+                replica, e_rep = None, math.nan
+        out[k] = replace(table, e_replica=float(e_rep), status="ok")
+        parts.append(("wall" if rep.kind == WALL else "pair", rows))
+        done.append((k, rep, replica, rupture, g))
+    if not run_liggghts or not parts:
+        return out
     with tempfile.TemporaryDirectory(prefix="mastercurve-cohesion-") as tmp:
-        root = Path(workdir or tmp) / "cohesion"
-        for k, (table, item) in enumerate(zip(tables, inputs)):
-            if item is None:
-                continue
-            rep = item[0]
-            table, rows, rupture = _prepare(table, item, deck, clock)
-            r_i = rep.radius_m[0]
-            r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
-            g = float(rows["gravity"].iat[0])
-            v0 = table.impact_speed_m_per_s
-            with timed(clock, "replicas_s"):
-                try:
-                    replica = _replica_state(rows, rep.kind)[0]
-                    e_rep = rebound(rep.kind, replica, v0, r_i, r_j, g, rupture)[0]
-                except LawInputError:
-                    replica, e_rep = None, math.nan
-            table = replace(table, e_replica=float(e_rep), status="ok")
-            if not run_liggghts:
-                out[k] = table
-                continue
-            if clock is not None:
-                with clock("liggghts_s"):
-                    lig = (run_wall_rows if rep.kind == WALL else run_pair_rows)(rows, root / str(k), binary=binary)
-            else:
-                lig = (run_wall_rows if rep.kind == WALL else run_pair_rows)(rows, root / str(k), binary=binary)
-            error = str(lig["error"].iat[0])
-            if error:
-                out[k] = replace(table, liggghts_status="crashed", liggghts_reason=error.strip().splitlines()[-1][:300])
-                continue
-            cols = ["z", "vz"] if rep.kind == WALL else ["x_i", "vx_i", "x_j", "vx_j"]
-            state = lig[cols].to_numpy()[0]
-            e_lig, status = rebound(rep.kind, state, v0, r_i, r_j, g, rupture)
-            same = None if replica is None else bool(np.array_equal(state, replica))
-            reason = {"not ended": "the bodies are apart but within the bridge's reach at the end of the run",
-                      "stuck": "still in contact at the end of the run",
-                      "not finite": "LIGGGHTS' final state is not finite"}.get(status, "")
-            warnings = list(table.warnings)
-            if same is False:
-                warnings.append("the replica differs from LIGGGHTS (report this deck)")
-            out[k] = replace(table, e_liggghts=float(e_lig), liggghts_status=status, liggghts_reason=reason,
-                             replica_identical=same, warnings=tuple(warnings))
+        with timed(clock, "liggghts_s"):
+            results = run_batched(parts, Path(workdir or tmp) / "cohesion", binary=binary)
+    for (k, rep, replica, rupture, g), lig in zip(done, results):
+        out[k] = _with_liggghts(out[k], rep, replica, rupture, g, lig)
     return out
+
+
+def _with_liggghts(table, rep, replica, rupture, g, lig):
+    """``table`` with LIGGGHTS' final state ``lig`` (one row of run_wall_rows / run_pair_rows), compared with the
+    replica's ``replica``."""
+    error = str(lig["error"].iat[0])
+    if error:
+        return replace(table, liggghts_status="crashed", liggghts_reason=error.strip().splitlines()[-1][:300])
+    cols = ["z", "vz"] if rep.kind == WALL else ["x_i", "vx_i", "x_j", "vx_j"]
+    state = lig[cols].to_numpy()[0]
+    r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+    e_lig, status = rebound(rep.kind, state, table.impact_speed_m_per_s, rep.radius_m[0], r_j, g, rupture)
+    same = None if replica is None else bool(np.array_equal(state, replica))
+    reason = {"not ended": "the bodies are apart but within the bridge's reach at the end of the run",
+              "stuck": "still in contact at the end of the run",
+              "not finite": "LIGGGHTS' final state is not finite"}.get(status, "")
+    warnings = list(table.warnings)
+    if same is False:
+        warnings.append("the replica differs from LIGGGHTS (report this deck)")
+    return replace(table, e_liggghts=float(e_lig), liggghts_status=status, liggghts_reason=reason,
+                   replica_identical=same, warnings=tuple(warnings))

@@ -32,6 +32,19 @@ def run_cohesion_deck(workdir, scene, scene_values, contact_template, contact_va
     ``liggghts_templates/`` with their values.  :class:`~mastercurve.io.runner.LiggghtsError` on a failed run
     (a crash of LIGGGHTS is reported there, with its log).
     """
+    workdir = Path(workdir)
+    deck = render_cohesion_deck(workdir, scene, scene_values, contact_template, contact_values, cohesion_template,
+                                cohesion_values, series_every=series_every)
+    log = run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label)
+    last = read_last_frame(workdir / "final.dump")
+    series = read_frames(workdir / "series.dump") if series_every > 0 else None
+    return last, series, log
+
+
+def render_cohesion_deck(workdir, scene, scene_values, contact_template, contact_values, cohesion_template,
+                         cohesion_values, *, series_every=0):
+    """Render the three files of one cohesion deck into ``workdir`` (``run.in``, ``contact.in``, ``cohesion.in``;
+    the dumps ``final.dump``, ``series.dump`` go there too); returns the path of ``run.in``."""
     if scene not in SKELETONS:
         raise ValueError(f"scene {scene!r}: one of {sorted(SKELETONS)}")
     workdir = Path(workdir)
@@ -42,10 +55,7 @@ def run_cohesion_deck(workdir, scene, scene_values, contact_template, contact_va
                   dump_file=FileName("final.dump"), series_file=FileName("series.dump"), series_every=int(series_every))
     deck = workdir / "run.in"
     deck.write_text(render(read_template(SKELETONS[scene]), values))
-    log = run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label)
-    last = read_last_frame(workdir / "final.dump")
-    series = read_frames(workdir / "series.dump") if series_every > 0 else None
-    return last, series, log
+    return deck
 
 
 def fragments(row):
@@ -63,18 +73,72 @@ def run_wall_rows(rows, workdir, binary=None, series_every=0):
     out = []
     for k in range(len(rows)):
         row = rows.iloc[[k]]
-        d = float(row["diameter"].iat[0])
-        scene = dict(diameter=d, density=float(row["rho"].iat[0]), z0=0.5 * d + float(row["gap0"].iat[0]),
-                     vz0=-float(row["impact_speed"].iat[0]), gravity=float(row["gravity"].iat[0]),
-                     dt=float(row["dt"].iat[0]), n_steps=int(row["n_steps"].iat[0]), box=_box(row),
-                     skin=float(row["skin"].iat[0]) if "skin" in row else 0.5 * d)
         try:
-            last, series, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "wall", scene, *fragments(row),
+            last, series, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "wall", _wall_scene(row), *fragments(row),
                                                 binary=binary, series_every=series_every, label=f"wall row {k}")
-            out.append({"z": float(last.columns["z"][0]), "vz": float(last.columns["vz"][0]), "error": ""})
+            out.append(_wall_final(last))
         except (LiggghtsError, DumpError) as err:
             out.append({"z": np.nan, "vz": np.nan, "error": str(err)})
     return pd.DataFrame(out)
+
+
+def _wall_scene(row):
+    d = float(row["diameter"].iat[0])
+    return dict(diameter=d, density=float(row["rho"].iat[0]), z0=0.5 * d + float(row["gap0"].iat[0]),
+                vz0=-float(row["impact_speed"].iat[0]), gravity=float(row["gravity"].iat[0]),
+                dt=float(row["dt"].iat[0]), n_steps=int(row["n_steps"].iat[0]), box=_box(row),
+                skin=float(row["skin"].iat[0]) if "skin" in row else 0.5 * d)
+
+
+def _wall_final(last):
+    return {"z": float(last.columns["z"][0]), "vz": float(last.columns["vz"][0]), "error": ""}
+
+
+def _pair_scene(row):
+    di, dj = float(row["diameter"].iat[0]), float(row["diameter_j"].iat[0])
+    return dict(diameter_i=di, diameter_j=dj, density_i=float(row["rho"].iat[0]),
+                density_j=float(row["rho_j"].iat[0]), xi0=0.0,
+                xj0=0.5 * di + 0.5 * dj + float(row["gap0"].iat[0]), vxi0=float(row["impact_speed"].iat[0]),
+                dt=float(row["dt"].iat[0]), n_steps=int(row["n_steps"].iat[0]), box=_box(row),
+                skin=float(row["skin"].iat[0]) if "skin" in row else 0.5 * min(di, dj))
+
+
+def _pair_final(last):
+    order = np.argsort(last.columns["id"])
+    x, vx = last.columns["x"][order], last.columns["vx"][order]
+    return {"x_i": float(x[0]), "vx_i": float(vx[0]), "x_j": float(x[1]), "vx_j": float(vx[1]), "error": ""}
+
+
+def run_batched(parts, workdir, binary=None, label="cohesion batch"):
+    """LIGGGHTS' final states of several one-row cohesion decks in one LIGGGHTS process.
+
+    ``parts``: ``[(scene, rows)]`` with ``scene`` ``"wall"`` or ``"pair"`` and one prepared row each.  Part k is
+    rendered into ``workdir/k/row_0`` and ``workdir/batch.in`` runs them in turn (``shell cd`` into the part's
+    directory, ``include run.in``, ``clear``): each simulation is the one :func:`run_wall_rows` /
+    :func:`run_pair_rows` would run alone (the same final bits).  If the batch fails, every part is run again
+    in its own process, so a crash stays in its part.  Returns one DataFrame per part, as those functions.
+    """
+    workdir = Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    lines = []
+    for k, (scene, rows) in enumerate(parts):
+        scene_values = _wall_scene(rows) if scene == "wall" else _pair_scene(rows)
+        render_cohesion_deck(workdir / str(k) / "row_0", scene, scene_values, *fragments(rows))
+        lines += [f"shell cd {k}/row_0", "include run.in", "clear", "shell cd ../.."]
+    deck = workdir / "batch.in"
+    deck.write_text("# check's cohesion decks, one after the other (mastercurve.io.cohesion_run.run_batched)\n"
+                    + "\n".join(lines) + "\n")
+    try:
+        run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label)
+        out = []
+        for k, (scene, _) in enumerate(parts):
+            last = read_last_frame(workdir / str(k) / "row_0" / "final.dump")
+            out.append(pd.DataFrame([_wall_final(last) if scene == "wall" else _pair_final(last)]))
+        return out
+    except (LiggghtsError, DumpError):
+        pass  # one part failed: each alone, so the others keep their measurement
+    return [(run_wall_rows if scene == "wall" else run_pair_rows)(rows, workdir / str(k), binary=binary)
+            for k, (scene, rows) in enumerate(parts)]
 
 
 def run_pair_rows(rows, workdir, binary=None, series_every=0):
@@ -82,19 +146,10 @@ def run_pair_rows(rows, workdir, binary=None, series_every=0):
     out = []
     for k in range(len(rows)):
         row = rows.iloc[[k]]
-        di, dj = float(row["diameter"].iat[0]), float(row["diameter_j"].iat[0])
-        scene = dict(diameter_i=di, diameter_j=dj, density_i=float(row["rho"].iat[0]),
-                     density_j=float(row["rho_j"].iat[0]), xi0=0.0,
-                     xj0=0.5 * di + 0.5 * dj + float(row["gap0"].iat[0]), vxi0=float(row["impact_speed"].iat[0]),
-                     dt=float(row["dt"].iat[0]), n_steps=int(row["n_steps"].iat[0]), box=_box(row),
-                     skin=float(row["skin"].iat[0]) if "skin" in row else 0.5 * min(di, dj))
         try:
-            last, _, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "pair", scene, *fragments(row), binary=binary,
-                                           series_every=series_every, label=f"pair row {k}")
-            ids = last.columns["id"]
-            order = np.argsort(ids)
-            x, vx = last.columns["x"][order], last.columns["vx"][order]
-            out.append({"x_i": float(x[0]), "vx_i": float(vx[0]), "x_j": float(x[1]), "vx_j": float(vx[1]), "error": ""})
+            last, _, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "pair", _pair_scene(row), *fragments(row),
+                                           binary=binary, series_every=series_every, label=f"pair row {k}")
+            out.append(_pair_final(last))
         except (LiggghtsError, DumpError) as err:
             out.append({"x_i": np.nan, "vx_i": np.nan, "x_j": np.nan, "vx_j": np.nan, "error": str(err)})
     return pd.DataFrame(out)
