@@ -50,7 +50,7 @@ REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 fro
 # DP5 tolerance in the bisection; against 1e-9 the sticking speed moves by 0 (in.cohesion), 5e-6 (sjkr wall of
 # box_cohesion.in), 2e-4 (easo wall of cohesion_easo_hooke.in)
 STICK_REFERENCE_RTOL = 1e-7
-STICK_SPEED_RTOL = 1e-5  # relative bisection width of the reference's sticking speed
+STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
@@ -262,9 +262,10 @@ def _sticking_reference(imp, v0, outcome_v0):
     return speed
 
 
-def _run_steps(imp, speed, dt, gap0):
-    """Steps that cover the approach over ``gap0`` and RUN_MARGIN times the reference's time to exit/rupture."""
-    out = impact(imp, speed, rtol=REFERENCE_RTOL)
+def _run_steps(imp, speed, dt, gap0, outcome=None):
+    """Steps that cover the approach over ``gap0`` and RUN_MARGIN times the reference's time to exit/rupture
+    (``outcome``: the reference's impact at ``speed``, computed if not given)."""
+    out = impact(imp, speed, rtol=REFERENCE_RTOL) if outcome is None else outcome
     t = gap0 / speed + RUN_MARGIN * out.t_end_s
     return int(min(MAX_RUN_STEPS, max(MIN_RUN_STEPS, math.ceil(t / dt) + 10)))
 
@@ -419,7 +420,7 @@ def _prepare(table, item, deck, clock):
         ref = impact(imp, v0, rtol=REFERENCE_RTOL)
         v_stick = _sticking_reference(imp, v0, ref)
         rest = resting_overlap_m(imp)
-        n_steps = _run_steps(imp, v0, dt, gap0)
+        n_steps = _run_steps(imp, v0, dt, gap0, ref)
     rows = _rows(rep, keys, v0, dt, n_steps, gap0)
     table = replace(table, e_reference=float(ref.e), trapped_reference=bool(ref.trapped),
                     sticking_speed_reference_m_per_s=float(v_stick), resting_overlap_m=float(rest),
