@@ -376,8 +376,8 @@ def format_cohesion(tables):
                      f"LIGGGHTS {t.liggghts_status}, replica {verdict}")
         lines.append(f"  {'':<26}{'LIGGGHTS':>12}  {'replica':>12}  {'reference':>12}")
         lines.append(f"  {'e with cohesion':<26}{lig:>12}  {_g(t.e_replica, 6):>12}  {_g(t.e_reference, 6):>12}")
-        lines.append(f"  {'sticking speed [m/s]':<26}{_g(t.sticking_speed_dt_m_per_s, 6):>12}  "
-                     f"{'(at the dt)':>12}  {_g(t.sticking_speed_reference_m_per_s, 6):>12}")
+        lines.append(f"  {'sticking speed [m/s]':<26}{'':>12}  {_g(t.sticking_speed_dt_m_per_s, 6):>12}  "
+                     f"{_g(t.sticking_speed_reference_m_per_s, 6):>12}  (replica: at the deck's dt, as LIGGGHTS)")
         closed = ("" if math.isnan(t.resting_overlap_closed_form_m) else
                   f"  (closed form {_g(t.resting_overlap_closed_form_m, 6)})")
         lines.append(f"  {'resting overlap [m]':<26}{'':>12}  {'':>12}  {_g(t.resting_overlap_m, 6):>12}{closed}")
