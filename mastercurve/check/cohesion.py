@@ -285,7 +285,9 @@ class SearchTooCostly(Exception):
 def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together; each run lasts RUN_MARGIN times
-    the reference's time to exit at 1.05 ``v_ref`` (a body still touching at the end counts as trapped)."""
+    the reference's time to exit at 1.05 ``v_ref`` (a body still touching at the end counts as trapped).  At a
+    coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
+    contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that."""
     if not (0.0 < v_ref < math.inf):
         return v_ref
     r_i = rep.radius_m[0]
@@ -414,9 +416,8 @@ def _prepare(table, item, deck, clock):
         imp = reference_problem(rows1, rep.kind)
         rupture = rupture_gap_m(imp)  # None: no force across a gap (sjkr, sjkr2, primitive walls)
         rupture_rule = rupture_gap_m(imp._replace(close_on_wall=True)) if rep.kind == WALL else rupture
-        gap0 = 0.0
-        if rep.kind != WALL:
-            gap0 = max(2.0 * v0 * dt, WASHINO_START_GAP * rupture if keys["cohesion"].startswith("washino") else 0.0)
+        # the bodies start touching (gap 0), as the reference does; a washino pair before its bridge forms
+        gap0 = WASHINO_START_GAP * rupture if rep.kind != WALL and keys["cohesion"].startswith("washino") else 0.0
         ref = impact(imp, v0, rtol=REFERENCE_RTOL)
         v_stick = _sticking_reference(imp, v0, ref)
         rest = resting_overlap_m(imp)

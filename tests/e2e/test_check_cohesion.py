@@ -36,10 +36,28 @@ def _table(report, kind):
     return table
 
 
-def test_debian_tutorial_in_cohesion(tmp_path, capsys):
-    """The tutorial's only cohesive contact is the pair (its walls have none): hertz + sjkr 3e5 J/m^3 at 2 m/s."""
+def test_debian_tutorial_in_cohesion_sticks_at_its_insertion_speed(tmp_path, capsys):
+    """At the deck's own impact speed (the insertion velocity, 0.2 m/s) the tutorial's particles stick."""
     deck = _tutorial()
     report = check_deck(deck, workdir=tmp_path)
+    assert report.impact_speed_m_per_s == 0.2
+    t = _table(report, "pair")
+    assert (t.liggghts_status, t.e_liggghts, t.e_replica, t.e_reference, t.trapped_reference) == (
+        "stuck", 0.0, 0.0, 0.0, True)
+    assert t.replica_identical is True  # tolerance 0
+    assert any("particles stick at this impact speed: 0.2 m/s" in w for w in t.warnings)
+    assert main(["check", str(deck)]) == 0
+    text = capsys.readouterr().out
+    assert "cohesion: pts1 (type 1) / pts1 (type 1): model hertz cohesion sjkr" in text
+    assert "replica bit-identical" in text and "sticking speed [m/s]" in text
+    assert "changes the normal force" not in text
+
+
+def test_debian_tutorial_in_cohesion(tmp_path, capsys):
+    """The tutorial's only cohesive contact is the pair (its walls have none): hertz + sjkr 3e5 J/m^3 at 2 m/s
+    (its characteristicVelocity)."""
+    deck = _tutorial()
+    report = check_deck(deck, impact_speed_m_per_s=2.0, workdir=tmp_path)
     assert [c.cohesion is not None for c in report.contacts] == [False, False, True]  # the walls have no cohesion
     t = _table(report, "pair")
     assert (t.model, t.cohesion, t.status, t.liggghts_status) == ("hertz", "sjkr", "ok", "ok")
@@ -61,15 +79,10 @@ def test_debian_tutorial_in_cohesion(tmp_path, capsys):
     sjkr = 3e5 * float(C.sjkr_area_pair_m2(np.array([2 * r - d]), np.array([r]), np.array([r]))[0])
     assert abs(hertz / sjkr - 1.0) < 1e-9
     assert not [i for i in report.issues if "cohesion" in i.message and i.kind == "unsupported"]
-    assert main(["check", "--json", str(deck)]) == 0
+    assert main(["check", "--json", "--impact-velocity", "2", str(deck)]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["contacts"][2]["cohesion"]["e_liggghts"] == t.e_liggghts  # same deck, same dt: the same bits
     assert out["contacts"][0]["cohesion"] is None
-    assert main(["check", str(deck)]) == 0
-    text = capsys.readouterr().out
-    assert "cohesion: pts1 (type 1) / pts1 (type 1): model hertz cohesion sjkr" in text
-    assert "replica bit-identical" in text and "sticking speed [m/s]" in text
-    assert "changes the normal force" not in text
 
 
 def test_sjkr2_wall_and_pair(tmp_path):
