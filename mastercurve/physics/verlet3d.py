@@ -129,6 +129,7 @@ INERTIA = 0.4  # fix_nve_sphere.cpp:68, moment of inertia prefactor of a sphere
 RIGID_WALL_YOUNGS_PA = 1.0e30  # wall modulus that leaves Y* and G* of spheres below 1e13 Pa bit-identical to rigid
 TEXTBOOK_OPTIONS = frozenset({"cap_after_damping", "no_friction_when_attractive", "incremental_stiffness"})
 _CHUNK_STEPS = 256  # steps between compactions of finished cases
+_FLIGHT_BUDGET = 500_000  # doubles per array of a free-flight jump (_fly)
 
 
 class NormalKernel(NamedTuple):
@@ -605,6 +606,67 @@ def gravity_acceleration(magnitude_m_per_s2, direction=(0.0, 0.0, -1.0)):
     return tuple(g * (c / length) for c in (x, y, z))
 
 
+def _touching(xs, rs, pair):
+    """The contact test of :func:`_wall_forces` / :func:`_pair_forces` on positions of any leading shape
+    (``xs[a]``: ``(..., n, 3)``, ``rs[a]``: ``(n,)``), and the signs of ``delta`` (the contact normal's)."""
+    if pair:
+        d = xs[0] - xs[1]
+        rsq = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
+        radsum = rs[0] + rs[1]
+        return rsq < radsum * radsum, np.signbit(d)
+    pz = xs[0][..., 2]
+    gap = np.where(pz > 0.0, pz - 0.0 - rs[0], 0.0 - pz - rs[0])  # primitive_wall_definitions.h:135-140
+    return gap <= 0.0, np.signbit(pz)[..., None]
+
+
+def _fly(s, pair, budget=_FLIGHT_BUDGET):
+    """Advance the cases of state ``s`` (of :func:`_run`) that are in free flight to the step before their next
+    contact (or to their last step), as the step loop would; returns the steps each case advanced.
+
+    Free flight is exact without time steps.  Out of contact (no cohesion model, no textbook option) a step's
+    force is the same doubles at every step: ``+0.0`` from the contact and ``m g`` from ``fix gravity``
+    (``0.0 + m g``), its torque a zero whose sign follows the signs of ``delta``; the spring, the rolling
+    history and the diagnostics are left as they are (a pair's zeroed), once the flight's first step has been
+    taken.  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``, and ``x`` after each drift
+    ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time (it is
+    not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the step loop.  The spin adds zeros:
+    unchanged while the signs of ``delta`` are those of the last step (checked at every step ahead; a change
+    ends the jump like a contact).  The jump ends before the first step whose drift brings a contact (the test
+    of :func:`_touching`, on the same doubles), so the step loop takes that step.
+    """
+    n = s["steps"].size
+    touch, signs = _touching(s["xs"], s["rs"], pair)
+    flying = np.flatnonzero(~touch & (s["steps"] > 0))
+    advanced = np.zeros(n, dtype=np.int64)
+    if not flying.size:
+        return advanced
+    k_spheres = len(s["xs"])
+    ahead = int(min(s["steps"][flying].max(), max(16, budget // (flying.size * 3 * k_spheres))))
+    xs, vs = [], []
+    for a in range(k_spheres):
+        c = s["dtfm"][a][flying, None] * s["f"][a][flying]  # the half kick's increment (initial and final)
+        v = np.empty((2 * ahead + 1, flying.size, 3))
+        v[0] = s["vs"][a][flying]
+        v[1:] = c
+        np.add.accumulate(v, axis=0, out=v)  # v after every half kick: [v0, v_1/2, v_1, v_3/2, ...]
+        x = np.empty((ahead + 1, flying.size, 3))
+        x[0] = s["xs"][a][flying]
+        np.multiply(s["dt"][flying, None], v[1::2], out=x[1:])  # dtv * v of each drift
+        np.add.accumulate(x, axis=0, out=x)
+        xs.append(x)
+        vs.append(v)
+    touch_ahead, signs_ahead = _touching(xs, [r[flying] for r in s["rs"]], pair)
+    stop = touch_ahead[1:] | (signs_ahead[1:] != signs[flying]).any(axis=-1)  # (ahead, flying)
+    first = np.where(stop.any(axis=0), stop.argmax(axis=0), ahead)  # steps before the first that needs the loop
+    jump = np.minimum(first, s["steps"][flying])
+    for a in range(k_spheres):
+        s["xs"][a][flying] = xs[a][jump, np.arange(flying.size)]
+        s["vs"][a][flying] = vs[a][2 * jump, np.arange(flying.size)]
+    s["steps"][flying] -= jump
+    advanced[flying] = jump
+    return advanced
+
+
 def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=False, rolling=None, every=1):
     n = steps.size
     k_spheres = len(xs)
@@ -634,6 +696,9 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
         return [f], [t]
 
     idx = np.arange(n)
+    # flights jump (_fly) where a step out of contact changes nothing but v and x: no series asked for, no
+    # cohesion model (its window acts across a gap), no textbook option
+    may_fly = series is None and law.cohesion is None and not textbook
     if g is not None:  # one acceleration per case, compacted with the cases
         g = tuple(np.broadcast_to(np.asarray(c, dtype=float), (n,)).copy() for c in g)
     f, t = forces(xs, vs, ws, shear, rs, ms, law, consts, dt, False, None, rolling, g)  # setup: shearupdate = 0
@@ -677,6 +742,8 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
                 g=None if s["g"] is None else tuple(c[keep] for c in s["g"]))
             if not idx.size:
                 break
+        if may_fly and step > 0 and _fly(s, pair).any() and (s["steps"] <= 0).any():
+            continue  # cases that flew to their last step: out first
         chunk = int(min(s["steps"].min(), _CHUNK_STEPS))
         xs_, vs_, ws_, f, t = s["xs"], s["vs"], s["ws"], s["f"], s["t"]
         dtv = s["dt"][:, None]
