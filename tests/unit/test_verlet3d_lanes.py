@@ -1,0 +1,102 @@
+"""The 3-D replica's shortcuts give its step loop's doubles: the Python-float lanes of a few wall cases
+(physics.verlet3d_lanes) and the free-flight jumps (verlet3d._fly), each against the plain NumPy step loop.
+
+Tolerance 0 everywhere, signs of zeros included: the shortcuts claim the same IEEE operations in the same order
+(the step loop itself is compared with LIGGGHTS bit for bit in tests/e2e/test_verlet3d.py)."""
+
+import numpy as np
+import pytest
+
+from mastercurve.models import replica_kernel
+from mastercurve.physics import verlet3d as V
+from mastercurve.physics.linear import sphere_mass_kg
+
+Y, NU, RHO, D = 5.0e7, 0.3, 2500.0, 0.004
+R, M = 0.5 * D, sphere_mass_kg(RHO, D)
+N_CASES = 12  # within LANES_MAX_CASES: wall_impact takes the lanes
+
+
+def _no_lanes(monkeypatch):
+    monkeypatch.setattr(V.lanes, "LANES_MAX_CASES", 0)
+
+
+def _no_flight(monkeypatch):
+    monkeypatch.setattr(V, "_fly", lambda s, pair: np.zeros(s["steps"].size, dtype=np.int64))
+
+
+def _same(a, b):
+    """Every field of two ImpactStates equal, NaN where NaN, and the same sign bits."""
+    for name, x, y in zip(a._fields, a, b):
+        if x is None and y is None:
+            continue
+        x, y = np.asarray(x), np.asarray(y)
+        assert x.dtype == y.dtype and x.shape == y.shape, name
+        assert np.array_equal(x, y, equal_nan=x.dtype.kind == "f"), name
+        if x.dtype.kind == "f":
+            assert np.array_equal(np.signbit(x), np.signbit(y)), name
+
+
+def _wall_cases(model, limit_force, damping):
+    """Oblique impacts with and without spin, from above the plane (a flight first), under gravity: some hop
+    and land again (a second contact from the kept spring)."""
+    rng = np.random.default_rng(7)
+    k = np.arange(N_CASES)
+    e = 0.35 + 0.6 * rng.random(N_CASES)
+    mu = np.where(k % 4 == 0, 0.0, 0.05 + 0.6 * rng.random(N_CASES))
+    law = V.material_coefficients(replica_kernel(model), Y, NU, V.RIGID_WALL_YOUNGS_PA, NU, e, mu,
+                                  char_vel_m_per_s=1.0, limit_force=limit_force, tangential_damping=damping,
+                                  kt_to_kn=(model == "hooke") & (k % 3 == 0))
+    angle = np.radians(np.linspace(0.0, 85.0, N_CASES))
+    speed = np.where(k % 4 == 3, 0.02, 0.2 + 1.5 * rng.random(N_CASES))  # 0.02 m/s: hops of ~1000 steps
+    v0 = np.column_stack([speed * np.sin(angle), np.where(k % 5 == 1, 0.1, 0.0), -speed * np.cos(angle)])
+    w0 = np.column_stack([np.zeros(N_CASES), np.where(k % 2 == 0, 0.0, 30.0 * rng.standard_normal(N_CASES)),
+                          np.where(k % 3 == 2, -0.0, 0.0)])
+    x0 = np.column_stack([np.zeros(N_CASES), np.zeros(N_CASES), R * (1.0 + 0.05 * rng.random(N_CASES))])
+    return law, x0, v0, w0
+
+
+@pytest.mark.parametrize("model", ["hooke", "hertz"])
+@pytest.mark.parametrize("limit_force,damping", [(False, True), (True, True), (False, False)])
+def test_lanes_and_flight_jumps_give_the_step_loop(monkeypatch, model, limit_force, damping):
+    law, x0, v0, w0 = _wall_cases(model, limit_force, damping)
+    dt = np.full(N_CASES, 2.0e-6)
+    steps = 1200 + 400 * (np.arange(N_CASES) % 4)  # contacts of ~100-200 steps, flights of hundreds
+    args = (law, R, M, x0, v0, w0, dt, steps)
+    lanes = V.wall_impact(*args, gravity_m_per_s2=9.81)
+    assert lanes.contact_steps.min() > 0 and (lanes.contact_steps < steps).all()
+    with monkeypatch.context() as mp:
+        _no_lanes(mp)
+        jumps = V.wall_impact(*args, gravity_m_per_s2=9.81)
+        _no_flight(mp)
+        loop = V.wall_impact(*args, gravity_m_per_s2=9.81)
+    _same(lanes, loop)
+    _same(jumps, loop)
+    # without gravity: after the contact the sphere flies away for the rest of the run (one jump)
+    with monkeypatch.context() as mp:
+        _no_lanes(mp)
+        jumps = V.wall_impact(*args)
+        _no_flight(mp)
+        loop = V.wall_impact(*args)
+    _same(V.wall_impact(*args), loop)
+    _same(jumps, loop)
+
+
+def test_flight_jumps_of_sphere_pairs(monkeypatch):
+    """Pairs that meet off-centre, pass each other without touching (delta changes sign in flight) or start
+    apart and meet late; spin exactly zero (the sign of a zero torque follows delta's)."""
+    n = 6
+    law = V.material_coefficients(replica_kernel("hertz"), Y, NU, Y, NU, 0.6, 0.4)
+    xi = np.zeros((n, 3))
+    offset = np.array([0.0, 0.3, 0.9, 1.5, 2.5, 0.0]) * D  # 1.5 D, 2.5 D: they miss
+    xj = np.column_stack([np.full(n, 3.0 * D), offset, np.where(np.arange(n) == 5, -0.2 * D, 0.0)])
+    vi = np.column_stack([np.full(n, 0.8), np.zeros(n), np.zeros(n)])
+    vj = np.column_stack([np.full(n, -0.4), np.zeros(n), np.zeros(n)])
+    zero = np.zeros((n, 3))
+    args = (law, R, M, xi, vi, zero, R, M, xj, vj, zero, 2.0e-6, 12000)
+    jumped = V.sphere_impact(*args)
+    with monkeypatch.context() as mp:
+        _no_flight(mp)
+        loop = V.sphere_impact(*args)
+    assert jumped[0].contact_steps[:3].min() > 0 and jumped[0].contact_steps[3:5].max() == 0
+    for a, b in zip(jumped, loop):
+        _same(a, b)
