@@ -22,6 +22,7 @@ from dataclasses import replace
 from ..io.batch import simulate_plans
 from ..io.deckread import read_deck
 from ..io.restart import read_restart_particles
+from ..physics.accurate import rebound_cache
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
 from .contacts import WALL, contacts_of
 from .evaluate import DEFAULT_ERROR_TARGET, evaluate_contacts
@@ -159,6 +160,7 @@ def impact_speed(deck, given_m_per_s=None):
         f"impact speed {v:g} m/s assumed: the deck states no characteristicVelocity (give --impact-velocity)"]
 
 
+@rebound_cache()  # a contact's reference rows, asked for again by its plan, are computed once
 def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGET, run_liggghts=True, binary=None,
                workdir=None):
     """Read the deck at ``path`` and report every contact; see :class:`~mastercurve.check.report.CheckReport`.

@@ -27,6 +27,7 @@ Schwager, T., Poeschel, T. (2007). Granular Matter 9, 465-469 (force criterion).
 
 from __future__ import annotations
 
+import contextlib
 from typing import NamedTuple
 
 import numpy as np
@@ -35,6 +36,8 @@ from .linear import STANDARD_GRAVITY_M_PER_S2
 
 _EVENT_ITERATIONS = 12  # secant/bisection steps to locate the contact end within a step
 _MAX_CONTACT_TIMES = 40  # give up (stuck, e = 0) after this many time scales t_c
+_CACHE_ROWS = 4096  # rows kept by rebound_cache (about 0.5 MB)
+_SHARED = None  # {row's parameters: (e, t_end, overlap_max, leaves)} inside rebound_cache, else None
 
 
 class AccurateRebound(NamedTuple):
@@ -197,3 +200,53 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
             x, v = x_new, v_new
     return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
                           overlap_max_m=overlap_max)
+
+
+@contextlib.contextmanager
+def rebound_cache():
+    """Within it (also as a decorator: ``@rebound_cache()``), :func:`accurate_rebound_rows` computes a row
+    it has met before only once.
+
+    ``mastercurve check`` evaluates each contact's reference, then plans its LIGGGHTS run, whose derivation
+    asks for the same rows again.  A row's rebound is a function of its own parameters: the RK4 runs all rows
+    in one array, but its arithmetic is elementwise (each row gets the doubles it gets alone), so a row met
+    again is the same doubles; the cache is keyed by the parameters, bit for bit.  Nested calls share the
+    outermost cache; it is dropped on leaving it.
+    """
+    global _SHARED
+    outer = _SHARED
+    if outer is None:
+        _SHARED = {}
+    try:
+        yield
+    finally:
+        _SHARED = outer
+
+
+def accurate_rebound_rows(mass_kg, law, impact_speed_m_per_s, contact_time_s, steps_per_contact, gravity_m_per_s2,
+                          limit_force):
+    """:func:`accurate_rebound` of every row at ``dt = contact_time_s / steps_per_contact`` (all arrays of
+    shape ``(n,)`` but ``steps_per_contact``, which may be one number), rows met before inside
+    :func:`rebound_cache` taken from it.  ``steps`` and ``force_evaluations`` of the result are None."""
+    m, v0, tc, steps, g = (np.broadcast_to(np.asarray(a, dtype=float), np.shape(mass_kg)) for a in (
+        mass_kg, impact_speed_m_per_s, contact_time_s, steps_per_contact, gravity_m_per_s2))
+    lf = np.broadcast_to(np.asarray(limit_force, dtype=bool), m.shape)
+    cache = {} if _SHARED is None else _SHARED
+    keys = list(zip(*(np.asarray(a, dtype=float).tolist() for a in (m, v0, tc, steps, g, *law)), lf.tolist(),
+                    [type(law).__name__] * m.size))
+    values = {key: cache[key] for key in keys if key in cache}
+    todo = list({key: k for k, key in enumerate(keys) if key not in values}.values())
+    if todo:
+        sel = np.asarray(todo, dtype=np.int64)
+        rb = accurate_rebound(m[sel], law.take(sel), v0[sel], tc[sel] / steps[sel], contact_time_s=tc[sel],
+                              gravity_m_per_s2=g[sel], limit_force=lf[sel])
+        new = {keys[k]: (rb.e[j], rb.t_end_s[j], rb.overlap_max_m[j], rb.leaves[j]) for j, k in enumerate(todo)}
+        if len(cache) + len(new) > _CACHE_ROWS:
+            cache.clear()
+        cache.update(new)
+        values.update(new)
+    found = [values[key] for key in keys]
+    e, t_end, overlap, leaves = (np.array([f[i] for f in found], dtype=t) for i, t in enumerate(
+        (float, float, float, bool)))
+    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=None, force_evaluations=None,
+                           overlap_max_m=overlap)

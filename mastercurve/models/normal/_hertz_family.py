@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...physics.accurate import AccurateRebound, accurate_rebound
+from ...physics.accurate import accurate_rebound_rows
 from ...physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
 from ...physics.laws import HertzDamped
 from ...physics.linear import Rebound
@@ -41,45 +41,12 @@ def reference(cases, gravity_m_per_s2, steps_per_contact=None):
     limit_force = cases["limit_force"].to_numpy(dtype=bool)  # each row's contact-end criterion, in one call
     law = HertzDamped.of(cases["k_hertz"], cases["damping_hertz"], cases["damping_exponent"], len(cases))
     tc, v0 = column(cases, "t_contact"), column(cases, "impact_speed")
-    rb = _rebounds(column(cases, "mass"), law, v0, tc, np.broadcast_to(np.asarray(steps, dtype=float), tc.shape),
-                   gravity, limit_force)
+    rb = accurate_rebound_rows(column(cases, "mass"), law, v0, tc, steps, gravity, limit_force)
     with np.errstate(divide="ignore", invalid="ignore"):
         flight = rb.overlap_max_m / (np.maximum(rb.e, MIN_COEFFICIENT_RESTITUTION) * v0)
     t_sep = np.where(limit_force, rb.t_end_s + flight, rb.t_end_s)
     return Rebound(e=rb.e, t_end_s=rb.t_end_s, overlap_max_m=rb.overlap_max_m, leaves=rb.leaves,
                    t_separation_s=t_sep)
-
-
-_CACHE_ROWS = 4096  # rows of _REBOUNDS kept (about 0.5 MB)
-_REBOUNDS = {}  # (mass, k, c, a, v0, t_contact, steps per contact, gravity, limitForce) -> (e, t_end, overlap, leaves)
-
-
-def _rebounds(mass, law, v0, tc, steps, gravity, limit_force):
-    """:func:`~mastercurve.physics.accurate.accurate_rebound` of every row at ``tc / steps``, rows met before
-    taken from a cache.
-
-    A row's rebound is a function of its own parameters only: the RK4 runs all rows in one array, but its
-    arithmetic is elementwise (each row gets the doubles it gets alone, ``physics/accurate.py``), so a row met
-    again (``check`` evaluates a contact's reference, then plans its LIGGGHTS run, whose derivation asks again)
-    is the same doubles.  The cache is keyed by those parameters, bit for bit.
-    """
-    keys = list(zip(*(np.asarray(a, dtype=float).tolist() for a in (
-        mass, law.k_N_per_m1_5, law.c, law.a, v0, tc, steps, gravity)), np.asarray(limit_force).tolist()))
-    todo = [k for k, key in enumerate(keys) if key not in _REBOUNDS]
-    todo_unique = list({keys[k]: k for k in todo}.values())
-    if todo_unique:
-        sel = np.asarray(todo_unique, dtype=np.int64)
-        rb = accurate_rebound(mass[sel], law.take(sel), v0[sel], tc[sel] / steps[sel], contact_time_s=tc[sel],
-                              gravity_m_per_s2=gravity[sel], limit_force=limit_force[sel])
-        if len(_REBOUNDS) + sel.size > _CACHE_ROWS:
-            _REBOUNDS.clear()
-        for j, k in enumerate(todo_unique):
-            _REBOUNDS[keys[k]] = (rb.e[j], rb.t_end_s[j], rb.overlap_max_m[j], rb.leaves[j])
-    found = [_REBOUNDS[key] for key in keys]
-    e, t_end, overlap, leaves = (np.array([f[i] for f in found], dtype=dt) for i, dt in enumerate(
-        (float, float, float, bool)))
-    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=None, force_evaluations=None,
-                           overlap_max_m=overlap)
 
 
 def e_no_gravity(cases):
