@@ -28,14 +28,17 @@ Schwager, T., Poeschel, T. (2007). Granular Matter 9, 465-469 (force criterion).
 from __future__ import annotations
 
 import contextlib
+import math
 from typing import NamedTuple
 
 import numpy as np
 
+from .laws import HertzDamped
 from .linear import STANDARD_GRAVITY_M_PER_S2
 
 _EVENT_ITERATIONS = 12  # secant/bisection steps to locate the contact end within a step
 _MAX_CONTACT_TIMES = 40  # give up (stuck, e = 0) after this many time scales t_c
+LANES_MAX_CASES = 16  # up to this many Hertz cases: one at a time in Python floats (_hertz_lanes)
 _CACHE_ROWS = 4096  # rows kept by rebound_cache (about 0.5 MB)
 _SHARED = None  # {row's parameters: (e, t_end, overlap_max, leaves)} inside rebound_cache, else None
 
@@ -114,6 +117,20 @@ def _locate(law, m, g, x0, v0, h, limit_force):
     return tau, x_t, v_t
 
 
+def _contact_end(law, m, g, x0, v0, h, limit_force, impact_speed, t0):
+    """``(e, leaves, t_end)`` of the cases whose contact ends in the step from ``(x0, v0)`` at time ``t0``."""
+    tau, x_f, v_f = _locate(law, m, g, x0, v0, h, limit_force)
+    by_force = np.asarray(limit_force, dtype=bool)
+    # limitForce: free flight from overlap x_f at outward speed -v_f
+    climb = v_f * v_f - 2.0 * g * np.maximum(x_f, 0.0)
+    out_force = (v_f < 0.0) & (climb > 0.0)
+    e_force = np.where(out_force, np.sqrt(np.where(out_force, climb, 0.0)), 0.0) / impact_speed
+    out_overlap = v_f < 0.0
+    e_overlap = np.where(out_overlap, -v_f, 0.0) / impact_speed
+    out = np.where(by_force, out_force, out_overlap)
+    return np.where(by_force, e_force, e_overlap), out, np.where(out, t0 + tau, np.inf)
+
+
 def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s,
                      gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False):
     """Rebound of every case by RK4 at step ``dt_s`` with the contact end located exactly.
@@ -147,6 +164,8 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
     steps = np.zeros(n, dtype=np.int64)
     overlap_max = np.zeros(n)
     max_steps = np.ceil(_MAX_CONTACT_TIMES * tc / dt).astype(np.int64)
+    if n <= LANES_MAX_CASES and type(law) is HertzDamped:
+        return _hertz_lanes(m, law, v0, dt, g_all, lf_all if per_case else limit_force, max_steps)
     alive = np.arange(n)
     x, v, t = np.zeros(n), v0.copy(), np.zeros(n)
     om = np.zeros(n)  # the largest overlap of the alive cases so far
@@ -172,21 +191,10 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
         if ended.any():
             idx = np.flatnonzero(ended)
             lf_end = lf[idx] if per_case else lf
-            tau, x_f, v_f = _locate(lw.take(idx), mm[idx], g[idx], x[idx], v[idx], hh[idx], lf_end)
-            evaluations += 4 * (_EVENT_ITERATIONS + 2) * idx.size
-            by_force = np.asarray(lf_end, dtype=bool)
-            # limitForce: free flight from overlap x_f at outward speed -v_f
-            climb = v_f * v_f - 2.0 * g[idx] * np.maximum(x_f, 0.0)
-            out_force = (v_f < 0.0) & (climb > 0.0)
-            e_force = np.where(out_force, np.sqrt(np.where(out_force, climb, 0.0)), 0.0) / v0[alive[idx]]
-            out_overlap = v_f < 0.0
-            e_overlap = np.where(out_overlap, -v_f, 0.0) / v0[alive[idx]]
-            out = np.where(by_force, out_force, out_overlap)
-            e_case = np.where(by_force, e_force, e_overlap)
             cases = alive[idx]
-            e[cases] = e_case
-            leaves[cases] = out
-            t_end[cases] = np.where(out, t[idx] + tau, np.inf)
+            e[cases], leaves[cases], t_end[cases] = _contact_end(lw.take(idx), mm[idx], g[idx], x[idx], v[idx],
+                                                                 hh[idx], lf_end, v0[cases], t[idx])
+            evaluations += 4 * (_EVENT_ITERATIONS + 2) * idx.size
         done = ended | stuck
         t = t + hh
         if done.any():
@@ -250,3 +258,67 @@ def accurate_rebound_rows(mass_kg, law, impact_speed_m_per_s, contact_time_s, st
         (float, float, float, bool)))
     return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=None, force_evaluations=None,
                            overlap_max_m=overlap)
+
+
+def _hertz_lane(k, c, a, m, g, v0, h, max_steps, by_force):
+    """The step loop of :func:`accurate_rebound` for one case of a :class:`~mastercurve.physics.laws.HertzDamped`
+    law in Python floats: ``(steps, x, v, t, overlap_max, ended)``, ``x, v, t`` at the start of the last step.
+
+    The same operations in the same order as the NumPy lanes (``_rk4``, ``HertzDamped.force`` and
+    ``elastic_potential``; ``np.maximum(x, 0.0)`` is ``0.0`` at ``x = -0.0`` and NaN at NaN), so the same doubles:
+    IEEE ``+ - * /`` and ``sqrt`` are correctly rounded, and ``**`` is the C library's ``pow``, as ``np.power``
+    without SIMD kernels (``tests/unit/test_accurate_lanes.py`` compares both paths).
+    """
+    half, sixth, half_m, mg, k04 = 0.5 * h, h / 6.0, 0.5 * m, m * g, 0.4 * k
+
+    def force(x, v):
+        xp = x if (x > 0.0 or x != x) else 0.0
+        return k * xp * math.sqrt(xp) + c * xp ** a * v
+
+    x, v, t, om = 0.0, v0, 0.0, 0.0
+    f1 = force(x, v)
+    step = 0
+    while True:
+        a1 = g - f1 / m
+        x2, v2 = x + half * v, v + half * a1
+        a2 = g - force(x2, v2) / m
+        x3, v3 = x + half * v2, v + half * a2
+        a3 = g - force(x3, v3) / m
+        x4, v4 = x + h * v3, v + h * a3
+        a4 = g - force(x4, v4) / m
+        x_new = x + sixth * (v + 2.0 * v2 + 2.0 * v3 + v4)
+        v_new = v + sixth * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        step += 1
+        om = om if (om > x_new or om != om) else x_new  # np.maximum(om, x_new)
+        f1 = force(x_new, v_new)
+        ended = (f1 if by_force else x_new) <= 0.0
+        xp = x_new if (x_new > 0.0 or x_new != x_new) else 0.0
+        energy = half_m * v_new * v_new + k04 * xp * xp * math.sqrt(xp) - mg * x_new
+        if ended or energy < 0.0 or step >= max_steps:
+            return step, x, v, t, om, ended
+        t = t + h
+        x, v = x_new, v_new
+
+
+def _hertz_lanes(m, law, v0, dt, g, limit_force, max_steps):
+    """:func:`accurate_rebound` of a few Hertz cases, one at a time (:func:`_hertz_lane`), each contact end
+    located by the NumPy code of the batch (:func:`_contact_end`)."""
+    n = m.size
+    lf = np.broadcast_to(np.asarray(limit_force, dtype=bool), (n,))
+    e, t_end, leaves = np.zeros(n), np.full(n, np.inf), np.zeros(n, dtype=bool)
+    steps, overlap_max = np.zeros(n, dtype=np.int64), np.zeros(n)
+    evaluations = 0
+    params = zip(law.k_N_per_m1_5.tolist(), law.c.tolist(), law.a.tolist(), m.tolist(), g.tolist(), v0.tolist(),
+                 dt.tolist(), max_steps.tolist(), lf.tolist())
+    for i, p in enumerate(params):
+        step, x, v, t, om, ended = _hertz_lane(*p)
+        steps[i], overlap_max[i] = step, om
+        evaluations += 4 * step
+        if ended:
+            sel = np.array([i])
+            lf_end = limit_force[sel] if np.ndim(limit_force) else limit_force
+            e[sel], leaves[sel], t_end[sel] = _contact_end(law.take(sel), m[sel], g[sel], np.array([x]),
+                                                           np.array([v]), dt[sel], lf_end, v0[sel], np.array([t]))
+            evaluations += 4 * (_EVENT_ITERATIONS + 2)
+    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
+                           overlap_max_m=overlap_max)

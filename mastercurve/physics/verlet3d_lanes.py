@@ -45,7 +45,7 @@ def _maximum(a, b):
     """``np.maximum`` of two floats (NaN if either is NaN)."""
     if a != a or b != b:
         return math.nan
-    return a if a >= b else b
+    return a if a > b else b  # np.maximum: the second of two equal values (0.0, -0.0)
 
 
 def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, friction, limit_force, gravity):
