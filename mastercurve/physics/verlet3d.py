@@ -524,19 +524,28 @@ def wall_impact(law, radius_m, mass_kg, x0_m, v0_m_per_s, omega0_rad_per_s, dt_s
     lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
     consts = _constants(lw, r, m)
     g = gravity_acceleration(gravity_m_per_s2, gravity_direction)
-    if (rolling is None and not textbook and not record and lw.cohesion is None and n <= lanes.LANES_MAX_CASES
-            and (consts is not None or lw.kernel.at_overlap in lanes.SCALAR_AT_OVERLAP)):
-        _every(record_every)
-        return _wall_lanes(lw, consts, x, v, w, r, m, dt, steps, g)
-    roll = None if rolling is None else _Rolling(_cases_of(rolling, n), True, m, r)
+    every = _every(record_every)
+    roll_cases = None if rolling is None else _cases_of(rolling, n)
+    if (not textbook and lw.cohesion is None and n <= lanes.LANES_MAX_CASES
+            and (consts is not None or lw.kernel.at_overlap in lanes.SCALAR_AT_OVERLAP)
+            and (rolling is None or roll_cases.kernel in lanes.ROLLING_KERNELS)):
+        return _wall_lanes(lw, consts, x, v, w, r, m, dt, steps, g, roll_cases, every if record else None)
+    roll = None if rolling is None else _Rolling(roll_cases, True, m, r)
     return _run([x], [v], [w], [r], [m], dt, steps, lw, consts, g, textbook, pair=False, record=record,
                 rolling=roll, every=_every(record_every))
 
 
-def _wall_lanes(law, consts, x, v, w, r, m, dt, steps, g):
-    """:func:`wall_impact` of a few cases without rolling, cohesion, textbook options or series, case by case
-    in Python floats (:mod:`mastercurve.physics.verlet3d_lanes`: the same doubles as :func:`_run`)."""
+def _wall_lanes(law, consts, x, v, w, r, m, dt, steps, g, rolling=None, every=None):
+    """:func:`wall_impact` of a few cases without cohesion or textbook options, case by case in Python floats
+    (:mod:`mastercurve.physics.verlet3d_lanes`: the same doubles as :func:`_run`); ``rolling``: the cases'
+    :class:`~mastercurve.physics.rolling.RollingCoefficients` or None; ``every``: record the series (None: not)."""
     n = steps.size
+    models = [None] * n
+    if rolling is not None:
+        name = lanes.ROLLING_KERNELS[rolling.kernel]
+        models = list(zip([name] * n, *(np.broadcast_to(np.asarray(a, dtype=float if k < 3 else bool), (n,)).tolist()
+                                        for k, a in enumerate((rolling.friction, rolling.viscous_damping,
+                                                               rolling.stiffness, rolling.torsion_torque)))))
     gravity = None if g is None else [np.broadcast_to(np.asarray(c, dtype=float), (n,)).tolist() for c in g]
     consts_l = None if consts is None else [np.broadcast_to(c, (n,)).tolist() for c in consts]
     at_overlap = None if consts is not None else lanes.SCALAR_AT_OVERLAP[law.kernel.at_overlap]
@@ -545,11 +554,19 @@ def _wall_lanes(law, consts, x, v, w, r, m, dt, steps, g):
     cases = [lanes.wall_case(r[i].item(), m[i].item(), x[i].tolist(), v[i].tolist(), w[i].tolist(), dt[i].item(),
                              int(steps[i]), None if consts_l is None else tuple(c[i] for c in consts_l),
                              at_overlap, material[i], law.friction[i].item(), bool(law.limit_force[i]),
-                             None if gravity is None else tuple(c[i] for c in gravity)) for i in range(n)]
+                             None if gravity is None else tuple(c[i] for c in gravity), models[i], every)
+             for i in range(n)]
     vec = [np.array([c[k] for c in cases], dtype=float).reshape(n, 3) for k in range(4)]
     diag = [np.array([c[k] for c in cases], dtype=np.int64) for k in (4, 5, 6)]
+    series = ()
+    if every is not None:  # (steps // every + 1, n, 3) per quantity, NaN after a case's last step (as _run)
+        series = [np.full((int(steps.max(initial=0)) // every + 1, n, 3), np.nan) for _ in range(4)]
+        for i, c in enumerate(cases):
+            frames = np.array(c[9], dtype=float)  # (k, 4, 3)
+            for q in range(4):
+                series[q][:len(frames), i] = frames[:, q]
     return ImpactState(*vec, *diag, np.array([c[7] for c in cases], dtype=float),
-                       np.array([c[8] for c in cases], dtype=float))
+                       np.array([c[8] for c in cases], dtype=float), *series)
 
 
 def sphere_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, omega0_i_rad_per_s,

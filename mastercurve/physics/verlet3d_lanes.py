@@ -12,8 +12,9 @@ the same to the last bit (``tests/unit/test_verlet3d_lanes.py`` compares the
 two; ``tests/e2e/test_verlet3d.py`` compares with LIGGGHTS).  NumPy's
 ``np.where`` lanes that the case does not take are not computed.
 
-Not covered (the caller keeps the NumPy path): rolling and cohesion models,
-textbook options, recorded series, sphere pairs, and normal models whose
+The rolling models of :mod:`mastercurve.physics.rolling` (:func:`rolling_torque`)
+and the recorded series are covered.  Not covered (the caller keeps the NumPy
+path): cohesion models, textbook options, sphere pairs, and normal models whose
 per-step coefficients have no entry in :data:`SCALAR_AT_OVERLAP`.
 """
 
@@ -22,6 +23,8 @@ from __future__ import annotations
 import math
 
 from .hertz import SQRT_FIVE_OVER_SIX, hertz_coefficients_3d
+from .rolling import (EPSD_STIFFNESS_FACTOR, ROLLING_INERTIA_FACTOR, cdt_torque, epsd2_torque, epsd3_torque,
+                      epsd_torque)
 
 LANES_MAX_CASES = 16  # more cases than this: one NumPy step costs less than the Python steps of all cases
 
@@ -39,6 +42,53 @@ def hertz_coefficients_scalar(youngs_eff, shear_eff, beta, tangential_damping, r
 
 
 SCALAR_AT_OVERLAP = {hertz_coefficients_3d: hertz_coefficients_scalar}  # a kernel's at_overlap -> its scalar twin
+ROLLING_KERNELS = {cdt_torque: "cdt", epsd_torque: "epsd", epsd2_torque: "epsd2", epsd3_torque: "epsd3"}
+
+
+def _without_normal(a0, a1, a2, en0, en1, en2):
+    """``a - en (a . en)`` (``physics.rolling._without_normal``)."""
+    d = a0 * en0 + a1 * en1 + a2 * en2
+    return a0 - en0 * d, a1 - en1 * d, a2 - en2 * d
+
+
+def rolling_torque(model, wr, en, kn, kt, fn, deltan, reff, mass, radius, dt, shearupdate, history):
+    """The torque ``M`` of a touching wall contact and the new history: the functions of
+    :mod:`mastercurve.physics.rolling` (``cdt_torque``, ``_spring_torque`` of ``epsd``, ``epsd2``, ``epsd3``)
+    for one case.  ``model``: ``(name, mu_r, eta_r, rollingStiffness, torsionTorque)``."""
+    name, mu, eta, stiffness, torsion = model
+    wr0, wr1, wr2 = wr
+    en0, en1, en2 = en
+    if name == "cdt":
+        wrmag = math.sqrt(wr0 * wr0 + wr1 * wr1 + wr2 * wr2)
+        if wrmag > 0.0:
+            fnc = deltan * kn
+            mf = mu * fnc
+            m = (mf * wr0) / wrmag * reff, (mf * wr1) / wrmag * reff, (mf * wr2) / wrmag * reff
+        else:
+            m = 0.0, 0.0, 0.0
+        return (m if torsion else _without_normal(*m, en0, en1, en2)), history
+    wt = wr if torsion else _without_normal(wr0, wr1, wr2, en0, en1, en2)
+    if name == "epsd2":
+        kr = kt * reff * reff
+    elif name == "epsd":
+        kr = EPSD_STIFFNESS_FACTOR * kn * mu * mu * reff * reff
+    else:
+        kr = stiffness * kn * mu * mu * reff * reff
+    step = dt * kr
+    m0, m1, m2 = history[0] + wt[0] * step, history[1] + wt[1] * step, history[2] + wt[2] * step
+    mag = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+    cap = abs(fn) * reff * mu
+    capped = mag > cap
+    if capped:
+        scale = cap / mag
+        m0, m1, m2 = m0 * scale, m1 * scale, m2 * scale
+    if shearupdate:
+        history = (m0, m1, m2)
+    if name != "epsd2" and not capped:  # the dashpot of epsd and epsd3 below the cap
+        inertia = ROLLING_INERTIA_FACTOR * mass * radius * radius
+        coef = eta * 2 * math.sqrt(inertia * kr)
+        m0, m1, m2 = m0 + coef * wt[0], m1 + coef * wt[1], m2 + coef * wt[2]
+    return (m0, m1, m2), history
 
 
 def _maximum(a, b):
@@ -48,19 +98,23 @@ def _maximum(a, b):
     return a if a > b else b  # np.maximum: the second of two equal values (0.0, -0.0)
 
 
-def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, friction, limit_force, gravity):
+def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, friction, limit_force, gravity,
+              rolling=None, every=None):
     """One case of ``wall_impact`` (see :func:`mastercurve.physics.verlet3d.wall_impact` for the sources).
 
     ``x``, ``v``, ``w``: lists of 3 floats (start state); ``consts``: ``(kn, kt, gamman, gammat)`` floats of a
     normal model constant over the contact, or None with ``at_overlap`` (a :data:`SCALAR_AT_OVERLAP` value) and
     ``material`` (its ``youngs_eff, shear_eff, beta, tangential_damping``); ``gravity``: the three components of
-    ``fix gravity``'s acceleration, or None.  Returns ``(x, v, w, shear, contact, slip, over, ratio,
-    attractive)``.
+    ``fix gravity``'s acceleration, or None; ``rolling``: the rolling model (see :func:`rolling_torque`) or None;
+    ``every``: record the series every that many steps (None: no series).  Returns ``(x, v, w, shear, contact,
+    slip, over, ratio, attractive, series)``, ``series`` a list of ``(x, f, v, omega)`` of steps 0, every, ...
+    (or None).
     """
     x0, x1, x2 = x
     v0, v1, v2 = v
     w0, w1, w2 = w
     s0 = s1 = s2 = 0.0
+    hist = (0.0, 0.0, 0.0)  # the rolling model's torque history
     contact = slip_steps = over = 0
     ratio_max = 0.0
     attractive = 0.0
@@ -76,8 +130,8 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
     if gravity is not None:
         mgx, mgy, mgz = mass * gravity[0], mass * gravity[1], mass * gravity[2]  # fix_gravity.cpp:344-346
 
-    def forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, shearupdate):
-        """``_wall_forces`` + ``_contact`` of one case: ``(f, t, shear, diag increments)``."""
+    def forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, shearupdate):
+        """``_wall_forces`` + ``_contact`` of one case: ``(f, t, shear, history, diag increments)``."""
         pz = x2
         gap = pz - 0.0 - radius if pz > 0.0 else 0.0 - pz - radius  # primitive_wall_definitions.h:135-140
         touch = gap <= 0.0
@@ -104,6 +158,7 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
             fn = kn_ * deltan_n - gamman_ * vn  # normal_force.spring_dashpot_force
             if limit_force and fn < 0.0:
                 fn = 0.0
+            fn_roll = fn
             if shearupdate:
                 s0, s1, s2 = s0 + vtr0 * dt, s1 + vtr1 * dt, s2 + vtr2 * dt
                 rsht = s0 * en0 + s1 * en1 + s2 * en2
@@ -135,13 +190,21 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         tor2 = en0 * ft1 - en1 * ft0
         ncr = -cr
         t0, t1, t2 = ncr * tor0, ncr * tor1, ncr * tor2
+        if rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
+            m, hist = rolling_torque(rolling, (wr0, wr1, wr2), (en0, en1, en2), kn_, kt_, fn_roll, deltan_n, reff_r,
+                                     mass, radius, dt, shearupdate, hist)
+            t0, t1, t2 = t0 - m[0], t1 - m[1], t2 - m[2]
         f0, f1, f2 = (0.0 + fn * en0) + ft0, (0.0 + fn * en1) + ft1, (0.0 + fn * en2) + ft2
         if mgx is not None:
             f0, f1, f2 = f0 + mgx, f1 + mgy, f2 + mgz
-        return f0, f1, f2, t0, t1, t2, s0, s1, s2, diag
+        return f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag
 
-    f0, f1, f2, t0, t1, t2, s0, s1, s2, _ = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, False)  # setup
-    for _ in range(n_steps):
+    reff_r = radius  # the rolling models' reff on a wall
+    f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, _ = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, False)
+    series = None
+    if every is not None:  # step 0: the setup's force at the start state
+        series = [((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2))]
+    for step in range(1, n_steps + 1):
         v0 += dtfm * f0  # initial_integrate
         v1 += dtfm * f1
         v2 += dtfm * f2
@@ -151,7 +214,8 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         w0 += dtirot * t0
         w1 += dtirot * t1
         w2 += dtirot * t2
-        f0, f1, f2, t0, t1, t2, s0, s1, s2, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, True)
+        f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist,
+                                                                True)
         if diag is not None:
             contact += 1
             slip_steps += diag[0]
@@ -164,5 +228,7 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         w0 += dtirot * t0
         w1 += dtirot * t1
         w2 += dtirot * t2
+        if series is not None and step % every == 0:
+            series.append(((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2)))
     return ((x0, x1, x2), (v0, v1, v2), (w0, w1, w2), (s0, s1, s2), contact, slip_steps, over, ratio_max,
-            attractive)
+            attractive, series)

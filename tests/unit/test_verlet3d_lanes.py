@@ -100,3 +100,31 @@ def test_flight_jumps_of_sphere_pairs(monkeypatch):
     assert jumped[0].contact_steps[:3].min() > 0 and jumped[0].contact_steps[3:5].max() == 0
     for a, b in zip(jumped, loop):
         _same(a, b)
+
+
+@pytest.mark.parametrize("name", ["cdt", "epsd", "epsd2", "epsd3"])
+def test_lanes_with_rolling_models_and_series(monkeypatch, name):
+    """Spheres rolling and sliding on a slope (gravity tilted), rolling friction, the series recorded: the lanes'
+    final state and every recorded frame are the step loop's."""
+    from mastercurve.physics import rolling as RF
+    n = 6
+    k = np.arange(n)
+    kernel = {"cdt": RF.cdt_torque, "epsd": RF.epsd_torque, "epsd2": RF.epsd2_torque, "epsd3": RF.epsd3_torque}[name]
+    roll = RF.RollingCoefficients(name, kernel, name != "cdt", np.full(n, 0.05) + 0.02 * k, np.full(n, 0.3),
+                                  np.full(n, 2.0), k % 2 == 1)
+    model = "hertz" if name in ("epsd2", "cdt") else "hooke"
+    law = V.material_coefficients(replica_kernel(model), Y, NU, V.RIGID_WALL_YOUNGS_PA, NU, 0.5, 0.4,
+                                  char_vel_m_per_s=1.0, limit_force=k % 3 == 0)
+    x0 = np.column_stack([np.zeros(n), np.zeros(n), np.full(n, R * (1.0 - 1e-4))])
+    v0 = np.column_stack([0.05 * k, np.where(k % 2 == 0, 0.0, 0.01), np.where(k == 5, -0.05, 0.0)])
+    w0 = np.column_stack([np.zeros(n), 0.05 * k / R, np.zeros(n)])
+    slope = np.radians(2.0 + 3.0 * k)
+    direction = np.column_stack([np.sin(slope), np.zeros(n), -np.cos(slope)])
+    args = (law, R, M, x0, v0, w0, 2.0e-6, 1500 + 100 * k)
+    kw = dict(gravity_m_per_s2=9.81, gravity_direction=direction, rolling=roll, record=True, record_every=7)
+    lanes = V.wall_impact(*args, **kw)
+    assert lanes.contact_steps.min() > 0
+    with monkeypatch.context() as mp:
+        _no_lanes(mp)
+        loop = V.wall_impact(*args, **kw)
+    _same(lanes, loop)
