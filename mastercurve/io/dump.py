@@ -55,6 +55,9 @@ def read_frames(path, required=("id",)):
     if not any(line.strip() for line in lines):
         raise DumpError(f"{path}: dump file is empty")
     required = tuple(dict.fromkeys(("id",) + tuple(required)))
+    frames = _uniform_frames(lines, required)
+    if frames is not None:
+        return frames
     frames = []
     i = 0
     n_atoms_first = None
@@ -100,6 +103,57 @@ def read_frames(path, required=("id",)):
         columns["id"] = ids.astype(np.int64)
         frames.append(Frame(timestep=timestep, columns=columns))
         i += 9 + n_atoms
+    return frames
+
+
+def _uniform_frames(lines, required):
+    """The frames of a dump whose frames all have one layout (the same atom count and header, no blank line),
+    parsed in one array; None if it has not, or if anything is wrong (the frame-by-frame reader then names it).
+
+    The values are the doubles of the frame-by-frame reader: the same conversion (``np.array(..., dtype=float)``
+    of each line's fields) and, per frame, the same stable sort by id.
+    """
+    try:
+        n_atoms = int(lines[3])
+    except (IndexError, ValueError):
+        return None
+    length = 9 + n_atoms
+    if n_atoms < 1 or len(lines) % length or not all(lines):
+        return None
+    header = lines[8]
+    if not (all(line.startswith("ITEM: TIMESTEP") for line in lines[0::length])
+            and all(line.startswith("ITEM: NUMBER OF ATOMS") for line in lines[2::length])
+            and all(line.startswith("ITEM: BOX BOUNDS") for line in lines[4::length])
+            and all(line == header for line in lines[8::length]) and header.startswith("ITEM: ATOMS")):
+        return None
+    names = header.split()[2:]
+    if any(c not in names for c in required) or len(set(names)) != len(names):
+        return None
+    try:
+        if any(int(line) != n_atoms for line in lines[3::length]):
+            return None
+        timesteps = [int(line) for line in lines[1::length]]
+        body = [row.split() for k in range(9, length) for row in lines[k::length]]  # atom line k of every frame
+        table = np.array(body, dtype=float)
+    except ValueError:
+        return None
+    n_frames = len(timesteps)
+    if table.ndim != 2 or table.shape[1] != len(names) or not np.isfinite(table).all():
+        return None
+    table = table.reshape(n_atoms, n_frames, len(names)).transpose(1, 0, 2)  # (frame, atom line, column)
+    ids = table[:, :, names.index("id")]
+    order = np.argsort(ids, axis=1, kind="stable")
+    ordered = np.take_along_axis(table, order[:, :, None], axis=1)
+    ordered_ids = ordered[:, :, names.index("id")]
+    if n_atoms > 1 and (np.sort(ordered_ids, axis=1)[:, 1:] == np.sort(ordered_ids, axis=1)[:, :-1]).any():
+        return None
+    columns = np.ascontiguousarray(ordered.transpose(2, 0, 1))  # (column, frame, atom) sorted by id
+    int_ids = columns[names.index("id")].astype(np.int64)
+    frames = []
+    for f, timestep in enumerate(timesteps):
+        cols = {name: columns[k, f] for k, name in enumerate(names)}
+        cols["id"] = int_ids[f]
+        frames.append(Frame(timestep=timestep, columns=cols))
     return frames
 
 

@@ -64,3 +64,31 @@ def test_expected_atom_count(tmp_path):
     with pytest.raises(DumpError, match="expected 4"):
         read_last_frame(FIXTURE, n_atoms=4)
     assert np.isfinite(read_last_frame(FIXTURE).columns["z"]).all()
+
+
+def test_frames_of_one_layout_read_at_once_are_the_frame_by_frame_doubles(tmp_path, monkeypatch):
+    """A dump whose frames share one layout is parsed in one array (io.dump._uniform_frames): the same frames,
+    values (tolerance 0), dtypes and id order as the frame-by-frame reader; duplicate ids still raise."""
+    import mastercurve.io.dump as dump
+    rng = np.random.default_rng(5)
+    frames_text = []
+    for step in range(0, 50, 5):
+        ids = rng.permutation(4) + 1
+        body = "\n".join(f"{i} 1 {rng.standard_normal():.17g} {-0.0 if i == 2 else rng.random():.17g}" for i in ids)
+        frames_text.append(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n"
+                           f"0 1\nITEM: ATOMS id type z vz\n{body}\n")
+    path = write(tmp_path, "".join(frames_text))
+    fast = read_frames(path, required=("z", "vz"))
+    with monkeypatch.context() as mp:
+        mp.setattr(dump, "_uniform_frames", lambda lines, required: None)
+        slow = read_frames(path, required=("z", "vz"))
+    assert dump._uniform_frames(path.read_text().splitlines(), ("id",)) is not None  # the one-array path was taken
+    assert [f.timestep for f in fast] == [f.timestep for f in slow]
+    for a, b in zip(fast, slow):
+        assert list(a.columns) == list(b.columns)
+        for name in a.columns:
+            assert a.columns[name].dtype == b.columns[name].dtype
+            assert np.array_equal(a.columns[name], b.columns[name])
+            assert np.array_equal(np.signbit(a.columns[name]), np.signbit(b.columns[name]))
+    with pytest.raises(DumpError, match="duplicate atom ids"):
+        read_frames(write(tmp_path, "".join(frames_text).replace("\n3 1 ", "\n2 1 "), "dup.dump"))
