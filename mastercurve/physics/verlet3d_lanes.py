@@ -204,6 +204,7 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
     series = None
     if every is not None:  # step 0: the setup's force at the start state
         series = [((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2))]
+    flying = above = False
     for step in range(1, n_steps + 1):
         v0 += dtfm * f0  # initial_integrate
         v1 += dtfm * f1
@@ -214,14 +215,23 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         w0 += dtirot * t0
         w1 += dtirot * t1
         w2 += dtirot * t2
-        f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist,
-                                                                True)
-        if diag is not None:
-            contact += 1
-            slip_steps += diag[0]
-            over += diag[1]
-            ratio_max = _maximum(ratio_max, diag[2])
-            attractive += diag[3]
+        if flying:  # still out of contact, on the same side of the plane: the same f and t (see below)
+            gap = x2 - 0.0 - radius if x2 > 0.0 else 0.0 - x2 - radius
+            flying = gap > 0.0 and (x2 > 0.0) == above
+        if not flying:
+            f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist,
+                                                                    True)
+            if diag is not None:
+                contact += 1
+                slip_steps += diag[0]
+                over += diag[1]
+                ratio_max = _maximum(ratio_max, diag[2])
+                attractive += diag[3]
+            else:
+                # out of contact the force is 0.0 (+ m g) and the torque zeros whose signs follow en, i.e. the
+                # side of the plane; spring, rolling history and diagnostics stay: nothing to recompute until the
+                # sphere touches or crosses z = 0
+                flying, above = True, x2 > 0.0
         v0 += dtfm * f0  # final_integrate
         v1 += dtfm * f1
         v2 += dtfm * f2
