@@ -69,9 +69,10 @@ def gravity_direction(slope_deg):
     return (float(np.sin(t)), 0.0, float(-np.cos(t)))
 
 
-def _normal_kn(rows, overlap_m):
-    """``kn`` (N/m) of each row's normal law at ``overlap_m`` (sphere on the rigid plane)."""
-    law = model_of(rows, "tangential").replica_law(rows)
+def _normal_kn(rows, overlap_m, law=None):
+    """``kn`` (N/m) of each row's normal law at ``overlap_m`` (sphere on the rigid plane); ``law``: the rows'
+    replica law if already built (``model_of(rows, "tangential").replica_law(rows)``)."""
+    law = model_of(rows, "tangential").replica_law(rows) if law is None else law
     r, m = column(rows, "radius"), column(rows, "mass")
     if law.kernel.constant is not None:
         return law.kernel.constant(law, r, m)[0]
@@ -93,10 +94,11 @@ def _static_overlap_one_model(rows):
     r, m, g = column(rows, "radius"), column(rows, "mass"), column(rows, "gravity")
     weight = m * g * np.cos(np.radians(column(rows, "slope_deg")))
     lo, hi = np.log(1e-16 * r), np.log(0.5 * r)
+    law = model_of(rows, "tangential").replica_law(rows)  # built once: the 64 halvings only change the overlap
     for _ in range(64):
         mid = 0.5 * (lo + hi)
         d = np.exp(mid)
-        over = _normal_kn(rows, d) * d > weight
+        over = _normal_kn(rows, d, law) * d > weight
         hi, lo = np.where(over, mid, hi), np.where(over, lo, mid)
     return np.exp(0.5 * (lo + hi))
 
