@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...physics.accurate import accurate_rebound
+from ...physics.accurate import accurate_rebound_rows
 from ...physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
 from ...physics.laws import HertzDamped
 from ...physics.linear import Rebound
@@ -41,8 +41,7 @@ def reference(cases, gravity_m_per_s2, steps_per_contact=None):
     limit_force = cases["limit_force"].to_numpy(dtype=bool)  # each row's contact-end criterion, in one call
     law = HertzDamped.of(cases["k_hertz"], cases["damping_hertz"], cases["damping_exponent"], len(cases))
     tc, v0 = column(cases, "t_contact"), column(cases, "impact_speed")
-    rb = accurate_rebound(column(cases, "mass"), law, v0, tc / steps, contact_time_s=tc, gravity_m_per_s2=gravity,
-                          limit_force=limit_force)
+    rb = accurate_rebound_rows(column(cases, "mass"), law, v0, tc, steps, gravity, limit_force)
     with np.errstate(divide="ignore", invalid="ignore"):
         flight = rb.overlap_max_m / (np.maximum(rb.e, MIN_COEFFICIENT_RESTITUTION) * v0)
     t_sep = np.where(limit_force, rb.t_end_s + flight, rb.t_end_s)

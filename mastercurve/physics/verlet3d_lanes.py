@@ -1,0 +1,244 @@
+"""The 3-D wall replica of :mod:`mastercurve.physics.verlet3d` for a few cases: one case at a time, in Python floats.
+
+For a handful of cases a NumPy step costs its ~200 calls, not its arithmetic
+(0.3 ms per step for seven cases).  This module runs the same operations of
+:func:`mastercurve.physics.verlet3d.wall_impact` (a sphere on the primitive
+plane ``zplane 0.0``, ``tangential history``, ``limitForce``,
+``tangential_damping``, ``fix gravity``) case by case on Python floats: IEEE
+``+ - * /``, ``abs`` and ``math.sqrt`` (correctly rounded, as ``np.sqrt``) give
+the doubles of the NumPy lanes, and every expression below keeps the order
+and grouping of its NumPy counterpart (named there), so the final state is
+the same to the last bit (``tests/unit/test_verlet3d_lanes.py`` compares the
+two; ``tests/e2e/test_verlet3d.py`` compares with LIGGGHTS).  NumPy's
+``np.where`` lanes that the case does not take are not computed.
+
+The rolling models of :mod:`mastercurve.physics.rolling` (:func:`rolling_torque`)
+and the recorded series are covered.  Not covered (the caller keeps the NumPy
+path): cohesion models, textbook options, sphere pairs, and normal models whose
+per-step coefficients have no entry in :data:`SCALAR_AT_OVERLAP`.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .hertz import SQRT_FIVE_OVER_SIX, hertz_coefficients_3d
+from .rolling import (EPSD_STIFFNESS_FACTOR, ROLLING_INERTIA_FACTOR, cdt_torque, epsd2_torque, epsd3_torque,
+                      epsd_torque)
+
+LANES_MAX_CASES = 16  # more cases than this: one NumPy step costs less than the Python steps of all cases
+
+
+def hertz_coefficients_scalar(youngs_eff, shear_eff, beta, tangential_damping, reff, meff, deltan):
+    """:func:`mastercurve.physics.hertz.hertz_coefficients_3d` of one case (``normal_model_hertz.h:221-238``),
+    the same operations in the same order (``hertz_kn_gamman``, ``hertz_damping``)."""
+    sqrtval = math.sqrt(reff * deltan)
+    sn = 2.0 * youngs_eff * sqrtval
+    kn = 4.0 / 3.0 * youngs_eff * sqrtval
+    gamman = -2.0 * SQRT_FIVE_OVER_SIX * beta * math.sqrt(sn * meff)
+    st = 8.0 * shear_eff * sqrtval
+    gammat = -2.0 * SQRT_FIVE_OVER_SIX * beta * math.sqrt(st * meff) if tangential_damping else 0.0
+    return kn, st, gamman, gammat
+
+
+SCALAR_AT_OVERLAP = {hertz_coefficients_3d: hertz_coefficients_scalar}  # a kernel's at_overlap -> its scalar twin
+ROLLING_KERNELS = {cdt_torque: "cdt", epsd_torque: "epsd", epsd2_torque: "epsd2", epsd3_torque: "epsd3"}
+
+
+def _without_normal(a0, a1, a2, en0, en1, en2):
+    """``a - en (a . en)`` (``physics.rolling._without_normal``)."""
+    d = a0 * en0 + a1 * en1 + a2 * en2
+    return a0 - en0 * d, a1 - en1 * d, a2 - en2 * d
+
+
+def rolling_torque(model, wr, en, kn, kt, fn, deltan, reff, mass, radius, dt, shearupdate, history):
+    """The torque ``M`` of a touching wall contact and the new history: the functions of
+    :mod:`mastercurve.physics.rolling` (``cdt_torque``, ``_spring_torque`` of ``epsd``, ``epsd2``, ``epsd3``)
+    for one case.  ``model``: ``(name, mu_r, eta_r, rollingStiffness, torsionTorque)``."""
+    name, mu, eta, stiffness, torsion = model
+    wr0, wr1, wr2 = wr
+    en0, en1, en2 = en
+    if name == "cdt":
+        wrmag = math.sqrt(wr0 * wr0 + wr1 * wr1 + wr2 * wr2)
+        if wrmag > 0.0:
+            fnc = deltan * kn
+            mf = mu * fnc
+            m = (mf * wr0) / wrmag * reff, (mf * wr1) / wrmag * reff, (mf * wr2) / wrmag * reff
+        else:
+            m = 0.0, 0.0, 0.0
+        return (m if torsion else _without_normal(*m, en0, en1, en2)), history
+    wt = wr if torsion else _without_normal(wr0, wr1, wr2, en0, en1, en2)
+    if name == "epsd2":
+        kr = kt * reff * reff
+    elif name == "epsd":
+        kr = EPSD_STIFFNESS_FACTOR * kn * mu * mu * reff * reff
+    else:
+        kr = stiffness * kn * mu * mu * reff * reff
+    step = dt * kr
+    m0, m1, m2 = history[0] + wt[0] * step, history[1] + wt[1] * step, history[2] + wt[2] * step
+    mag = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+    cap = abs(fn) * reff * mu
+    capped = mag > cap
+    if capped:
+        scale = cap / mag
+        m0, m1, m2 = m0 * scale, m1 * scale, m2 * scale
+    if shearupdate:
+        history = (m0, m1, m2)
+    if name != "epsd2" and not capped:  # the dashpot of epsd and epsd3 below the cap
+        inertia = ROLLING_INERTIA_FACTOR * mass * radius * radius
+        coef = eta * 2 * math.sqrt(inertia * kr)
+        m0, m1, m2 = m0 + coef * wt[0], m1 + coef * wt[1], m2 + coef * wt[2]
+    return (m0, m1, m2), history
+
+
+def _maximum(a, b):
+    """``np.maximum`` of two floats (NaN if either is NaN)."""
+    if a != a or b != b:
+        return math.nan
+    return a if a > b else b  # np.maximum: the second of two equal values (0.0, -0.0)
+
+
+def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, friction, limit_force, gravity,
+              rolling=None, every=None):
+    """One case of ``wall_impact`` (see :func:`mastercurve.physics.verlet3d.wall_impact` for the sources).
+
+    ``x``, ``v``, ``w``: lists of 3 floats (start state); ``consts``: ``(kn, kt, gamman, gammat)`` floats of a
+    normal model constant over the contact, or None with ``at_overlap`` (a :data:`SCALAR_AT_OVERLAP` value) and
+    ``material`` (its ``youngs_eff, shear_eff, beta, tangential_damping``); ``gravity``: the three components of
+    ``fix gravity``'s acceleration, or None; ``rolling``: the rolling model (see :func:`rolling_torque`) or None;
+    ``every``: record the series every that many steps (None: no series).  Returns ``(x, v, w, shear, contact,
+    slip, over, ratio, attractive, series)``, ``series`` a list of ``(x, f, v, omega)`` of steps 0, every, ...
+    (or None).
+    """
+    x0, x1, x2 = x
+    v0, v1, v2 = v
+    w0, w1, w2 = w
+    s0 = s1 = s2 = 0.0
+    hist = (0.0, 0.0, 0.0)  # the rolling model's torque history
+    contact = slip_steps = over = 0
+    ratio_max = 0.0
+    attractive = 0.0
+    dtf = 0.5 * dt  # fix_nve.cpp:86
+    dtfm = dtf / mass  # fix_nve_sphere.cpp:167
+    dtirot = (dtf / 0.4) / (radius * radius * mass)  # :158, :178 (INERTIA)
+    reff = meff = None
+    if consts is not None:
+        kn, kt, gamman, gammat = consts
+    else:
+        reff, meff = radius, mass
+    mgx = mgy = mgz = None
+    if gravity is not None:
+        mgx, mgy, mgz = mass * gravity[0], mass * gravity[1], mass * gravity[2]  # fix_gravity.cpp:344-346
+
+    def forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, shearupdate):
+        """``_wall_forces`` + ``_contact`` of one case: ``(f, t, shear, history, diag increments)``."""
+        pz = x2
+        gap = pz - 0.0 - radius if pz > 0.0 else 0.0 - pz - radius  # primitive_wall_definitions.h:135-140
+        touch = gap <= 0.0
+        deltan = -gap
+        dz = -(0.0 - pz)
+        r = radius - deltan
+        rinv = 1.0 / r if r != 0.0 else (math.inf if not math.copysign(1.0, r) < 0 else -math.inf)
+        en0, en1, en2 = -0.0 * rinv, -0.0 * rinv, dz * rinv
+        cr = radius - 0.5 * deltan
+        diag = None
+        if touch:
+            deltan_n = radius - r
+            vr0, vr1, vr2 = v0 - 0.0, v1 - 0.0, v2 - 0.0
+            vn = vr0 * en0 + vr1 * en1 + vr2 * en2  # _dot
+            vt0, vt1, vt2 = vr0 - vn * en0, vr1 - vn * en1, vr2 - vn * en2
+            wr0, wr1, wr2 = (cr * w0) * rinv, (cr * w1) * rinv, (cr * w2) * rinv
+            vtr0 = vt0 - (dz * wr1 - -0.0 * wr2)  # _cross_sub with d = (-0.0, -0.0, dz)
+            vtr1 = vt1 - (-0.0 * wr2 - dz * wr0)
+            vtr2 = vt2 - (-0.0 * wr0 - -0.0 * wr1)
+            if consts is None:
+                kn_, kt_, gamman_, gammat_ = at_overlap(*material, reff, meff, deltan_n)
+            else:
+                kn_, kt_, gamman_, gammat_ = kn, kt, gamman, gammat
+            fn = kn_ * deltan_n - gamman_ * vn  # normal_force.spring_dashpot_force
+            if limit_force and fn < 0.0:
+                fn = 0.0
+            fn_roll = fn
+            if shearupdate:
+                s0, s1, s2 = s0 + vtr0 * dt, s1 + vtr1 * dt, s2 + vtr2 * dt
+                rsht = s0 * en0 + s1 * en1 + s2 * en2
+                s0, s1, s2 = s0 - rsht * en0, s1 - rsht * en1, s2 - rsht * en2
+            shrmag = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
+            ft0, ft1, ft2 = -(kt_ * s0), -(kt_ * s1), -(kt_ * s2)
+            ft_shear = kt_ * shrmag
+            limit = friction * abs(fn)
+            slip = ft_shear > limit
+            if slip:  # then ft_shear > 0: shrmag != 0 and kt != 0
+                ratio = limit / ft_shear
+                ft0, ft1, ft2 = ft0 * ratio, ft1 * ratio, ft2 * ratio
+                if shearupdate:
+                    s0, s1, s2 = -ft0 / kt_, -ft1 / kt_, -ft2 / kt_
+            else:
+                ft0, ft1, ft2 = ft0 - gammat_ * vtr0, ft1 - gammat_ * vtr1, ft2 - gammat_ * vtr2
+            if shearupdate:
+                ftmag = math.sqrt(ft0 * ft0 + ft1 * ft1 + ft2 * ft2)
+                if limit > 0.0:
+                    rr = ftmag / limit
+                else:
+                    rr = math.inf if ftmag > 0.0 else 0.0
+                diag = (slip, (not slip) and ftmag > limit, rr, ftmag * dt if fn < 0.0 else 0.0)
+        else:
+            fn = 0.0
+            ft0 = ft1 = ft2 = 0.0
+        tor0 = en1 * ft2 - en2 * ft1
+        tor1 = en2 * ft0 - en0 * ft2
+        tor2 = en0 * ft1 - en1 * ft0
+        ncr = -cr
+        t0, t1, t2 = ncr * tor0, ncr * tor1, ncr * tor2
+        if rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
+            m, hist = rolling_torque(rolling, (wr0, wr1, wr2), (en0, en1, en2), kn_, kt_, fn_roll, deltan_n, reff_r,
+                                     mass, radius, dt, shearupdate, hist)
+            t0, t1, t2 = t0 - m[0], t1 - m[1], t2 - m[2]
+        f0, f1, f2 = (0.0 + fn * en0) + ft0, (0.0 + fn * en1) + ft1, (0.0 + fn * en2) + ft2
+        if mgx is not None:
+            f0, f1, f2 = f0 + mgx, f1 + mgy, f2 + mgz
+        return f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag
+
+    reff_r = radius  # the rolling models' reff on a wall
+    f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, _ = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, False)
+    series = None
+    if every is not None:  # step 0: the setup's force at the start state
+        series = [((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2))]
+    flying = above = False
+    for step in range(1, n_steps + 1):
+        v0 += dtfm * f0  # initial_integrate
+        v1 += dtfm * f1
+        v2 += dtfm * f2
+        x0 += dt * v0
+        x1 += dt * v1
+        x2 += dt * v2
+        w0 += dtirot * t0
+        w1 += dtirot * t1
+        w2 += dtirot * t2
+        if flying:  # still out of contact, on the same side of the plane: the same f and t (see below)
+            gap = x2 - 0.0 - radius if x2 > 0.0 else 0.0 - x2 - radius
+            flying = gap > 0.0 and (x2 > 0.0) == above
+        if not flying:
+            f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist,
+                                                                    True)
+            if diag is not None:
+                contact += 1
+                slip_steps += diag[0]
+                over += diag[1]
+                ratio_max = _maximum(ratio_max, diag[2])
+                attractive += diag[3]
+            else:
+                # out of contact the force is 0.0 (+ m g) and the torque zeros whose signs follow en, i.e. the
+                # side of the plane; spring, rolling history and diagnostics stay: nothing to recompute until the
+                # sphere touches or crosses z = 0
+                flying, above = True, x2 > 0.0
+        v0 += dtfm * f0  # final_integrate
+        v1 += dtfm * f1
+        v2 += dtfm * f2
+        w0 += dtirot * t0
+        w1 += dtirot * t1
+        w2 += dtirot * t2
+        if series is not None and step % every == 0:
+            series.append(((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2)))
+    return ((x0, x1, x2), (v0, v1, v2), (w0, w1, w2), (s0, s1, s2), contact, slip_steps, over, ratio_max,
+            attractive, series)
