@@ -3,8 +3,9 @@ spheres head-on (``cohesion_pair.in``), each with a normal law's fragment (``con
 fragment (``contact_cohesion_*.in``).
 
 The caller gives the values of the two fragments (typed deck values only, :func:`mastercurve.io.deck.render`);
-this module renders the three files into ``workdir``, runs LIGGGHTS and reads the final frame (17 digits) and,
-with ``series_every > 0``, the time series.
+this module renders the three files into ``workdir``, runs LIGGGHTS and reads the final frame (17 digits),
+with ``series_every > 0`` the time series, and for the liquid-bridge models each atom's ``surfaceLiquidContent``
+after the run (``liquid.dump``, 17 digits; :func:`liquid_of`).
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from .dump import DumpError, read_frames, read_last_frame
 from .runner import LiggghtsError, run_liggghts
 
 SKELETONS = {"wall": "cohesion_wall.in", "pair": "cohesion_pair.in", "wall_friction": "cohesion_wall_friction.in"}
+LIQUID_SKELETONS = ("wall", "pair")  # the skeletons that write the liquid per atom (liquid_file)
+LIQUID_FILE = "liquid.dump"
 
 
 def run_cohesion_deck(workdir, scene, scene_values, contact_template, contact_values, cohesion_template,
@@ -39,12 +42,29 @@ def run_cohesion_deck(workdir, scene, scene_values, contact_template, contact_va
     (workdir / "cohesion.in").write_text(render(read_template(cohesion_template), cohesion_values))
     values = dict(scene_values, contact_deck=FileName("contact.in"), cohesion_deck=FileName("cohesion.in"),
                   dump_file=FileName("final.dump"), series_file=FileName("series.dump"), series_every=int(series_every))
+    if scene in LIQUID_SKELETONS:
+        values["liquid_file"] = FileName(LIQUID_FILE)
+        (workdir / LIQUID_FILE).unlink(missing_ok=True)  # a dry model writes none: no stale file is read
     deck = workdir / "run.in"
     deck.write_text(render(read_template(SKELETONS[scene]), values))
     log = run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label)
     last = read_last_frame(workdir / "final.dump")
     series = read_frames(workdir / "series.dump") if series_every > 0 else None
     return last, series, log
+
+
+def liquid_of(workdir, n_atoms):
+    """Each atom's ``surfaceLiquidContent`` (by id, ``n_atoms`` of them) from ``workdir/liquid.dump``, or NaN
+    where the model keeps no liquid (sjkr, sjkr2: no file)."""
+    path = Path(workdir) / LIQUID_FILE
+    if not path.exists():
+        return np.full(n_atoms, np.nan)
+    frame = read_last_frame(path)
+    order = np.argsort(frame.columns["id"])
+    values = np.asarray(frame.columns["f_surfaceLiquidContent"], dtype=float)[order]
+    if values.size != n_atoms:
+        raise DumpError(f"{path}: {values.size} atoms, expected {n_atoms}")
+    return values
 
 
 def fragments(row):
@@ -57,7 +77,8 @@ def fragments(row):
 
 
 def run_wall_rows(rows, workdir, binary=None, series_every=0):
-    """LIGGGHTS' final ``(z, vz)`` of each prepared wall row (``models.cohesion_cases``), one deck per row in
+    """LIGGGHTS' final ``(z, vz)`` and liquid ``liquid_i`` (NaN for sjkr, sjkr2) of each prepared wall row
+    (``models.cohesion_cases``), one deck per row in
     ``workdir/row_<k>``; a failed run gives NaN and its error in ``error`` (the other rows are still run)."""
     out = []
     for k in range(len(rows)):
@@ -70,14 +91,17 @@ def run_wall_rows(rows, workdir, binary=None, series_every=0):
         try:
             last, series, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "wall", scene, *fragments(row),
                                                 binary=binary, series_every=series_every, label=f"wall row {k}")
-            out.append({"z": float(last.columns["z"][0]), "vz": float(last.columns["vz"][0]), "error": ""})
+            liquid = liquid_of(Path(workdir) / f"row_{k}", 1)
+            out.append({"z": float(last.columns["z"][0]), "vz": float(last.columns["vz"][0]),
+                        "liquid_i": float(liquid[0]), "error": ""})
         except (LiggghtsError, DumpError) as err:
-            out.append({"z": np.nan, "vz": np.nan, "error": str(err)})
+            out.append({"z": np.nan, "vz": np.nan, "liquid_i": np.nan, "error": str(err)})
     return pd.DataFrame(out)
 
 
 def run_pair_rows(rows, workdir, binary=None, series_every=0):
-    """LIGGGHTS' final ``(x_i, vx_i, x_j, vx_j)`` of each prepared head-on row, as :func:`run_wall_rows`."""
+    """LIGGGHTS' final ``(x_i, vx_i, x_j, vx_j)`` and liquid ``(liquid_i, liquid_j)`` of each prepared head-on row,
+    as :func:`run_wall_rows`."""
     out = []
     for k in range(len(rows)):
         row = rows.iloc[[k]]
@@ -93,9 +117,12 @@ def run_pair_rows(rows, workdir, binary=None, series_every=0):
             ids = last.columns["id"]
             order = np.argsort(ids)
             x, vx = last.columns["x"][order], last.columns["vx"][order]
-            out.append({"x_i": float(x[0]), "vx_i": float(vx[0]), "x_j": float(x[1]), "vx_j": float(vx[1]), "error": ""})
+            liquid = liquid_of(Path(workdir) / f"row_{k}", 2)
+            out.append({"x_i": float(x[0]), "vx_i": float(vx[0]), "x_j": float(x[1]), "vx_j": float(vx[1]),
+                        "liquid_i": float(liquid[0]), "liquid_j": float(liquid[1]), "error": ""})
         except (LiggghtsError, DumpError) as err:
-            out.append({"x_i": np.nan, "vx_i": np.nan, "x_j": np.nan, "vx_j": np.nan, "error": str(err)})
+            out.append({"x_i": np.nan, "vx_i": np.nan, "x_j": np.nan, "vx_j": np.nan, "liquid_i": np.nan,
+                        "liquid_j": np.nan, "error": str(err)})
     return pd.DataFrame(out)
 
 
@@ -126,3 +153,23 @@ def run_wall_friction_rows(rows, workdir, binary=None):
         except (LiggghtsError, DumpError) as err:
             out.append({"x": np.nan, "z": np.nan, "vx": np.nan, "vz": np.nan, "omegay": np.nan, "error": str(err)})
     return pd.DataFrame(out)
+
+
+def run_scene_rows(rows, workdir, binary=None):
+    """LIGGGHTS' final state of plan rows of the scenes ``cohesion_wall`` / ``cohesion_pair``
+    (:mod:`mastercurve.models.cohesion_scenes`): ``case_id``, the scene's state columns and ``error`` (a failed run
+    gives NaN and its message; the other rows are still run), one deck per row in ``workdir/case_<id>``."""
+    from ..models.cohesion_scenes import is_pair, scene_of
+
+    rows = rows.reset_index(drop=True)
+    scene = scene_of(rows)
+    parts = []
+    for k in range(len(rows)):
+        one = rows.iloc[[k]]
+        case = int(one["case_id"].iat[0])
+        run = run_pair_rows if is_pair(one) else run_wall_rows
+        out = run(one, Path(workdir) / f"case_{case}", binary=binary)
+        out.insert(0, "case_id", case)
+        parts.append(out)
+    states = pd.concat(parts, ignore_index=True)
+    return states[["case_id", *scene.state_columns, "error"]]

@@ -14,13 +14,14 @@ the config schema.
 
 from __future__ import annotations
 
-from . import oblique, pair, rolling, wall
+from . import cohesion_scenes, oblique, pair, rolling, wall
 from .base import ContactLaw, LawInputError, Scene, TangentialLaw  # noqa: F401 (the contracts)
 from .slots import SLOTS, Slot, slot_of_keyword  # noqa: F401 (the slots)
 
 LAWS = SLOTS["normal"].models
 TANGENTIAL_LAWS = SLOTS["tangential"].models  # LIGGGHTS' `tangential <name>`
-SCENES = {scene.name: scene for scene in wall.SCENES + pair.SCENES + oblique.SCENES + rolling.SCENES}
+SCENES = {scene.name: scene for scene in wall.SCENES + pair.SCENES + oblique.SCENES + rolling.SCENES
+          + cohesion_scenes.SCENES}
 ROLLING_LAWS = SLOTS["rolling_friction"].models  # LIGGGHTS' `rolling_friction <name>`
 REPLICA_3D_LAWS = tuple(name for name, law in LAWS.items() if law.replica_3d is not None)  # 3-D replica's laws
 DEFAULT_LAW = "hooke/stiffness"  # a config group without `model`
