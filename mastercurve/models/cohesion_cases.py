@@ -19,9 +19,11 @@ from ..physics.cohesion import Cohesion3D, WallCohesion1D
 from ..physics.effective import effective_mass_kg, effective_radius_m
 from ..physics.integrator import liggghts_verlet
 from ..physics.linear import sphere_mass_kg
-from . import LAWS
+from .slots import SLOTS
 from .base import LawInputError, column
 from .cohesion import MODELS as COHESION_MODELS
+
+LAWS = SLOTS["normal"].models  # the normal slot (models.LAWS), read from the slots: no import cycle with models
 
 
 def prepared(rows, pair=False):

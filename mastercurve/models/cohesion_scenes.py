@@ -85,8 +85,7 @@ def reference_outcomes(rows, rtol=1e-10):
     """The DP5 reference :class:`~mastercurve.physics.cohesion_reference.Outcome` of each prepared row (no gravity
     on pairs; a wall row's ``gravity`` enters)."""
     from ..physics.cohesion_reference import CohesiveImpact, impact
-    from . import LAWS
-    from .cohesion_cases import cohesion_law
+    from .cohesion_cases import LAWS, cohesion_law
 
     out = []
     pair = is_pair(rows)

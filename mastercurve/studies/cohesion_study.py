@@ -16,7 +16,8 @@ Through the scenes ``cohesion_wall`` and ``cohesion_pair`` (:mod:`mastercurve.mo
 
 LIGGGHTS' sticking speed at a time step (:func:`liggghts_sticking_speed`): bisection in ``log v`` on real runs of
 one deck each (``dt`` fixed: the contact time at the reference's sticking speed over the steps per contact; a run
-lasts :data:`STICK_RUN_CONTACTS` contact times after the approach), a run counting as *left* when the scene's
+lasts :data:`STICK_RUN_CONTACTS` contact times after the approach, and :data:`STICK_RUN_REACHES` times
+``reach / v`` more for a bridge), a run counting as *left* when the scene's
 observables say so at its end (off the wall and moving away; a pair apart beyond its bridge's reach and
 separating).  Its result is the bracket ``[stuck, left]`` of speeds LIGGGHTS was run at, relative width
 ``speed_rtol``.
@@ -43,6 +44,7 @@ from ..physics.effective import effective_youngs_modulus_Pa
 REQUIRED = ("sphere", "wall", "partner_diameter_ratio", "energy_density_J_per_m3", "capillary", "impacts", "sticking",
             "convergence", "master")
 STICK_RUN_CONTACTS = 20.0  # a sticking run lasts the approach plus this many contact times
+STICK_RUN_REACHES = 50.0  # plus this many times the bridge's reach over the impact speed (pairs with a bridge)
 REFERENCE_RTOL = 1e-8  # DP5 tolerance of the references (e moves by 4.9e-7 from rtol 1e-8 to 1e-12, docs/cohesion.md)
 REFERENCE_SPEED_RTOL = 1e-7  # relative width of the reference's bisection bracket
 REFERENCE_BRACKET_M_PER_S = (1e-4, 5.0)  # the reference's bisection starts from this bracket
@@ -204,8 +206,9 @@ def _sticking_runs(row, dt, speeds, workdir, binary):
 
 
 def plan_rows_fixed(rows):
-    """Plan rows of a sticking bisection: the scene's start but a run of :data:`STICK_RUN_CONTACTS` contact times
-    after the approach (the reference's end of impact grows without bound at the sticking speed)."""
+    """Plan rows of a sticking search: the scene's start but a run of :data:`STICK_RUN_CONTACTS` contact times
+    and :data:`STICK_RUN_REACHES` bridge crossings at the impact speed after the approach (near the sticking
+    speed the body leaves ever more slowly: a run that ends with it still inside its reach counts it stuck)."""
     rows = pd.DataFrame(rows).reset_index(drop=True)
     pair = "diameter_j" in rows
     plan = prepared(rows, pair=pair)
@@ -213,7 +216,10 @@ def plan_rows_fixed(rows):
 
     v, dt = plan["impact_speed"].to_numpy(float), plan["dt"].to_numpy(float)
     plan["gap0"] = reach_m(plan) + START_STEPS * v * dt
-    n = np.ceil((plan["gap0"] / v + STICK_RUN_CONTACTS * plan["t_contact"]) / dt).to_numpy().astype(np.int64)
+    # the bridge: near the sticking speed a pair crawls through it; the run allows that many crossings at v
+    reach = reach_m(plan)
+    t_run = plan["gap0"] / v + STICK_RUN_CONTACTS * plan["t_contact"] + STICK_RUN_REACHES * reach / v
+    n = np.ceil(t_run / dt).to_numpy().astype(np.int64)
     plan["n_steps"], plan["t_run"] = n, n * dt
     plan["case_id"] = np.arange(len(plan), dtype=np.int64)
     return plan
@@ -284,8 +290,8 @@ def sticking_table(config, workdir, binary=None):
     spc = float(block["steps_per_contact"])
     out = []
     for name in block["models"]:
-        for k in block["energy_densities_J_per_m3"]:
-            for e in block["restitutions"]:
+        for k in map(float, block["energy_densities_J_per_m3"]):
+            for e in map(float, block["restitutions"]):
                 row = dict(base_row(config, "hertz", False), **cohesion_columns(config, name))
                 row.update(cohesion_energy_density=float(k), e_requested=float(e), impact_speed=1.0)
                 v_ref = reference_sticking_speed(row)
@@ -372,7 +378,7 @@ def master_table(config):
     out = []
     for k_mat, (y, rho, d, k) in enumerate(block["materials"]):
         for name in block["models"]:
-            for e in block["restitutions"]:
+            for e in map(float, block["restitutions"]):
                 row = dict(base_row(config, "hertz", False), **cohesion_columns(config, name))
                 row.update(youngs_modulus=float(y), rho=float(rho), diameter=float(d), cohesion_energy_density=float(k),
                            e_requested=float(e), impact_speed=1.0)
