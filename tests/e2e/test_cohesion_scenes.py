@@ -79,5 +79,5 @@ def test_liggghts_sticking_speed_bracket(tmp_path):
     left = COHESION_WALL.observables(plan, COHESION_WALL.replica(plan))["left"]
     assert left.tolist() == [False, True]
     # first order at 25 steps per contact: LIGGGHTS' sticking speed is within 5 % of the reference's (measured
-    # 2.2 %, results/cohesion_convergence.csv; the bound says which side of the order of magnitude it is)
+    # 1.9 %, results/cohesion_convergence.csv; the bound says which side of the order of magnitude it is)
     assert abs(np.sqrt(lo * hi) / v_ref - 1.0) < 0.05
