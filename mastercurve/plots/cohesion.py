@@ -66,23 +66,25 @@ def plot_master(master, collapse, path):
 
 
 def plot_convergence(convergence, orders, path):
-    """``|v_stick LIGGGHTS / v_stick reference - 1|`` against steps per contact, per case, with the measured order
-    in the legend and a first-order slope for the eye."""
+    """``|v_stick LIGGGHTS / v_stick reference - 1|`` against steps per contact, per case, with the fitted order
+    in the legend (and whether the error changes sign, where a fitted order means little) and a first-order
+    slope for the eye."""
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     for (scene, model, name), part in convergence.groupby(["scene", "model", "cohesion"], sort=False):
         part = part.sort_values("steps_per_contact")
         o = orders[(orders["scene"] == scene) & (orders["model"] == model) & (orders["cohesion"] == name)]
         p = float(o["order"].iloc[0]) if len(o) else np.nan
+        note = "" if len(o) and bool(o["one_sign"].iloc[0]) else " (error changes sign)"
         ax.loglog(part["steps_per_contact"], np.abs(part["relative_error"]), "-" + MARKERS.get(name, "o"),
                   color=COLOURS.get(name), fillstyle="none" if scene.endswith("pair") else "full",
-                  label=f"{scene.replace('cohesion_', '')} {model} + {name.split('/')[0]}: order {p:.2f}")
+                  label=f"{scene.replace('cohesion_', '')} {model} + {name.split('/')[0]}: fitted order {p:.2f}{note}")
     n = np.array(sorted(convergence["steps_per_contact"].unique()), float)
     if n.size:
         top = float(np.abs(convergence["relative_error"]).max())
         ax.loglog(n, top * n[0] / n, "k:", lw=0.8, label="first order")
     ax.set_xlabel("steps per contact (contact time at the sticking speed / dt)")
     ax.set_ylabel("|v_stick LIGGGHTS / v_stick reference - 1|")
-    ax.set_title("LIGGGHTS' sticking speed against the DP5 reference")
+    ax.set_title("LIGGGHTS' sticking speed against the DP5 reference (sjkr under sjkr2)")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
