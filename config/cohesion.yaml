@@ -7,15 +7,15 @@
 sphere:
   diameter_m: 0.001
   density_kg_per_m3: 2500
-  youngs_Pa: 5.0e7
+  youngs_Pa: 5.0e+7
   poisson: 0.3
   restitution: 0.5            # coefficientRestitution (the normal law's damping)
   characteristic_velocity_m_per_s: 1.0   # model hooke's kn is Hertz's at this speed
 wall:
-  youngs_Pa: 7.0e10
+  youngs_Pa: 7.0e+10
   poisson: 0.3
 partner_diameter_ratio: 0.7   # cohesion_pair: sphere j is this much smaller (easo moves liquid between unequal spheres)
-energy_density_J_per_m3: 3.0e5   # cohesionEnergyDensity of sjkr, sjkr2
+energy_density_J_per_m3: 3.0e+5   # cohesionEnergyDensity of sjkr, sjkr2
 capillary:                    # easo and washino (config keys of models.cohesion._capillary)
   surface_tension: 0.072
   contact_angle: 20.0
@@ -34,7 +34,7 @@ impacts:                      # e against the impact speed, LIGGGHTS against its
     speeds_m_per_s: [0.05, 0.2, 0.5, 1.0, 2.0]
 sticking:                     # the sticking speed against the cohesion energy density and e (hertz on a wall)
   models: [sjkr, sjkr2]
-  energy_densities_J_per_m3: [1.0e5, 3.0e5, 1.0e6]
+  energy_densities_J_per_m3: [1.0e+5, 3.0e+5, 1.0e+6]
   restitutions: [0.3, 0.5, 0.8]
   steps_per_contact: 100      # LIGGGHTS' sticking speed at this many steps per contact (search on its runs)
   speed_rtol: 1.0e-4          # to this relative width (its error there is about 5e-3)
@@ -51,7 +51,7 @@ master:                       # the cohesive master curve: e against v / v_stick
   restitutions: [0.3, 0.5, 0.8]
   speeds_over_sticking: [1.05, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0]
   materials:                  # youngs_Pa, density_kg_per_m3, diameter_m, energy_density_J_per_m3
-    - [5.0e7, 2500, 0.001, 3.0e5]
-    - [5.0e7, 2500, 0.004, 3.0e5]
-    - [5.0e7, 1000, 0.001, 1.0e6]
-    - [1.0e7, 7800, 0.002, 3.0e5]
+    - [5.0e+7, 2500, 0.001, 3.0e+5]
+    - [5.0e+7, 2500, 0.004, 3.0e+5]
+    - [5.0e+7, 1000, 0.001, 1.0e+6]
+    - [1.0e+7, 7800, 0.002, 3.0e+5]
