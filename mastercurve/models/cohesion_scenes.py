@@ -3,8 +3,8 @@ spheres head on), run until the bodies are apart or trapped, the liquid-bridge m
 
 A row (a plan row of these scenes) names the normal law (``model``: ``hooke``, ``hertz``, ...) and the cohesion
 model (``cohesion``: a key of the cohesion slot) with their keys, the sphere (``rho``, ``diameter``; a pair also
-``rho_j``, ``diameter_j``), ``impact_speed`` (towards the contact), ``gap0`` (the start gap; NaN or absent: :data:`START_STEPS` steps of the
-approach outside the reach), ``gravity`` (wall;
+``rho_j``, ``diameter_j``), ``impact_speed`` (towards the contact), ``gap0`` (the start gap; NaN or absent:
+:data:`START_STEPS` steps of the approach outside the reach), ``gravity`` (wall;
 0 for a pair) and ``limit_force``, and either ``dt`` or ``steps_per_contact`` (``dt`` = the normal law's contact
 time ``t_contact`` over it).  :func:`plan_rows` completes them (``mass``, ``radius`` = ``m*``, ``R*``, the law's
 columns, ``dt``, ``t_run``, ``n_steps``) through the scene's ``start``.

@@ -53,8 +53,8 @@ def lent_volumes_1000(model, radius_i_m, radius_j_m, liquid_i, liquid_j, bond_fr
 
 
 def liquid_flux_per_s(radius_m, share_1000, lent_1000, dt_s):
-    """``liquidFlux += invdt*(share - lent) / (1333.333333*M_PI*r*r*r)`` (easo ``:464``, ``:467``; washino ``:517``, ``:520``) on a
-    flux reset to 0: the content's rate in the step of the break."""
+    """``liquidFlux += invdt*(share - lent) / (1333.333333*M_PI*r*r*r)`` (easo ``:464``, ``:467``; washino
+    ``:517``, ``:520``) on a flux reset to 0: the content's rate in the step of the break."""
     invdt = 1.0 / dt_s
     return 0.0 + invdt * (share_1000 - lent_1000) / (FOUR_THIRDS_1000 * M_PI * radius_m * radius_m * radius_m)
 

@@ -273,8 +273,8 @@ def dt_at(row, speed, steps_per_contact):
 
 
 def velocity_scale(row):
-    """``v* = sqrt(kc d^2 / m)`` of hertz + sjkr2 (:func:`mastercurve.physics.cohesion.hertz_sjkr2_velocity_scale_m_per_s`)
-    of a wall row: ``v_stick = v* f(e)``, ``v*`` scaling as ``k^(5/2) / (Y*^2 sqrt(rho))``."""
+    """``v* = sqrt(kc d^2 / m)`` of hertz + sjkr2
+    (:func:`mastercurve.physics.cohesion.hertz_sjkr2_velocity_scale_m_per_s`) of a wall row: ``v_stick = v* f(e)``, ``v*`` scaling as ``k^(5/2) / (Y*^2 sqrt(rho))``."""
     r = 0.5 * float(row["diameter"])
     y = effective_youngs_modulus_Pa(row["youngs_modulus"], row["poisson_ratio"], row["youngs_modulus_wall"],
                                     row["poisson_ratio_wall"])
