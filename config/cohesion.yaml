@@ -39,10 +39,11 @@ sticking:                     # the sticking speed against the cohesion energy d
   steps_per_contact: 100      # LIGGGHTS' sticking speed at this many steps per contact (search on its runs)
   speed_rtol: 1.0e-4          # to this relative width (its error there is about 5e-3)
 convergence:                  # steps per contact against the relative error of LIGGGHTS' sticking speed
+                              # (a case's own steps_per_contact replaces the list)
   steps_per_contact: [25, 50, 100, 200, 400]
   cases:
-    - {scene: wall, model: hertz, cohesion: sjkr}
-    - {scene: wall, model: hertz, cohesion: sjkr2}
+    - {scene: wall, model: hertz, cohesion: sjkr, steps_per_contact: [25, 50, 100, 200, 400, 800, 1600, 3200]}
+    - {scene: wall, model: hertz, cohesion: sjkr2, steps_per_contact: [25, 50, 100, 200, 400, 800, 1600, 3200]}
     - {scene: wall, model: hertz, cohesion: easo/capillary/viscous}
     - {scene: pair, model: hertz, cohesion: easo/capillary/viscous}
     - {scene: pair, model: hertz, cohesion: washino/capillary/viscous}

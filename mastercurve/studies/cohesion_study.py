@@ -326,14 +326,14 @@ def convergence_row(config, case):
 
 
 def convergence_table(config, workdir, binary=None):
-    """``results/cohesion_convergence.csv``: per case and steps per contact, LIGGGHTS' sticking speed (bracket),
-    the reference's and the relative error."""
+    """``results/cohesion_convergence.csv``: per case and steps per contact (the case's own ``steps_per_contact``
+    or the block's), LIGGGHTS' sticking speed (bracket), the reference's and the relative error."""
     out = []
     for case in config["convergence"]["cases"]:
         row = convergence_row(config, case)
         v_ref = reference_sticking_speed(row)
         label = f"{case['scene']}_{case['model']}_{case['cohesion'].split('/')[0]}"
-        for spc in config["convergence"]["steps_per_contact"]:
+        for spc in case.get("steps_per_contact", config["convergence"]["steps_per_contact"]):
             dt = dt_at(row, v_ref, spc)
             lo, hi, runs = liggghts_sticking_speed(row, dt, v_ref, Path(workdir) / label / f"spc{spc:g}", binary)
             v = math.sqrt(lo * hi)
