@@ -166,6 +166,8 @@ def accurate_rebound(mass_kg, law, impact_speed_m_per_s, dt_s, *, contact_time_s
     max_steps = np.ceil(_MAX_CONTACT_TIMES * tc / dt).astype(np.int64)
     if n <= LANES_MAX_CASES and type(law) is HertzDamped:
         return _hertz_lanes(m, law, v0, dt, g_all, lf_all if per_case else limit_force, max_steps)
+    if type(law) is HertzDamped:
+        return _hertz_batch(m, law, v0, dt, g_all, lf_all if per_case else limit_force, max_steps)
     alive = np.arange(n)
     x, v, t = np.zeros(n), v0.copy(), np.zeros(n)
     om = np.zeros(n)  # the largest overlap of the alive cases so far
@@ -270,30 +272,31 @@ def _hertz_lane(k, c, a, m, g, v0, h, max_steps, by_force):
     without SIMD kernels (``tests/unit/test_accurate_lanes.py`` compares both paths).
     """
     half, sixth, half_m, mg, k04 = 0.5 * h, h / 6.0, 0.5 * m, m * g, 0.4 * k
-
-    def force(x, v):
-        xp = x if (x > 0.0 or x != x) else 0.0
-        return k * xp * math.sqrt(xp) + c * xp ** a * v
-
+    sqrt = math.sqrt
+    # F(x, v) = k xp sqrt(xp) + c xp^a v, xp = max(x, 0), written out at each stage (no call per evaluation)
     x, v, t, om = 0.0, v0, 0.0, 0.0
-    f1 = force(x, v)
+    f1 = k * 0.0 * sqrt(0.0) + c * 0.0 ** a * v
     step = 0
     while True:
         a1 = g - f1 / m
         x2, v2 = x + half * v, v + half * a1
-        a2 = g - force(x2, v2) / m
+        xp = x2 if (x2 > 0.0 or x2 != x2) else 0.0
+        a2 = g - (k * xp * sqrt(xp) + c * xp ** a * v2) / m
         x3, v3 = x + half * v2, v + half * a2
-        a3 = g - force(x3, v3) / m
+        xp = x3 if (x3 > 0.0 or x3 != x3) else 0.0
+        a3 = g - (k * xp * sqrt(xp) + c * xp ** a * v3) / m
         x4, v4 = x + h * v3, v + h * a3
-        a4 = g - force(x4, v4) / m
+        xp = x4 if (x4 > 0.0 or x4 != x4) else 0.0
+        a4 = g - (k * xp * sqrt(xp) + c * xp ** a * v4) / m
         x_new = x + sixth * (v + 2.0 * v2 + 2.0 * v3 + v4)
         v_new = v + sixth * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
         step += 1
         om = om if (om > x_new or om != om) else x_new  # np.maximum(om, x_new)
-        f1 = force(x_new, v_new)
-        ended = (f1 if by_force else x_new) <= 0.0
         xp = x_new if (x_new > 0.0 or x_new != x_new) else 0.0
-        energy = half_m * v_new * v_new + k04 * xp * xp * math.sqrt(xp) - mg * x_new
+        root = sqrt(xp)
+        f1 = k * xp * root + c * xp ** a * v_new
+        ended = (f1 if by_force else x_new) <= 0.0
+        energy = half_m * v_new * v_new + k04 * xp * xp * root - mg * x_new
         if ended or energy < 0.0 or step >= max_steps:
             return step, x, v, t, om, ended
         t = t + h
@@ -322,3 +325,82 @@ def _hertz_lanes(m, law, v0, dt, g, limit_force, max_steps):
             evaluations += 4 * (_EVENT_ITERATIONS + 2)
     return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
                            overlap_max_m=overlap_max)
+
+
+def _hertz_batch(m, law, v0, dt, g_all, limit_force, max_steps):
+    """:func:`accurate_rebound` of many :class:`~mastercurve.physics.laws.HertzDamped` cases in NumPy lanes: the
+    step loop of the generic law with the Hertz force written out, so fewer array operations per step.
+
+    The same operations in the same order on every element as the generic loop (``_rk4``, ``HertzDamped.force``
+    and ``elastic_potential``), so the same doubles: a Python float in an operation is replaced by an array of it
+    (the same elementwise function), ``F(x, v)`` of a step's end is computed once and serves the contact-end test,
+    the energy (its ``max(x, 0)`` and ``sqrt``) and the next step's first stage, where the generic loop computes
+    the same values again (``tests/unit/test_accurate_lanes.py`` compares both loops, tolerance 0).
+    """
+    n = m.size
+    per_case = np.ndim(limit_force) > 0
+    lf_all = np.broadcast_to(np.asarray(limit_force, dtype=bool), (n,))
+    e, t_end, leaves = np.zeros(n), np.full(n, np.inf), np.zeros(n, dtype=bool)
+    steps, overlap_max = np.zeros(n, dtype=np.int64), np.zeros(n)
+    k_all, c_all, a_all = law
+    alive = np.arange(n)
+    x, v, t, om = np.zeros(n), v0.copy(), np.zeros(n), np.zeros(n)
+    evaluations = 0
+    step = 0
+    taken = False
+    f1 = None
+    while alive.size:
+        if not taken:  # the alive cases' parameters, taken again only when cases finish
+            k, c, a = k_all[alive], c_all[alive], a_all[alive]
+            mm, hh, g, ms = m[alive], dt[alive], g_all[alive], max_steps[alive]
+            half, sixth, half_m, mg, k04 = 0.5 * hh, hh / 6.0, 0.5 * mm, mm * g, 0.4 * k
+            zero, two = np.zeros(alive.size), np.full(alive.size, 2.0)
+            lf = lf_all[alive]
+            ms_min = int(ms.min())
+            taken = True
+            if f1 is None:
+                xp = np.maximum(x, zero)
+                f1 = k * xp * np.sqrt(xp) + c * xp ** a * v
+        # one RK4 step (_rk4): a = g - F / m at each stage
+        a1 = g - f1 / mm
+        x2, v2 = x + half * v, v + half * a1
+        xp = np.maximum(x2, zero)
+        a2 = g - (k * xp * np.sqrt(xp) + c * xp ** a * v2) / mm
+        x3, v3 = x + half * v2, v + half * a2
+        xp = np.maximum(x3, zero)
+        a3 = g - (k * xp * np.sqrt(xp) + c * xp ** a * v3) / mm
+        x4, v4 = x + hh * v3, v + hh * a3
+        xp = np.maximum(x4, zero)
+        a4 = g - (k * xp * np.sqrt(xp) + c * xp ** a * v4) / mm
+        x_new = x + sixth * (v + two * v2 + two * v3 + v4)
+        v_new = v + sixth * (a1 + two * a2 + two * a3 + a4)
+        evaluations += 4 * alive.size
+        step += 1
+        om = np.maximum(om, x_new)
+        xp = np.maximum(x_new, zero)
+        root = np.sqrt(xp)
+        f1 = k * xp * root + c * xp ** a * v_new
+        ended = np.less_equal(np.where(lf, f1, x_new) if per_case else (f1 if limit_force else x_new), zero)
+        energy = half_m * v_new * v_new + k04 * xp * xp * root - mg * x_new
+        low = np.less(energy, zero)
+        if step >= ms_min:
+            low |= step >= ms
+        done = ended | low  # ended, or stuck (not ended, energy < 0 or out of steps)
+        if done.any():
+            if ended.any():
+                idx = np.flatnonzero(ended)
+                cases = alive[idx]
+                e[cases], leaves[cases], t_end[cases] = _contact_end(
+                    HertzDamped(k[idx], c[idx], a[idx]), mm[idx], g[idx], x[idx], v[idx], hh[idx],
+                    lf[idx] if per_case else limit_force, v0[cases], t[idx])
+                evaluations += 4 * (_EVENT_ITERATIONS + 2) * idx.size
+            t = t + hh
+            steps[alive[done]] = step
+            overlap_max[alive[done]] = om[done]
+            keep = ~done
+            alive, x, v, t, om, f1 = alive[keep], x_new[keep], v_new[keep], t[keep], om[keep], f1[keep]
+            taken = False
+        else:
+            x, v, t = x_new, v_new, t + hh
+    return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
+                          overlap_max_m=overlap_max)

@@ -1,6 +1,6 @@
-"""The RK4 reference's Python-float lanes (physics.accurate._hertz_lanes, a few Hertz cases) give the doubles of
-its NumPy lanes: tolerance 0, every field, with and without limitForce, gravity that leaves some spheres stuck,
-both dashpot exponents."""
+"""The RK4 reference's Python-float lanes (physics.accurate._hertz_lanes, a few Hertz cases) and its NumPy lanes
+with the Hertz force written out (_hertz_batch) give the doubles of its generic NumPy loop: tolerance 0, every field,
+with and without limitForce, gravity that leaves some spheres stuck, both dashpot exponents."""
 
 import numpy as np
 
@@ -43,3 +43,27 @@ def test_lanes_give_the_numpy_lanes(monkeypatch):
             per_case = A.accurate_rebound(*args, contact_time_s=tc, gravity_m_per_s2=g,
                                           limit_force=np.full(m.size, crit))
             assert all(np.array_equal(x, y) for x, y in zip(one, per_case))
+
+
+class _AnyLaw(HertzDamped):
+    """The Hertz law under another type: ``accurate_rebound`` runs it in its generic loop (law.force)."""
+
+    __slots__ = ()
+
+
+def test_hertz_batch_gives_the_generic_loop(monkeypatch):
+    # _hertz_batch (the Hertz force written out) against the generic loop: tolerance 0, every field
+    m, law, v0, tc, g, lf = _cases()
+    monkeypatch.setattr(A, "LANES_MAX_CASES", 0)
+    outcomes = set()
+    for steps in (50.0, 400.0):
+        for crit in (lf, False, True):
+            kw = dict(contact_time_s=tc, gravity_m_per_s2=g, limit_force=crit)
+            batch = A.accurate_rebound(m, law, v0, tc / steps, **kw)
+            generic = A.accurate_rebound(m, _AnyLaw(*law), v0, tc / steps, **kw)
+            outcomes.update(zip(batch.leaves.tolist(), np.isinf(batch.t_end_s).tolist()))
+            for name, x, y in zip(batch._fields, batch, generic):
+                assert np.array_equal(np.asarray(x), np.asarray(y)), name
+                if np.asarray(x).dtype.kind == "f":
+                    assert np.array_equal(np.signbit(x), np.signbit(y)), name
+    assert {(True, False), (False, True)} <= outcomes  # the cases cover leaving and sticking
