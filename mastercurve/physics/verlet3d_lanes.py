@@ -122,10 +122,18 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
     dtfm = dtf / mass  # fix_nve_sphere.cpp:167
     dtirot = (dtf / 0.4) / (radius * radius * mass)  # :158, :178 (INERTIA)
     reff = meff = None
+    hertz = None
     if consts is not None:
         kn, kt, gamman, gammat = consts
     else:
         reff, meff = radius, mass
+        if at_overlap is hertz_coefficients_scalar:
+            # the left-hand factors of its products, in its order: 2.0 * Y, 4.0 / 3.0 * Y, -2.0 * S * beta, 8.0 * G
+            youngs_eff, shear_eff, beta, tangential_damping = material
+            hertz = True
+            sn2, kn43 = 2.0 * youngs_eff, 4.0 / 3.0 * youngs_eff
+            gn_factor = gt_factor = -2.0 * SQRT_FIVE_OVER_SIX * beta
+            st8 = 8.0 * shear_eff
     mgx = mgy = mgz = None
     if gravity is not None:
         mgx, mgy, mgz = mass * gravity[0], mass * gravity[1], mass * gravity[2]  # fix_gravity.cpp:344-346
@@ -151,7 +159,14 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
             vtr0 = vt0 - (dz * wr1 - -0.0 * wr2)  # _cross_sub with d = (-0.0, -0.0, dz)
             vtr1 = vt1 - (-0.0 * wr2 - dz * wr0)
             vtr2 = vt2 - (-0.0 * wr0 - -0.0 * wr1)
-            if consts is None:
+            if hertz is not None:  # hertz_coefficients_scalar written out, its constant factors taken once
+                sqrtval = math.sqrt(reff * deltan_n)
+                kn_ = kn43 * sqrtval
+                gamman_ = gn_factor * math.sqrt((sn2 * sqrtval) * meff)
+                st = st8 * sqrtval
+                kt_ = st
+                gammat_ = gt_factor * math.sqrt(st * meff) if tangential_damping else 0.0
+            elif consts is None:
                 kn_, kt_, gamman_, gammat_ = at_overlap(*material, reff, meff, deltan_n)
             else:
                 kn_, kt_, gamman_, gammat_ = kn, kt, gamman, gammat
@@ -190,7 +205,23 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         tor2 = en0 * ft1 - en1 * ft0
         ncr = -cr
         t0, t1, t2 = ncr * tor0, ncr * tor1, ncr * tor2
-        if rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
+        if epsd2 and touch:  # rolling_torque of epsd2 written out (the same operations in the same order)
+            if roll_torsion:
+                q0, q1, q2 = wr0, wr1, wr2
+            else:
+                d = wr0 * en0 + wr1 * en1 + wr2 * en2
+                q0, q1, q2 = wr0 - en0 * d, wr1 - en1 * d, wr2 - en2 * d
+            step_r = dt * (kt_ * reff_r * reff_r)
+            m0, m1, m2 = hist[0] + q0 * step_r, hist[1] + q1 * step_r, hist[2] + q2 * step_r
+            mag = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+            cap = abs(fn_roll) * reff_r * roll_mu
+            if mag > cap:
+                scale = cap / mag
+                m0, m1, m2 = m0 * scale, m1 * scale, m2 * scale
+            if shearupdate:
+                hist = (m0, m1, m2)
+            t0, t1, t2 = t0 - m0, t1 - m1, t2 - m2
+        elif rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
             m, hist = rolling_torque(rolling, (wr0, wr1, wr2), (en0, en1, en2), kn_, kt_, fn_roll, deltan_n, reff_r,
                                      mass, radius, dt, shearupdate, hist)
             t0, t1, t2 = t0 - m[0], t1 - m[1], t2 - m[2]
@@ -200,6 +231,9 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         return f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag
 
     reff_r = radius  # the rolling models' reff on a wall
+    epsd2 = rolling is not None and rolling[0] == "epsd2"
+    if epsd2:
+        roll_mu, roll_torsion = rolling[1], rolling[4]
     f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, _ = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, False)
     series = None
     if every is not None:  # step 0: the setup's force at the start state
