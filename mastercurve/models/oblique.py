@@ -156,7 +156,10 @@ def _wall_peaks(rows, x, f):
 
 
 def _frames_array(frames, name_axes, atoms):
-    return np.stack([np.column_stack([fr.columns[c][atoms] for c in name_axes]) for fr in frames])
+    """Frames ``(k, n, len(name_axes))`` of the columns name_axes of the atoms ``atoms`` (a copy of the dump's doubles,
+    C-ordered): one array per column, not per frame."""
+    return np.ascontiguousarray(np.stack([np.array([fr.columns[c] for fr in frames])[:, atoms] for c in name_axes],
+                                         axis=-1))
 
 
 def wall_series(rows, frames):

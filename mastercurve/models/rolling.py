@@ -229,7 +229,10 @@ def after_stop(rows, summary):
 
 
 def _frames_array(frames, names, atoms):
-    return np.stack([np.column_stack([fr.columns[c][atoms] for c in names]) for fr in frames])
+    """Frames ``(k, n, len(names))`` of the columns names of the atoms ``atoms`` (a copy of the dump's doubles,
+    C-ordered): one array per column, not per frame."""
+    return np.ascontiguousarray(np.stack([np.array([fr.columns[c] for fr in frames])[:, atoms] for c in names],
+                                         axis=-1))
 
 
 def rocking_summary(t_s, omega_rad_per_s):
