@@ -304,8 +304,8 @@ def _hertz_lane(k, c, a, m, g, v0, h, max_steps, by_force):
 
 
 def _hertz_lanes(m, law, v0, dt, g, limit_force, max_steps):
-    """:func:`accurate_rebound` of a few Hertz cases, one at a time (:func:`_hertz_lane`), each contact end
-    located by the NumPy code of the batch (:func:`_contact_end`)."""
+    """:func:`accurate_rebound` of a few Hertz cases, one at a time (:func:`_hertz_lane`), the contact ends
+    located by the NumPy code of the batch (:func:`_contact_end`), all in one call."""
     n = m.size
     lf = np.broadcast_to(np.asarray(limit_force, dtype=bool), (n,))
     e, t_end, leaves = np.zeros(n), np.full(n, np.inf), np.zeros(n, dtype=bool)
@@ -313,16 +313,19 @@ def _hertz_lanes(m, law, v0, dt, g, limit_force, max_steps):
     evaluations = 0
     params = zip(law.k_N_per_m1_5.tolist(), law.c.tolist(), law.a.tolist(), m.tolist(), g.tolist(), v0.tolist(),
                  dt.tolist(), max_steps.tolist(), lf.tolist())
+    ends = []  # (case, x, v, t) at the start of the step in which its contact ends
     for i, p in enumerate(params):
         step, x, v, t, om, ended = _hertz_lane(*p)
         steps[i], overlap_max[i] = step, om
         evaluations += 4 * step
         if ended:
-            sel = np.array([i])
-            lf_end = limit_force[sel] if np.ndim(limit_force) else limit_force
-            e[sel], leaves[sel], t_end[sel] = _contact_end(law.take(sel), m[sel], g[sel], np.array([x]),
-                                                           np.array([v]), dt[sel], lf_end, v0[sel], np.array([t]))
+            ends.append((i, x, v, t))
             evaluations += 4 * (_EVENT_ITERATIONS + 2)
+    if ends:  # all contact ends in one call of the batch's code (elementwise: each case's doubles are its own)
+        sel, xs, vs, ts = (np.array(part) for part in zip(*ends))
+        lf_end = limit_force[sel] if np.ndim(limit_force) else limit_force
+        e[sel], leaves[sel], t_end[sel] = _contact_end(law.take(sel), m[sel], g[sel], xs, vs, dt[sel], lf_end,
+                                                       v0[sel], ts)
     return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
                            overlap_max_m=overlap_max)
 
@@ -335,7 +338,8 @@ def _hertz_batch(m, law, v0, dt, g_all, limit_force, max_steps):
     and ``elastic_potential``), so the same doubles: a Python float in an operation is replaced by an array of it
     (the same elementwise function), ``F(x, v)`` of a step's end is computed once and serves the contact-end test,
     the energy (its ``max(x, 0)`` and ``sqrt``) and the next step's first stage, where the generic loop computes
-    the same values again (``tests/unit/test_accurate_lanes.py`` compares both loops, tolerance 0).
+    the same values again; the contact ends (:func:`_contact_end`, elementwise) are located in one call after the
+    loop (``tests/unit/test_accurate_lanes.py`` compares both loops, tolerance 0).
     """
     n = m.size
     per_case = np.ndim(limit_force) > 0
@@ -349,6 +353,7 @@ def _hertz_batch(m, law, v0, dt, g_all, limit_force, max_steps):
     step = 0
     taken = False
     f1 = None
+    ends = []  # (cases, x, v, t) at the start of the step in which their contact ends
     while alive.size:
         if not taken:  # the alive cases' parameters, taken again only when cases finish
             k, c, a = k_all[alive], c_all[alive], a_all[alive]
@@ -387,12 +392,9 @@ def _hertz_batch(m, law, v0, dt, g_all, limit_force, max_steps):
             low |= step >= ms
         done = ended | low  # ended, or stuck (not ended, energy < 0 or out of steps)
         if done.any():
-            if ended.any():
+            if ended.any():  # the step's start state, its contact end located after the loop
                 idx = np.flatnonzero(ended)
-                cases = alive[idx]
-                e[cases], leaves[cases], t_end[cases] = _contact_end(
-                    HertzDamped(k[idx], c[idx], a[idx]), mm[idx], g[idx], x[idx], v[idx], hh[idx],
-                    lf[idx] if per_case else limit_force, v0[cases], t[idx])
+                ends.append((alive[idx], x[idx], v[idx], t[idx]))
                 evaluations += 4 * (_EVENT_ITERATIONS + 2) * idx.size
             t = t + hh
             steps[alive[done]] = step
@@ -402,5 +404,10 @@ def _hertz_batch(m, law, v0, dt, g_all, limit_force, max_steps):
             taken = False
         else:
             x, v, t = x_new, v_new, t + hh
+    if ends:  # all contact ends in one call: its arithmetic is elementwise, so each case's doubles are its own
+        cases, xs, vs, ts = (np.concatenate(part) for part in zip(*ends))
+        e[cases], leaves[cases], t_end[cases] = _contact_end(
+            HertzDamped(k_all[cases], c_all[cases], a_all[cases]), m[cases], g_all[cases], xs, vs, dt[cases],
+            lf_all[cases] if per_case else limit_force, v0[cases], ts)
     return AccurateRebound(e=e, t_end_s=t_end, leaves=leaves, steps=steps, force_evaluations=evaluations,
                           overlap_max_m=overlap_max)
