@@ -39,7 +39,7 @@ from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import pair_replica, prepared, wall_replica
 from ..physics import cohesion as C
-from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed
+from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed_root
 from .contacts import WALL, deck_lookup
 from .report import timed
 from .tangential import _wall_model
@@ -52,6 +52,7 @@ REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 fro
 STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
+STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (the root-find then needs ~6 impacts)
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
 REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
@@ -246,19 +247,24 @@ def _sinks(rep, name, rows):
 # ---------------------------------------------------------------------------------------------- measuring
 def _sticking_reference(imp, v0, outcome_v0):
     """The reference's sticking speed: 0 if nothing traps down to ``STICK_BRACKET[0] v0``, inf if everything
-    does up to ``STICK_BRACKET[1] v0``; else bisection (``sticking_speed``, DP5 at STICK_REFERENCE_RTOL, to
-    STICK_SPEED_RTOL) on the factor-2 bracket found by stepping from ``v0``."""
-    v, trapped = v0, bool(outcome_v0.trapped)
-    step = 0.5 if not trapped else 2.0
+    does up to ``STICK_BRACKET[1] v0``; else the root-find of ``sticking_speed_root`` (regula falsi on the impact's
+    signed margin, DP5 at STICK_REFERENCE_RTOL, to STICK_SPEED_RTOL) on the factor-STICK_BRACKET_STEP bracket
+    found by stepping from ``v0``."""
+    v, trapped, out_v = v0, bool(outcome_v0.trapped), None
+    lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
     while True:
-        w = v * step
-        if not STICK_BRACKET[0] * v0 <= w <= STICK_BRACKET[1] * v0:
+        w = max(v / STICK_BRACKET_STEP, lowest) if not trapped else min(v * STICK_BRACKET_STEP, highest)
+        if w == v:
             return 0.0 if not trapped else math.inf
-        if impact(imp, w, rtol=STICK_REFERENCE_RTOL).trapped != trapped:
-            lo, hi = (w, v) if not trapped else (v, w)
+        out_w = impact(imp, w, rtol=STICK_REFERENCE_RTOL)
+        if out_w.trapped != trapped:
             break
-        v = w
-    speed, _ = sticking_speed(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL)
+        v, out_v = w, out_w
+    if out_v is None:  # v is v0: its outcome is at REFERENCE_RTOL, the search's at STICK_REFERENCE_RTOL
+        out_v = impact(imp, v, rtol=STICK_REFERENCE_RTOL)
+    (lo, out_lo), (hi, out_hi) = ((w, out_w), (v, out_v)) if not trapped else ((v, out_v), (w, out_w))
+    speed, _ = sticking_speed_root(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL,
+                                   out_low=out_lo, out_high=out_hi)
     return speed
 
 

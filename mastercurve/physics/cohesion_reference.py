@@ -32,6 +32,7 @@ Hairer, E., Norsett, S. P., Wanner, G. (1993). Solving Ordinary Differential Equ
 
 from __future__ import annotations
 
+import math
 from typing import Callable, NamedTuple
 
 import numpy as np
@@ -150,7 +151,8 @@ class CohesiveImpact(NamedTuple):
 
 class Outcome(NamedTuple):
     """How an impact ends: ``e = u_out / u_in`` (0 if trapped), ``trapped``, ``overlap_max_m``, the time of the
-    end event ``t_end_s`` and the steps taken; ``exit_gap_m`` the gap at which the last force ended (rupture)."""
+    end event ``t_end_s`` and the steps taken; ``exit_gap_m`` the gap at which the last force ended (rupture);
+    ``turn_overlap_m`` the overlap where a trapped body turned back (``-gap`` in a bridge; NaN if it left)."""
 
     e: float
     trapped: bool
@@ -158,6 +160,7 @@ class Outcome(NamedTuple):
     t_end_s: float
     steps: int
     exit_gap_m: float
+    turn_overlap_m: float = np.nan
 
 
 def _contact(imp, delta, vn):
@@ -247,7 +250,7 @@ def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
         if hit.name == "t_max":
             return Outcome(np.nan, False, peak, t, steps, np.nan)
         if hit.name == "turn_back":
-            return Outcome(0.0, True, peak, t, steps, np.nan)
+            return Outcome(0.0, True, peak, t, steps, np.nan, float(y[0]))
         if hit.name == "exit":
             if rupture:
                 phase, y = "bridge", np.array([0.0, y[1]])
@@ -280,6 +283,85 @@ def sticking_speed(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9):
             lo = mid
         else:
             hi = mid
+    return 0.5 * (lo + hi), steps
+
+
+MARGIN_NODES, MARGIN_WEIGHTS = np.polynomial.legendre.leggauss(8)  # quadrature of the work still needed
+
+
+def _work_to_leave(imp, delta_turn):
+    """The static work (J) from the turning overlap ``delta_turn`` (``-gap`` in a bridge) to where the last force
+    ends: ``int (m g - F(delta, 0)) d delta`` over the contact (from ``delta_turn`` to 0) and the bridge (to the
+    rupture), 8-point Gauss-Legendre on each part (a guide for the root-find only, damping left out)."""
+    rupture = _rupture_gap(imp) or 0.0
+    mg = imp.mass * imp.gravity
+
+    def part(phase, a, b):  # int_a^b (m g - F) d delta, b > a
+        if b <= a:
+            return 0.0
+        x = 0.5 * (b - a) * MARGIN_NODES + 0.5 * (a + b)
+        return 0.5 * (b - a) * sum(w * (mg - _force(imp, phase, d, 0.0)) for w, d in zip(MARGIN_WEIGHTS, x))
+
+    work = part("contact", 0.0, delta_turn) if delta_turn > 0.0 else 0.0
+    if rupture:
+        work += part("bridge", -rupture, min(delta_turn, 0.0))
+    return work
+
+
+def stick_margin(imp, outcome, speed_m_per_s):
+    """A signed energy margin (J) of an :class:`Outcome` at ``speed_m_per_s``, continuous across the sticking
+    threshold: the exit kinetic energy ``m (e v)^2 / 2`` (> 0) if the body left, minus the static work still
+    needed from the turning point to the end of the last force (< 0) if it was trapped; both tend to 0 at the
+    threshold (the body reaches the end with zero speed), and near it both are about linear in ``v^2``.  Only its
+    sign says trapped or not (the outcome's own flag); its size guides :func:`sticking_speed_root`."""
+    if outcome.trapped:
+        return -max(_work_to_leave(imp, float(outcome.turn_overlap_m)), 0.0)
+    return 0.5 * imp.mass * (float(outcome.e) * speed_m_per_s) ** 2
+
+
+def sticking_speed_root(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9, out_low=None, out_high=None):
+    """The sticking speed as :func:`sticking_speed` gives it (the middle of a bracket ``[lo, hi]``, ``lo`` trapped,
+    ``hi`` leaving, ``hi - lo <= speed_rtol hi``), found by regula falsi in ``v^2`` on :func:`stick_margin`
+    (and, once one end has moved twice in a row, the secant of that end's last two points aimed a little past
+    the root, so that the other end moves too) instead of bisection: the same outcome of :func:`impact` decides
+    each side, so the bracket is as sure as bisection's; it only needs fewer impacts (about 5-8 from a factor-8
+    bracket to 1e-4, against 14-17).  A trial within ``0.45 speed_rtol hi`` of an end is moved to that distance,
+    and a bisection step follows two trials that did not halve the bracket.  ``out_low``, ``out_high``: the
+    impacts at ``v_low``, ``v_high`` if already computed (at the same ``rtol``).  Returns ``(v_stick, steps)``."""
+    lo, hi = float(v_low), float(v_high)
+    out_lo = impact(imp, lo, rtol=rtol) if out_low is None else out_low
+    out_hi = impact(imp, hi, rtol=rtol) if out_high is None else out_high
+    if not out_lo.trapped or out_hi.trapped:
+        raise ValueError(f"sticking speed not bracketed: {lo} m/s trapped={out_lo.trapped}, "
+                         f"{hi} m/s trapped={out_hi.trapped}")
+    steps = out_lo.steps + out_hi.steps
+    f_lo, f_hi = stick_margin(imp, out_lo, lo), stick_margin(imp, out_hi, hi)
+    side, width_ref, tries, prev = 0, hi - lo, 0, None  # prev: the moving end's last (v, f) before it moved
+    while (hi - lo) > speed_rtol * hi:
+        tol = 0.45 * speed_rtol * hi
+        # regula falsi in v^2 across the bracket (the margin is about linear in the impact energy near it)
+        mid = math.sqrt((lo * lo * f_hi - hi * hi * f_lo) / (f_hi - f_lo)) if f_hi > f_lo else math.nan
+        if prev is not None:  # one end moved twice in a row: the secant of its last two points, aimed past
+            (v_a, f_a), (v_b, f_b) = prev, ((lo, f_lo) if side < 0 else (hi, f_hi))
+            if f_b != f_a:
+                root2 = v_b * v_b - f_b * (v_b * v_b - v_a * v_a) / (f_b - f_a)
+                mid = math.sqrt(root2) if root2 > 0.0 else math.nan
+                mid = mid - side * max(tol, 0.2 * abs(mid - v_b))  # aim past it, onto the other side
+        if tries >= 3 or not math.isfinite(mid):  # three trials without halving the bracket: bisect
+            mid = 0.5 * (lo + hi)
+        mid = min(max(mid, lo + tol), hi - tol)
+        out = impact(imp, mid, rtol=rtol)
+        steps += out.steps
+        f_mid = stick_margin(imp, out, mid)
+        tries += 1
+        if out.trapped:
+            prev = (lo, f_lo) if side < 0 else None
+            lo, f_lo, side = mid, min(f_mid, -1e-300), -1
+        else:
+            prev = (hi, f_hi) if side > 0 else None
+            hi, f_hi, side = mid, max(f_mid, 1e-300), +1
+        if (hi - lo) <= 0.5 * width_ref:
+            tries, width_ref = 0, hi - lo
     return 0.5 * (lo + hi), steps
 
 
