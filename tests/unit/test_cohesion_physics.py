@@ -11,7 +11,8 @@ from mastercurve.models import LAWS
 from mastercurve.models.cohesion import MODELS
 from mastercurve.models.cohesion_cases import cohesion_law, prepared, wall_replica
 from mastercurve.physics import cohesion as C
-from mastercurve.physics.cohesion_reference import CohesiveImpact, dense, dopri_step, impact, sticking_speed
+from mastercurve.physics.cohesion_reference import (CohesiveImpact, dense, dopri_step, impact, sticking_speed,
+                                                   sticking_speed_root)
 
 R = 5.0e-4
 HERTZ = dict(model="hertz", youngs_modulus=5.0e7, poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
@@ -112,6 +113,19 @@ def test_sticking_speed_scales_as_k_to_the_five_halves_with_hertz_and_sjkr2():
         _, imp = _hertz_impact("sjkr2", k)
         v.append(sticking_speed(imp, 1e-5, 0.5, rtol=1e-10, speed_rtol=1e-8)[0])
     assert math.log(v[1] / v[0]) / math.log(2.0) == pytest.approx(2.5, abs=1e-6)  # bisection 1e-8, rtol 1e-10
+
+
+def test_sticking_speed_root_find_brackets_the_same_threshold_as_bisection_in_fewer_impacts():
+    # both return the middle of a bracket [trapped, leaving] of relative width <= 1e-4 decided by the same
+    # impact outcomes, so they agree to 1e-4 (the bracket width); the root-find takes fewer DP5 steps
+    for cohesion, k in (("sjkr2", 3.0e5), ("sjkr", 3.0e5)):
+        _, imp = _hertz_impact(cohesion, k)
+        v_bis, steps_bis = sticking_speed(imp, 1e-4, 0.5, rtol=1e-8, speed_rtol=1e-4)
+        v_root, steps_root = sticking_speed_root(imp, 1e-4, 0.5, rtol=1e-8, speed_rtol=1e-4)
+        assert v_root == pytest.approx(v_bis, rel=1e-4)
+        assert impact(imp, v_root * (1 - 1e-4), rtol=1e-8).trapped
+        assert not impact(imp, v_root * (1 + 1e-4), rtol=1e-8).trapped
+        assert steps_root < steps_bis
 
 
 def test_resting_overlap_of_hertz_with_sjkr2_is_the_closed_form():

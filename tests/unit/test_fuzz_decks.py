@@ -13,7 +13,9 @@ mutation, so it replays with ``_case(workspace, seed)``.
 Cost: the Hertz reference (RK4 over every contact) takes 1-2 s per Hertz deck, so on seven of
 eight mutations it is replaced by a stand-in that only asserts what the real one needs -- finite
 masses, stiffnesses, damping and speeds, all > 0 (the exponent and gravity finite) -- and returns
-a plausible rebound; every eighth mutation runs the real reference.
+a plausible rebound; every eighth mutation runs the real reference.  The same for the cohesion table's two
+searches (the reference's sticking speed, a root-find over DP5 impacts, and LIGGGHTS' at the deck's dt on the
+replica): their stand-ins assert finite, positive speeds and a finite impact problem and return a plausible speed.
 """
 
 import contextlib
@@ -33,6 +35,7 @@ import numpy as np
 import dataclasses
 
 from mastercurve import models
+from mastercurve.check import cohesion as check_cohesion
 from mastercurve.cli import main as cli
 from mastercurve.physics.linear import Rebound
 
@@ -142,12 +145,33 @@ def _reference_stand_in(cases, gravity_m_per_s2, steps_per_contact=None):
                    t_separation_s=np.ones(n))
 
 
+def _sticking_reference_stand_in(imp, v0, outcome_v0):
+    """What the reference's sticking-speed search needs, asserted; a plausible speed returned."""
+    for name in ("mass", "radius_i", "radius", "p1"):
+        x = float(getattr(imp, name))
+        if not (np.isfinite(x) and x > 0):
+            raise _BadReferenceInput(f"sticking speed given {name} = {x!r}")
+    if not (np.isfinite(imp.gravity) and np.isfinite(imp.p2) and np.isfinite(v0) and v0 > 0):
+        raise _BadReferenceInput(f"sticking speed given gravity {imp.gravity!r}, p2 {imp.p2!r}, v0 {v0!r}")
+    return 0.1 * v0
+
+
+def _sticking_dt_stand_in(rep, keys, dt, v_ref, imp, gap0, rupture):
+    """What the replica's sticking-speed search needs, asserted; the reference's value returned."""
+    if not (np.isfinite(dt) and dt > 0 and np.isfinite(gap0) and gap0 >= 0 and np.isfinite(rupture) and rupture >= 0):
+        raise _BadReferenceInput(f"replica search given dt {dt!r}, gap0 {gap0!r}, rupture {rupture!r}")
+    return v_ref
+
+
 def _with_stand_ins(monkeypatch, real):
-    """The RK4 laws of the registry (``real``: the shipped entries) with the stand-in reference."""
+    """The RK4 laws of the registry (``real``: the shipped entries) with the stand-in reference, and the cohesion
+    table's two sticking-speed searches with theirs."""
     for name, law in real.items():
         if not law.closed_form:
             monkeypatch.setitem(models.LAWS, name, dataclasses.replace(
                 law, reference=_reference_stand_in, e_no_gravity=lambda c: np.full(len(c), 0.5)))
+    monkeypatch.setattr(check_cohesion, "_sticking_reference", _sticking_reference_stand_in)
+    monkeypatch.setattr(check_cohesion, "sticking_speed_at_dt", _sticking_dt_stand_in)
 
 
 def _alarm(signum, frame):
@@ -157,6 +181,7 @@ def _alarm(signum, frame):
 def test_fuzz_check_in_process(workspace, monkeypatch):
     monkeypatch.chdir(workspace)  # a 'shell' line must never run; if it did, it would be here
     real_laws = dict(models.LAWS)
+    real_searches = check_cohesion._sticking_reference, check_cohesion.sticking_speed_at_dt
     old = signal.signal(signal.SIGALRM, _alarm)
     failures, statuses = [], {}
     try:
@@ -164,6 +189,8 @@ def test_fuzz_check_in_process(workspace, monkeypatch):
             target, flags, label = _case(workspace, seed)
             if seed % 8 == 0:
                 models.LAWS.update(real_laws)  # the real RK4 references on one mutation in eight
+                monkeypatch.setattr(check_cohesion, "_sticking_reference", real_searches[0])
+                monkeypatch.setattr(check_cohesion, "sticking_speed_at_dt", real_searches[1])
             else:
                 _with_stand_ins(monkeypatch, real_laws)
             out, err = io.StringIO(), io.StringIO()
