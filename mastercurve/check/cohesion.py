@@ -284,6 +284,26 @@ def _replica_state(rows, kind):
     return rep[["x_i", "vx_i", "x_j", "vx_j"]].to_numpy()
 
 
+def _replica_states(kinds, rows_list):
+    """The replica's final state of each contact's run (None where the normal law has no replica on it): the
+    contacts of one kind, normal law, cohesion model, gravity and limitForce in one vectorised call (the
+    replicas are elementwise per row: the same doubles as one call per contact; their runs end row by row)."""
+    groups = {}
+    for i, (kind, rows) in enumerate(zip(kinds, rows_list)):
+        key = (kind, rows["model"].iat[0], rows["cohesion"].iat[0], float(rows["gravity"].iat[0]),
+               bool(rows["limit_force"].iat[0]))
+        groups.setdefault(key, []).append(i)
+    states = [None] * len(rows_list)
+    for (kind, *_), members in groups.items():
+        try:
+            batch = _replica_state(pd.concat([rows_list[i] for i in members], ignore_index=True), kind)
+        except LawInputError:
+            continue
+        for j, i in enumerate(members):
+            states[i] = batch[j]
+    return states
+
+
 class SearchTooCostly(Exception):
     """The replica's sticking-speed search would take more than REPLICA_STEP_BUDGET steps; the message says so."""
 
@@ -457,17 +477,17 @@ def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None
             continue
         rep = item[0]
         table, rows, rupture = _prepare(table, item, deck, clock)
-        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
-        g, v0 = float(rows["gravity"].iat[0]), table.impact_speed_m_per_s
-        with timed(clock, "replicas_s"):
-            try:
-                replica = _replica_state(rows, rep.kind)[0]
-                e_rep = rebound(rep.kind, replica, v0, rep.radius_m[0], r_j, g, rupture)[0]
-            except LawInputError:
-                replica, e_rep = None, math.nan
-        out[k] = replace(table, e_replica=float(e_rep), status="ok")
+        out[k] = table
         parts.append(("wall" if rep.kind == WALL else "pair", rows))
-        done.append((k, rep, replica, rupture, g))
+        done.append((k, rep, None, rupture, float(rows["gravity"].iat[0])))
+    with timed(clock, "replicas_s"):
+        states = _replica_states([rep.kind for _, rep, *_ in done], [rows for _, rows in parts])
+    for i, ((k, rep, _, rupture, g), replica) in enumerate(zip(done, states)):
+        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+        e_rep = (math.nan if replica is None else
+                 rebound(rep.kind, replica, out[k].impact_speed_m_per_s, rep.radius_m[0], r_j, g, rupture)[0])
+        out[k] = replace(out[k], e_replica=float(e_rep), status="ok")
+        done[i] = (k, rep, replica, rupture, g)
     if not run_liggghts or not parts:
         return out
     with tempfile.TemporaryDirectory(prefix="mastercurve-cohesion-") as tmp:
