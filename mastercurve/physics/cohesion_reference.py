@@ -172,30 +172,69 @@ def _contact(imp, delta, vn):
     return Contact(False, imp.radius_i * one, imp.radius_j * one, radsum * one, (radsum - delta) * one, vn * one)
 
 
+class _Forces:
+    """``_force`` of one impact problem with its constant one-element arrays made once (the same doubles as
+    building them at each call: an impact evaluates the force some 10^3-10^4 times)."""
+
+    def __init__(self, imp):
+        self.imp = imp
+        self.p1, self.p2, self.radius, self.mass = (np.array([x]) for x in (imp.p1, imp.p2, imp.radius, imp.mass))
+        one = np.ones(1)
+        if imp.radius_j is None:
+            self.wall, self.ri, self.rj, self.radsum = True, imp.radius_i * one, 0.0 * one, imp.radius_i * one
+            self.r0 = imp.radius_i
+        else:
+            radsum = imp.radius_i + imp.radius_j
+            self.wall, self.ri, self.rj, self.radsum = False, imp.radius_i * one, imp.radius_j * one, radsum * one
+            self.r0 = radsum
+        self.bridge_min = -BRIDGE_MIN_GAP_PER_RADIUS * imp.radius_i
+
+    def contact(self, delta, vn):
+        return Contact(self.wall, self.ri, self.rj, self.radsum, np.array([self.r0 - delta]), np.array([vn]))
+
+    def __call__(self, phase, delta, u):
+        """The total force along the normal (repulsive > 0) in ``phase``."""
+        imp, vn = self.imp, -u
+        if phase == "contact":  # continued past delta = 0 as at delta = 0 (the exit step stays finite)
+            delta = max(delta, 0.0)
+            fn = float(imp.normal_force(np.array([delta]), np.array([vn]), self.p1, self.p2, self.radius,
+                                        self.mass)[0])
+            if imp.limit_force:
+                fn = max(fn, 0.0)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                fc = imp.kernel.touching(imp.params, self.contact(delta, vn), np.ones(1)).fn
+            return fn + float(fc[0])
+        if phase == "bridge":  # continued past contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0)
+            delta = min(delta, self.bridge_min)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                c = imp.kernel.close(imp.params, self.contact(delta, vn), np.ones(1))
+            return float(c.fn[0]) if c.acting[0] else 0.0
+        return 0.0
+
+
 def _force(imp, phase, delta, u):
     """The total force along the normal (repulsive > 0) in ``phase``."""
-    vn = -u
-    if phase == "contact":  # continued past delta = 0 as at delta = 0 (the step that crosses the exit stays finite)
-        delta = max(delta, 0.0)
-        fn = float(imp.normal_force(np.array([delta]), np.array([vn]), np.array([imp.p1]), np.array([imp.p2]),
-                                    np.array([imp.radius]), np.array([imp.mass]))[0])
-        if imp.limit_force:
-            fn = max(fn, 0.0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            fc = imp.kernel.touching(imp.params, _contact(imp, delta, vn), np.ones(1)).fn
-        return fn + float(fc[0])
-    if phase == "bridge":  # continued past contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0)
-        delta = min(delta, -BRIDGE_MIN_GAP_PER_RADIUS * imp.radius_i)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            c = imp.kernel.close(imp.params, _contact(imp, delta, vn), np.ones(1))
-        return float(c.fn[0]) if c.acting[0] else 0.0
-    return 0.0
+    return _Forces(imp)(phase, delta, u)
+
+
+_RUPTURE_CACHE = {}  # id(imp) -> (imp, gap): the rupture gap of the problems in use (a bisection of 200 steps)
 
 
 def _rupture_gap(imp):
     """The gap at which the bridge breaks in the close path (``physics.cohesion`` break rules), or None."""
     if imp.kernel.close is None or (imp.radius_j is None and not imp.close_on_wall):
         return None
+    hit = _RUPTURE_CACHE.get(id(imp))
+    if hit is not None and hit[0] is imp:
+        return hit[1]
+    if len(_RUPTURE_CACHE) > 64:
+        _RUPTURE_CACHE.clear()
+    gap = _rupture_gap_bisection(imp)
+    _RUPTURE_CACHE[id(imp)] = (imp, gap)
+    return gap
+
+
+def _rupture_gap_bisection(imp):
     lo, hi = 0.0, 10.0 * imp.radius_i
     state = lambda gap: _bridge_acting(imp, gap)
     if not state(1e-15 * imp.radius_i):
@@ -223,8 +262,10 @@ def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
     t_max = 1e6 * t_char if t_max_s is None else t_max_s
     rupture = _rupture_gap(imp)
 
+    force = _Forces(imp)
+
     def rhs(phase):
-        return lambda t, y: np.array([y[1], (-_force(imp, phase, y[0], y[1]) + m * g) / m])
+        return lambda t, y: np.array([y[1], (-force(phase, y[0], y[1]) + m * g) / m])
 
     y = np.array([0.0, float(speed_m_per_s)])
     t, steps, peak, phase = 0.0, 0, 0.0, "contact"
@@ -294,13 +335,13 @@ def _work_to_leave(imp, delta_turn):
     ends: ``int (m g - F(delta, 0)) d delta`` over the contact (from ``delta_turn`` to 0) and the bridge (to the
     rupture), 8-point Gauss-Legendre on each part (a guide for the root-find only, damping left out)."""
     rupture = _rupture_gap(imp) or 0.0
-    mg = imp.mass * imp.gravity
+    mg, force = imp.mass * imp.gravity, _Forces(imp)
 
     def part(phase, a, b):  # int_a^b (m g - F) d delta, b > a
         if b <= a:
             return 0.0
         x = 0.5 * (b - a) * MARGIN_NODES + 0.5 * (a + b)
-        return 0.5 * (b - a) * sum(w * (mg - _force(imp, phase, d, 0.0)) for w, d in zip(MARGIN_WEIGHTS, x))
+        return 0.5 * (b - a) * sum(w * (mg - force(phase, d, 0.0)) for w, d in zip(MARGIN_WEIGHTS, x))
 
     work = part("contact", 0.0, delta_turn) if delta_turn > 0.0 else 0.0
     if rupture:
@@ -382,7 +423,8 @@ def resting_overlap_m(imp):
     force is repulsive at every overlap and there is no gravity (nothing holds the bodies together); NaN when
     it is attractive up to ``R_i`` (the body sinks: a linear spring softened past zero)."""
     r = imp.radius_i
-    net = lambda d: _force(imp, "contact", d, 0.0) - imp.mass * imp.gravity
+    force = _Forces(imp)
+    net = lambda d: force("contact", d, 0.0) - imp.mass * imp.gravity
     deltas = np.geomspace(1e-12 * r, r, RESTING_SCAN_POINTS)
     values = np.array([net(d) for d in deltas])
     if values[-1] <= 0.0:
