@@ -365,9 +365,10 @@ def sticking_speed_root(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9, out_
     ``hi`` leaving, ``hi - lo <= speed_rtol hi``), found by regula falsi in ``v^2`` on :func:`stick_margin`
     (and, once one end has moved twice in a row, the secant of that end's last two points aimed a little past
     the root, so that the other end moves too) instead of bisection: the same outcome of :func:`impact` decides
-    each side, so the bracket is as sure as bisection's; it only needs fewer impacts (about 5-8 from a factor-8
-    bracket to 1e-4, against 14-17).  A trial within ``0.45 speed_rtol hi`` of an end is moved to that distance,
-    and a bisection step follows two trials that did not halve the bracket.  ``out_low``, ``out_high``: the
+    each side, so the bracket is as sure as bisection's; it only needs fewer impacts (the 17 cohesion contacts of
+    the test decks and in.cohesion, with check's factor-8 bracket search, to 1e-4: 150 impacts against the
+    bisection's 347, 5-13 per contact).  A trial within ``0.45 speed_rtol hi`` of an end is moved to that
+    distance, and a bisection step follows three trials that did not halve the bracket.  ``out_low``, ``out_high``: the
     impacts at ``v_low``, ``v_high`` if already computed (at the same ``rtol``).  Returns ``(v_stick, steps)``."""
     lo, hi = float(v_low), float(v_high)
     out_lo = impact(imp, lo, rtol=rtol) if out_low is None else out_low
