@@ -39,7 +39,7 @@ from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import pair_replica, prepared, wall_replica
 from ..physics import cohesion as C
-from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed
+from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed_root
 from .contacts import WALL, deck_lookup
 from .report import timed
 from .tangential import _wall_model
@@ -52,6 +52,7 @@ REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 fro
 STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
+STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (the root-find then needs ~6 impacts)
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
 REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
@@ -246,19 +247,24 @@ def _sinks(rep, name, rows):
 # ---------------------------------------------------------------------------------------------- measuring
 def _sticking_reference(imp, v0, outcome_v0):
     """The reference's sticking speed: 0 if nothing traps down to ``STICK_BRACKET[0] v0``, inf if everything
-    does up to ``STICK_BRACKET[1] v0``; else bisection (``sticking_speed``, DP5 at STICK_REFERENCE_RTOL, to
-    STICK_SPEED_RTOL) on the factor-2 bracket found by stepping from ``v0``."""
-    v, trapped = v0, bool(outcome_v0.trapped)
-    step = 0.5 if not trapped else 2.0
+    does up to ``STICK_BRACKET[1] v0``; else the root-find of ``sticking_speed_root`` (regula falsi on the impact's
+    signed margin, DP5 at STICK_REFERENCE_RTOL, to STICK_SPEED_RTOL) on the factor-STICK_BRACKET_STEP bracket
+    found by stepping from ``v0``."""
+    v, trapped, out_v = v0, bool(outcome_v0.trapped), None
+    lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
     while True:
-        w = v * step
-        if not STICK_BRACKET[0] * v0 <= w <= STICK_BRACKET[1] * v0:
+        w = max(v / STICK_BRACKET_STEP, lowest) if not trapped else min(v * STICK_BRACKET_STEP, highest)
+        if w == v:
             return 0.0 if not trapped else math.inf
-        if impact(imp, w, rtol=STICK_REFERENCE_RTOL).trapped != trapped:
-            lo, hi = (w, v) if not trapped else (v, w)
+        out_w = impact(imp, w, rtol=STICK_REFERENCE_RTOL)
+        if out_w.trapped != trapped:
             break
-        v = w
-    speed, _ = sticking_speed(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL)
+        v, out_v = w, out_w
+    if out_v is None:  # v is v0: its outcome is at REFERENCE_RTOL, the search's at STICK_REFERENCE_RTOL
+        out_v = impact(imp, v, rtol=STICK_REFERENCE_RTOL)
+    (lo, out_lo), (hi, out_hi) = ((w, out_w), (v, out_v)) if not trapped else ((v, out_v), (w, out_w))
+    speed, _ = sticking_speed_root(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL,
+                                   out_low=out_lo, out_high=out_hi)
     return speed
 
 
@@ -276,6 +282,26 @@ def _replica_state(rows, kind):
         return rep[["z", "vz"]].to_numpy()
     rep = pair_replica(rows)
     return rep[["x_i", "vx_i", "x_j", "vx_j"]].to_numpy()
+
+
+def _replica_states(kinds, rows_list):
+    """The replica's final state of each contact's run (None where the normal law has no replica on it): the
+    contacts of one kind, normal law, cohesion model, gravity and limitForce in one vectorised call (the
+    replicas are elementwise per row: the same doubles as one call per contact; their runs end row by row)."""
+    groups = {}
+    for i, (kind, rows) in enumerate(zip(kinds, rows_list)):
+        key = (kind, rows["model"].iat[0], rows["cohesion"].iat[0], float(rows["gravity"].iat[0]),
+               bool(rows["limit_force"].iat[0]))
+        groups.setdefault(key, []).append(i)
+    states = [None] * len(rows_list)
+    for (kind, *_), members in groups.items():
+        try:
+            batch = _replica_state(pd.concat([rows_list[i] for i in members], ignore_index=True), kind)
+        except LawInputError:
+            continue
+        for j, i in enumerate(members):
+            states[i] = batch[j]
+    return states
 
 
 class SearchTooCostly(Exception):
@@ -451,17 +477,17 @@ def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None
             continue
         rep = item[0]
         table, rows, rupture = _prepare(table, item, deck, clock)
-        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
-        g, v0 = float(rows["gravity"].iat[0]), table.impact_speed_m_per_s
-        with timed(clock, "replicas_s"):
-            try:
-                replica = _replica_state(rows, rep.kind)[0]
-                e_rep = rebound(rep.kind, replica, v0, rep.radius_m[0], r_j, g, rupture)[0]
-            except LawInputError:
-                replica, e_rep = None, math.nan
-        out[k] = replace(table, e_replica=float(e_rep), status="ok")
+        out[k] = table
         parts.append(("wall" if rep.kind == WALL else "pair", rows))
-        done.append((k, rep, replica, rupture, g))
+        done.append((k, rep, None, rupture, float(rows["gravity"].iat[0])))
+    with timed(clock, "replicas_s"):
+        states = _replica_states([rep.kind for _, rep, *_ in done], [rows for _, rows in parts])
+    for i, ((k, rep, _, rupture, g), replica) in enumerate(zip(done, states)):
+        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+        e_rep = (math.nan if replica is None else
+                 rebound(rep.kind, replica, out[k].impact_speed_m_per_s, rep.radius_m[0], r_j, g, rupture)[0])
+        out[k] = replace(out[k], e_replica=float(e_rep), status="ok")
+        done[i] = (k, rep, replica, rupture, g)
     if not run_liggghts or not parts:
         return out
     with tempfile.TemporaryDirectory(prefix="mastercurve-cohesion-") as tmp:
