@@ -22,6 +22,7 @@ from ..check.many import to_json
 from ..models import LAWS
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
+from .tables import finite_number as _finite
 
 # flag -> (config key of the cohesion slot, help)
 COHESION_FLAGS = {
@@ -35,16 +36,6 @@ COHESION_FLAGS = {
     "min_separation_ratio": ("min_separation_ratio", "capillary models: minSeparationDistanceRatio"),
     "max_separation_ratio": ("max_separation_ratio", "capillary models: maxSeparationDistanceRatio (>= 1)"),
 }
-
-
-def _finite(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
-    return value
 
 
 def add_arguments(cal):

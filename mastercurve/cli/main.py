@@ -27,6 +27,7 @@ from ..physics.linear import STANDARD_GRAVITY_M_PER_S2, impact_speed_m_per_s
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
 from .tables import format_number as _g
 from .tables import table as _table
+from .tables import finite_number as _finite
 
 EXIT_OK, EXIT_WARNINGS, EXIT_INPUT, EXIT_LIGGGHTS = 0, 1, 2, 3
 SPHERE_COLUMNS = ("rho", "diameter", "e")  # every --csv needs these; optional: h0 or impact_velocity, limit_force, label
@@ -34,16 +35,6 @@ SPHERE_COLUMNS = ("rho", "diameter", "e")  # every --csv needs these; optional: 
 
 class InputError(ValueError):
     """Bad command-line or CSV input; the message names the value and what is valid."""
-
-
-def _finite(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
-    return value
 
 
 def material_keys(law):
