@@ -97,6 +97,35 @@ def viscous_normal_N(fluid_viscosity_Pa_s, reff_m, vn_m_per_s, separation_ratio)
     return stokes * vn_m_per_s / separation_ratio
 
 
+def bridge_viscous_work_J(fluid_viscosity_Pa_s, reff_m, speed_m_per_s, min_separation_ratio, rupture_gap_m):
+    """The work of a liquid bridge's normal viscous force (:func:`viscous_normal_N` with ``ratio = max(minSep,
+    s/R*)``, easo ``:397-398``, washino ``:449-450``) on two bodies separating at a constant speed ``v`` from gap 0
+    to the rupture gap ``s_r``:
+
+        W = 6 pi eta R* v  int_0^s_r ds / max(m, s/R*)
+          = 6 pi eta R* v s_r / m                        (s_r <= m R*)
+          = 6 pi eta R*^2 v (1 + ln(s_r / (m R*)))       (s_r >  m R*)
+
+    The bridge's viscous loss to first order in ``W / (m* v^2 / 2)`` (the speed barely changes across the gap)."""
+    eta, reff, v, m, s_r = (np.asarray(x, dtype=float) for x in (fluid_viscosity_Pa_s, reff_m, speed_m_per_s,
+                                                                   min_separation_ratio, rupture_gap_m))
+    floor = m * reff
+    with np.errstate(divide="ignore", invalid="ignore"):
+        integral = np.where(s_r <= floor, s_r / m, reff * (1.0 + np.log(s_r / floor)))
+    return 6.0 * M_PI * eta * reff * v * integral
+
+
+def touching_viscous_work_linear_J(fluid_viscosity_Pa_s, reff_m, min_separation_ratio, speed_m_per_s,
+                                   omega_rad_per_s):
+    """The work of the touching viscous force ``c |vn|``, ``c = 6 pi eta R* / minSep`` (easo ``:225-226``, washino
+    ``:281-282``), over one contact of an undamped linear spring (``delta = (v/omega) sin(omega t)``): a force
+    proportional to the speed does the work ``c int vn^2 dt = c v^2 pi / (2 omega)``, to first order in it."""
+    c = 6.0 * M_PI * np.asarray(fluid_viscosity_Pa_s, float) * np.asarray(reff_m, float) / np.asarray(
+        min_separation_ratio, float)
+    v = np.asarray(speed_m_per_s, float)
+    return c * v * v * M_PI / (2.0 * np.asarray(omega_rad_per_s, float))
+
+
 def viscous_tangential_coefficient(fluid_viscosity_Pa_s, reff_m, log_inverse_ratio):
     """``FviscT_over_vt = (0.5333333*ln(1/ratio) + 0.9588) * stokesPreFactor`` (easo ``:227``, ``:399``):
     the tangential viscous force is this times ``vtr``.  ``log_inverse_ratio``: ``log(1./ratio)``."""
