@@ -44,8 +44,10 @@ from ..physics import cohesion as C
 from ..physics.cohesion_reference import CohesiveImpact, impact, sticking_speed
 from .calibrate import CalibrationError, default_steps_per_contact
 
-NORMAL_LAWS = ("hooke", "hertz")  # the laws whose damping setting is coefficientRestitution
-ENERGY_DENSITY_MODELS = ("sjkr", "sjkr2")
+# the registry's laws whose damping setting is coefficientRestitution (calibrated key e), and its cohesion models
+# set by a cohesionEnergyDensity
+NORMAL_LAWS = tuple(name for name, law in LAWS.items() if law.calibrated_key == "e")
+ENERGY_DENSITY_MODELS = tuple(name for name, m in COHESION_MODELS.items() if "cohesion_energy_density" in m.keys)
 K_RTOL = 1e-9  # the bisection in k stops at this relative width
 E_SET_TOL = 1e-12  # the secant in coefficientRestitution stops at this width or |e - target|
 E_SET_MIN = MIN_COEFFICIENT_RESTITUTION * (1.0 + 1e-9)  # LIGGGHTS requires coefficientRestitution > 0.05

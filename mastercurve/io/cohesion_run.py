@@ -91,15 +91,22 @@ def run_wall_rows(rows, workdir, binary=None, series_every=0):
     """LIGGGHTS' final ``(z, vz)`` and liquid ``liquid_i`` (NaN for sjkr, sjkr2) of each prepared wall row
     (``models.cohesion_cases``), one deck per row in
     ``workdir/row_<k>``; a failed run gives NaN and its error in ``error`` (the other rows are still run)."""
+    return _run_rows("wall", rows, workdir, binary, series_every)
+
+
+def _run_rows(scene, rows, workdir, binary, series_every):
+    """:func:`run_wall_rows` / :func:`run_pair_rows`: one deck of ``scene`` per row, its final state by
+    :data:`_SCENE_IO`, NaN and the error where a run fails."""
+    scene_of, final_of, columns = _SCENE_IO[scene]
     out = []
     for k in range(len(rows)):
-        row = rows.iloc[[k]]
+        row, rundir = rows.iloc[[k]], Path(workdir) / f"row_{k}"
         try:
-            last, series, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "wall", _wall_scene(row), *fragments(row),
-                                                binary=binary, series_every=series_every, label=f"wall row {k}")
-            out.append(_wall_final(last, Path(workdir) / f"row_{k}"))
+            last, _, _ = run_cohesion_deck(rundir, scene, scene_of(row), *fragments(row), binary=binary,
+                                           series_every=series_every, label=f"{scene} row {k}")
+            out.append(final_of(last, rundir))
         except (LiggghtsError, DumpError) as err:
-            out.append({"z": np.nan, "vz": np.nan, "liquid_i": np.nan, "error": str(err)})
+            out.append(dict.fromkeys(columns, np.nan) | {"error": str(err)})
     return pd.DataFrame(out)
 
 
@@ -134,6 +141,12 @@ def _pair_final(last, rundir):
             "liquid_i": float(liquid[0]), "liquid_j": float(liquid[1]), "error": ""}
 
 
+# scene -> (its skeleton's values of one row, its final state from the last frame and the run directory, the
+# state's columns)
+_SCENE_IO = {"wall": (_wall_scene, _wall_final, ("z", "vz", "liquid_i")),
+             "pair": (_pair_scene, _pair_final, ("x_i", "vx_i", "x_j", "vx_j", "liquid_i", "liquid_j"))}
+
+
 def run_batched(parts, workdir, binary=None, label="cohesion batch"):
     """LIGGGHTS' final states of several one-row cohesion decks in one LIGGGHTS process.
 
@@ -147,7 +160,7 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
     workdir.mkdir(parents=True, exist_ok=True)
     lines = []
     for k, (scene, rows) in enumerate(parts):
-        scene_values = _wall_scene(rows) if scene == "wall" else _pair_scene(rows)
+        scene_values = _SCENE_IO[scene][0](rows)
         render_cohesion_deck(workdir / str(k) / "row_0", scene, scene_values, *fragments(rows))
         lines += [f"shell cd {k}/row_0", "include run.in", "clear", "shell cd ../.."]
     deck = workdir / "batch.in"
@@ -159,7 +172,7 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
         for k, (scene, _) in enumerate(parts):
             rundir = workdir / str(k) / "row_0"
             last = read_last_frame(rundir / "final.dump")
-            out.append(pd.DataFrame([_wall_final(last, rundir) if scene == "wall" else _pair_final(last, rundir)]))
+            out.append(pd.DataFrame([_SCENE_IO[scene][1](last, rundir)]))
         return out
     except (LiggghtsError, DumpError):
         pass  # one part failed: each alone, so the others keep their measurement
@@ -170,17 +183,7 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
 def run_pair_rows(rows, workdir, binary=None, series_every=0):
     """LIGGGHTS' final ``(x_i, vx_i, x_j, vx_j)`` and liquid ``(liquid_i, liquid_j)`` of each prepared head-on row,
     as :func:`run_wall_rows`."""
-    out = []
-    for k in range(len(rows)):
-        row = rows.iloc[[k]]
-        try:
-            last, _, _ = run_cohesion_deck(Path(workdir) / f"row_{k}", "pair", _pair_scene(row), *fragments(row),
-                                           binary=binary, series_every=series_every, label=f"pair row {k}")
-            out.append(_pair_final(last, Path(workdir) / f"row_{k}"))
-        except (LiggghtsError, DumpError) as err:
-            out.append({"x_i": np.nan, "vx_i": np.nan, "x_j": np.nan, "vx_j": np.nan, "liquid_i": np.nan,
-                        "liquid_j": np.nan, "error": str(err)})
-    return pd.DataFrame(out)
+    return _run_rows("pair", rows, workdir, binary, series_every)
 
 
 def _box(row):
