@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from ..io.cohesion_run import run_batched
-from ..io.deckcompat import fork_of
+from ..io.deckcompat import absent_message
 from ..models import LAWS
 from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
@@ -198,10 +198,8 @@ def cohesion_tables(deck, reports):
                     impact_speed_m_per_s=rep.impact_speed_m_per_s, timestep_s=deck.timestep_s or math.nan)
         law = COHESION_MODELS.get(model.cohesion)
         if law is None:
-            fork = fork_of("cohesion", model.cohesion)
-            where = f" (it comes from {fork})" if fork else ""
             tables.append(CohesionTable(**base, status="not interpreted", warnings=(
-                f"cohesion {model.cohesion} is not in LIGGGHTS-PUBLIC 3.8.0{where}",)))
+                absent_message("cohesion", model.cohesion),)))
             inputs.append(None)
             continue
         why = ""

@@ -26,7 +26,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from ..io.deckcompat import fork_of
+from ..io.deckcompat import absent_message
 from ..models import LAWS, ROLLING_LAWS, SCENES
 from ..models.base import LawInputError
 from ..models.rolling import ROLLING_WALL, rocking_theory
@@ -142,10 +142,8 @@ def rolling_tables(deck, reports):
                     launch_speed_m_per_s=rep.impact_speed_m_per_s, timestep_s=deck.timestep_s or math.nan)
         law = ROLLING_LAWS.get(wall.rolling_friction)
         if law is None:
-            fork = fork_of("rolling_friction", wall.rolling_friction)
-            where = f" (it comes from {fork})" if fork else ""
             tables.append(RollingTable(**base, status="not interpreted", warnings=(
-                f"rolling_friction {wall.rolling_friction} is not in LIGGGHTS-PUBLIC 3.8.0{where}",)))
+                absent_message("rolling_friction", wall.rolling_friction),)))
             continue
         why = ""
         if LAWS[rep.model].replica_3d is None:

@@ -113,9 +113,17 @@ def fork_of(keyword, model):
     return FORK_MODELS.get((keyword, model))
 
 
+def absent_message(keyword, model):
+    """``"model jkr is not in LIGGGHTS-PUBLIC 3.8.0 (it comes from LIGGGHTS-PFM)"``; without the parenthesis
+    where no fork is known to hold it."""
+    fork = fork_of(keyword, model)
+    return f"{keyword} {model} is not in {PUBLIC}" + (f" (it comes from {fork})" if fork else "")
+
+
 def fork_message(keyword, model):
-    """``"model jkr is not in LIGGGHTS-PUBLIC 3.8.0 (it comes from LIGGGHTS-PFM)"``."""
-    return f"{keyword} {model} is not in {PUBLIC} (it comes from {FORK_MODELS[(keyword, model)]}); not analysed"
+    """``"model jkr is not in LIGGGHTS-PUBLIC 3.8.0 (it comes from LIGGGHTS-PFM); not analysed"`` (a known fork)."""
+    FORK_MODELS[(keyword, model)]  # KeyError for a model of no known fork, as before
+    return absent_message(keyword, model) + "; not analysed"
 
 
 def outside_of(prefix_table, style):
