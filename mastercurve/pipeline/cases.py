@@ -7,7 +7,7 @@ import pandas as pd
 
 from ..models import SCENES, law_columns, scene_columns
 
-# Columns of results/cases.csv (a contract: README, tests and other rules rely on them).
+# Columns of results/cases.csv (a contract: docs/method.md, tests and other rules rely on them).
 CONTRACT_COLUMNS = [
     "case_id", "group", "scene", "kappa", "rho", "diameter", "eta", "h0", "Pi", "limit_force",
     "dt", "steps_per_contact", "n_steps", "t_contact", "t_end_exact",

@@ -4,7 +4,7 @@ from their documentation or from textbook physics, its size measured on the real
 line and the setting that removes it.
 
 ``python -m mastercurve.studies.cohesion_behaviours [workdir]`` runs them all (about a minute) and prints the
-table (markdown, the one of docs/cohesion.md and README_snippet_behaviours.md); each ``measure_*`` function
+table (markdown, the one of docs/cohesion.md); each ``measure_*`` function
 returns one row and its raw figures.  The spheres: D = 1 mm, 2500 kg/m^3, hertz (Y 5e7 Pa on a 7e10 Pa wall),
 the liquid of docs/cohesion.md (water: 0.072 N/m, 20/40 degrees, 1 % liquid) unless a row says otherwise.
 """
