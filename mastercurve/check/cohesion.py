@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 import tempfile
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +40,8 @@ from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import pair_replica, prepared, wall_replica
 from ..physics import cohesion as C
-from ..physics.cohesion_reference import CohesiveImpact, impact, resting_overlap_m, rupture_gap_m, sticking_speed_root
+from ..physics.cohesion_reference import (CohesiveImpact, bracket_round, impacts, resting_overlap_m,
+                                          rupture_gap_m)
 from .contacts import WALL, deck_lookup
 from .report import timed
 from .tangential import _wall_model
@@ -52,7 +54,8 @@ REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 fro
 STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
-STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (the root-find then needs ~6 impacts)
+STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (then two rounds of 144 trials)
+NEAR_STICK = 1.05  # the replica's search runs last RUN_MARGIN times the reference's time to exit at this times v_stick
 REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
 REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
@@ -243,34 +246,68 @@ def _sinks(rep, name, rows):
 
 
 # ---------------------------------------------------------------------------------------------- measuring
-def _sticking_reference(imp, v0, outcome_v0):
-    """The reference's sticking speed: 0 if nothing traps down to ``STICK_BRACKET[0] v0``, inf if everything
-    does up to ``STICK_BRACKET[1] v0``; else the root-find of ``sticking_speed_root`` (regula falsi on the impact's
-    signed margin, DP5 at STICK_REFERENCE_RTOL, to STICK_SPEED_RTOL) on the factor-STICK_BRACKET_STEP bracket
-    found by stepping from ``v0``."""
-    v, trapped, out_v = v0, bool(outcome_v0.trapped), None
-    lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
-    while True:
-        w = max(v / STICK_BRACKET_STEP, lowest) if not trapped else min(v * STICK_BRACKET_STEP, highest)
-        if w == v:
-            return 0.0 if not trapped else math.inf
-        out_w = impact(imp, w, rtol=STICK_REFERENCE_RTOL)
-        if out_w.trapped != trapped:
-            break
-        v, out_v = w, out_w
-    if out_v is None:  # v is v0: its outcome is at REFERENCE_RTOL, the search's at STICK_REFERENCE_RTOL
-        out_v = impact(imp, v, rtol=STICK_REFERENCE_RTOL)
-    (lo, out_lo), (hi, out_hi) = ((w, out_w), (v, out_v)) if not trapped else ((v, out_v), (w, out_w))
-    speed, _ = sticking_speed_root(imp, lo, hi, rtol=STICK_REFERENCE_RTOL, speed_rtol=STICK_SPEED_RTOL,
-                                   out_low=out_lo, out_high=out_hi)
-    return speed
+def _sticking_references(imps, v0s):
+    """The reference's sticking speed of every problem ``imps[k]`` (its impact speed ``v0s[k]``) and its impact at
+    NEAR_STICK times it, with the impact at ``v0s[k]`` itself, all contacts' impacts integrated together in three
+    rounds (:func:`~mastercurve.physics.cohesion_reference.impacts`).
+
+    Returns ``(at_v0, v_stick, near)``: the outcomes at ``v0`` (REFERENCE_RTOL), the sticking speeds (0 if nothing
+    traps down to ``STICK_BRACKET[0] v0``, inf if everything does up to ``STICK_BRACKET[1] v0``) and the outcomes
+    at NEAR_STICK times the bracket's middle before its last round (None where the speed is 0 or inf; it sizes the
+    replica's search, :func:`sticking_speed_at_dt`).  Round 1: the impacts at ``v0`` and at ``v0 8^(+-j)`` (clipped
+    to STICK_BRACKET), the first of which that changes the outcome of ``v0`` (at STICK_REFERENCE_RTOL), in the
+    direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP bracket.  Rounds 2 and 3:
+    :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL (DP5 at
+    STICK_REFERENCE_RTOL), the impacts near the threshold in the last."""
+    ladders = []
+    for v0 in v0s:
+        lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
+        down, up, v = [], [], v0
+        while v > lowest:
+            v = max(v / STICK_BRACKET_STEP, lowest)
+            down.append(v)
+        v = v0
+        while v < highest:
+            v = min(v * STICK_BRACKET_STEP, highest)
+            up.append(v)
+        ladders.append((down, up))
+    n = len(imps)
+    lanes = [(k, v) for k, ladder in enumerate(ladders) for v in [v0s[k], *ladder[0], *ladder[1]]]
+    outs = impacts(list(imps) + [imps[k] for k, _ in lanes], list(v0s) + [v for _, v in lanes],
+                   rtol=np.concatenate([np.full(n, REFERENCE_RTOL), np.full(len(lanes), STICK_REFERENCE_RTOL)]))
+    at_v0, rest = outs[:n], iter(outs[n:])
+    v_stick, near, lo, hi = [math.nan] * n, [None] * n, {}, {}
+    for k, (down, up) in enumerate(ladders):
+        out_v0 = next(rest)
+        steps = [(v, next(rest)) for v in down], [(v, next(rest)) for v in up]
+        trapped = out_v0.trapped
+        prev = v0s[k]
+        for w, out_w in steps[1] if trapped else steps[0]:
+            if out_w.trapped != trapped:
+                lo[k], hi[k] = (prev, w) if trapped else (w, prev)
+                break
+            prev = w
+        else:
+            v_stick[k] = math.inf if trapped else 0.0
+    open_ = sorted(lo)
+    for last in (False, True):
+        keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
+        extra = [(imps[k], NEAR_STICK * math.sqrt(lo[k] * hi[k]), REFERENCE_RTOL) for k in open_] if last else ()
+        new_lo, new_hi, near_outs = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
+                                                  [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
+        for k, a, b in zip(keys, new_lo, new_hi):
+            lo[k], hi[k] = a, b
+        for k, o in zip(open_ if last else (), near_outs):
+            near[k] = o
+    for k in open_:
+        v_stick[k] = 0.5 * (lo[k] + hi[k])
+    return at_v0, v_stick, near
 
 
-def _run_steps(imp, speed, dt, gap0, outcome=None):
+def _run_steps(speed, dt, gap0, outcome):
     """Steps that cover the approach over ``gap0`` and RUN_MARGIN times the reference's time to exit/rupture
-    (``outcome``: the reference's impact at ``speed``, computed if not given)."""
-    out = impact(imp, speed, rtol=REFERENCE_RTOL) if outcome is None else outcome
-    t = gap0 / speed + RUN_MARGIN * out.t_end_s
+    (``outcome``: the reference's impact at ``speed``)."""
+    t = gap0 / speed + RUN_MARGIN * outcome.t_end_s
     return int(min(MAX_RUN_STEPS, max(MIN_RUN_STEPS, math.ceil(t / dt) + 10)))
 
 
@@ -306,10 +343,11 @@ class SearchTooCostly(Exception):
     """The replica's sticking-speed search would take more than REPLICA_STEP_BUDGET steps; the message says so."""
 
 
-def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
+def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together; each run lasts RUN_MARGIN times
-    the reference's time to exit at 1.05 ``v_ref`` (a body still touching at the end counts as trapped).  At a
+    the reference's time to exit at NEAR_STICK ``v_ref`` (``outcome``: that impact of the reference; a body still
+    touching at the end counts as trapped).  At a
     coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
     contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that."""
     if not (0.0 < v_ref < math.inf):
@@ -317,7 +355,7 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, imp, gap0, rupture):
     r_i = rep.radius_m[0]
     r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
     g = 0.0 if rep.kind != WALL else float(rep.gravity_normal_m_per_s2 or 0.0)
-    n = _run_steps(imp, 1.05 * v_ref, dt, gap0)
+    n = _run_steps(NEAR_STICK * v_ref, dt, gap0, outcome)
     if n * REPLICA_ROUNDS > REPLICA_STEP_BUDGET:
         raise SearchTooCostly(f"LIGGGHTS' sticking speed at the deck's dt not searched: {REPLICA_ROUNDS} rounds of "
                               f"{n} steps near the sticking speed (> {REPLICA_STEP_BUDGET} steps; the reference's "
@@ -431,38 +469,62 @@ def _closed_form_rest(rows, rep, name, law_name):
                                                  float(rows["radius"].iat[0]), kc))
 
 
-def _prepare(table, item, deck, clock):
-    """Everything but LIGGGHTS: the reference, the run's rows, the replica's sticking speed, the warnings."""
-    rep, keys = item
-    dt, v0 = deck.timestep_s, table.impact_speed_m_per_s
-    with timed(clock, "references_s"):
-        rows1 = _rows(rep, keys, v0, dt)
-        imp = reference_problem(rows1, rep.kind)
-        rupture = rupture_gap_m(imp)  # None: no force across a gap (sjkr, sjkr2, primitive walls)
+class _Reference(NamedTuple):
+    """What the reference gives one contact (:func:`_references`)."""
+
+    imp: CohesiveImpact
+    rupture: float | None  # None: no force across a gap (sjkr, sjkr2, primitive walls)
+    rupture_rule: float | None  # a wall's by the code's rule as if its close path acted
+    gap0: float
+    outcome: object  # the impact at the deck's speed (REFERENCE_RTOL)
+    sticking_speed: float
+    resting_overlap: float
+    outcome_near_stick: object  # the impact at 1.05 times the sticking speed (None where it is 0 or inf)
+
+
+def _references(items, deck):
+    """The reference of every measurable contact ``items[k] = (table, (report, keys))``, all contacts' impacts
+    integrated together in a few rounds (:func:`~mastercurve.physics.cohesion_reference.impacts`): the impact at
+    the deck's speed, the sticking-speed search (:func:`_sticking_references`) and the impact near the sticking
+    speed that sizes the replica's search; the resting overlap and the rupture distance contact by contact."""
+    problems = []
+    for table, (rep, keys) in items:
+        imp = reference_problem(_rows(rep, keys, table.impact_speed_m_per_s, deck.timestep_s), rep.kind)
+        rupture = rupture_gap_m(imp)
         rupture_rule = rupture_gap_m(imp._replace(close_on_wall=True)) if rep.kind == WALL else rupture
         # the bodies start touching (gap 0), as the reference does; a washino pair before its bridge forms
         gap0 = WASHINO_START_GAP * rupture if rep.kind != WALL and keys["cohesion"].startswith("washino") else 0.0
-        ref = impact(imp, v0, rtol=REFERENCE_RTOL)
-        v_stick = _sticking_reference(imp, v0, ref)
-        rest = resting_overlap_m(imp)
-        n_steps = _run_steps(imp, v0, dt, gap0, ref)
-    rows = _rows(rep, keys, v0, dt, n_steps, gap0)
-    table = replace(table, e_reference=float(ref.e), trapped_reference=bool(ref.trapped),
-                    sticking_speed_reference_m_per_s=float(v_stick), resting_overlap_m=float(rest),
+        problems.append((imp, rupture, rupture_rule, gap0))
+    at_v0, v_sticks, near = _sticking_references([p[0] for p in problems],
+                                                 [table.impact_speed_m_per_s for table, _ in items])
+    return [_Reference(*p, at_v0[k], v_sticks[k], resting_overlap_m(p[0]), near[k]) for k, p in enumerate(problems)]
+
+
+def _prepare(table, item, deck, clock, ref):
+    """Everything but LIGGGHTS and the reference (``ref``, :func:`_references`): the run's rows, the replica's
+    sticking speed, the warnings."""
+    rep, keys = item
+    dt, v0 = deck.timestep_s, table.impact_speed_m_per_s
+    n_steps = _run_steps(v0, dt, ref.gap0, ref.outcome)
+    rows = _rows(rep, keys, v0, dt, n_steps, ref.gap0)
+    table = replace(table, e_reference=float(ref.outcome.e), trapped_reference=bool(ref.outcome.trapped),
+                    sticking_speed_reference_m_per_s=float(ref.sticking_speed),
+                    resting_overlap_m=float(ref.resting_overlap),
                     resting_overlap_closed_form_m=_closed_form_rest(rows, rep, keys["cohesion"], table.model),
-                    rupture_distance_m=float(rupture) if rupture is not None else math.nan, n_steps=n_steps)
-    warnings = _warnings(table, rep, rows, deck, imp, rupture_rule if rupture_rule is not None else math.nan,
-                         v_stick)
+                    rupture_distance_m=float(ref.rupture) if ref.rupture is not None else math.nan, n_steps=n_steps)
+    warnings = _warnings(table, rep, rows, deck, ref.imp,
+                         ref.rupture_rule if ref.rupture_rule is not None else math.nan, ref.sticking_speed)
     with timed(clock, "replicas_s"):
         try:
-            v_dt = sticking_speed_at_dt(rep, keys, dt, v_stick, imp, gap0, rupture or 0.0)
+            v_dt = sticking_speed_at_dt(rep, keys, dt, ref.sticking_speed, ref.outcome_near_stick, ref.gap0,
+                                        ref.rupture or 0.0)
         except LawInputError as err:  # no replica for this normal law on this contact
             v_dt = math.nan
             warnings.append(f"no replica: {err}")
         except SearchTooCostly as err:
             v_dt = math.nan
             warnings.append(str(err))
-    return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows, rupture or 0.0
+    return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows, ref.rupture or 0.0
 
 
 def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True):
@@ -470,11 +532,12 @@ def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None
     all contacts in one LIGGGHTS process (:func:`mastercurve.io.cohesion_run.run_batched`, in
     ``workdir/cohesion``; if that process fails, each contact runs alone and a crash stays in its row)."""
     out, parts, done = list(tables), [], []
-    for k, (table, item) in enumerate(zip(tables, inputs)):
-        if item is None:
-            continue
-        rep = item[0]
-        table, rows, rupture = _prepare(table, item, deck, clock)
+    measurable = [k for k, item in enumerate(inputs) if item is not None]
+    with timed(clock, "references_s"):
+        refs = _references([(tables[k], inputs[k]) for k in measurable], deck) if measurable else []
+    for k, ref in zip(measurable, refs):
+        rep = inputs[k][0]
+        table, rows, rupture = _prepare(tables[k], inputs[k], deck, clock, ref)
         out[k] = table
         parts.append(("wall" if rep.kind == WALL else "pair", rows))
         done.append((k, rep, None, rupture, float(rows["gravity"].iat[0])))

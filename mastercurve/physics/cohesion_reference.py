@@ -32,12 +32,12 @@ Hairer, E., Norsett, S. P., Wanner, G. (1993). Solving Ordinary Differential Equ
 
 from __future__ import annotations
 
-import math
 from typing import Callable, NamedTuple
 
 import numpy as np
 
 from .cohesion import Contact
+from .libm import numpy_ufuncs
 
 # Dormand-Prince 5(4) tableau
 C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
@@ -62,71 +62,28 @@ BRIDGE_MIN_GAP_PER_RADIUS = 1e-12  # the bridge force is evaluated at no smaller
 
 
 def dopri_step(fun, t, y, f, h):
-    """One Dormand-Prince step: ``(y_new, f_new, error_estimate, K)`` (``K``: the 7 stages, shape (7, n))."""
-    k = np.empty((7, y.size))
+    """One Dormand-Prince step: ``(y_new, f_new, error_estimate, K)`` (``K``: the 7 stages, shape ``(7, *y.shape)``).
+
+    ``y`` of any shape: one problem ``(n,)``, or lanes ``(lanes, n)`` with ``h`` of shape ``(lanes, 1)`` and ``t``
+    of shape ``(lanes,)`` (each lane its own step)."""
+    k = np.empty((7,) + y.shape)
+    flat = k.reshape(7, -1)
     k[0] = f
+    h_t = np.reshape(h, np.shape(t)) if np.ndim(h) else h
     for s in range(1, 7):
-        k[s] = fun(t + C[s] * h, y + h * (A[s] @ k[:s]))
-    y_new = y + h * (B @ k)
-    return y_new, k[6], h * (E @ k), k
+        k[s] = fun(t + C[s] * h_t, y + h * (A[s] @ flat[:s]).reshape(y.shape))
+    y_new = y + h * (B @ flat).reshape(y.shape)
+    return y_new, k[6], h * (E @ flat).reshape(y.shape), k
 
 
 def dense(y, h, k, theta):
-    """The continuous extension at ``t + theta h`` of a step from ``y`` with stages ``k``."""
-    q = k.T @ P
-    return y + h * (q @ np.array([theta, theta ** 2, theta ** 3, theta ** 4]))
-
-
-class EventHit(NamedTuple):
-    """Where an event stopped the integration: its name, the time and the state there."""
-
-    name: str
-    t: float
-    y: np.ndarray
-
-
-def solve_until(fun, y0, t0, events, *, rtol, atol, h0, t_max):
-    """Integrate ``y' = fun(t, y)`` from ``(t0, y0)`` until the first event, DP5(4) with dense output.
-
-    ``events``: ``{name: (g, direction)}``, ``g(y) -> float``, the event where ``g`` crosses 0 in ``direction``
-    (+1 upwards, -1 downwards), located by bisection on the dense output.  Returns an :class:`EventHit`
-    (``"t_max"`` if none came before ``t_max``) and the number of steps.
-    """
-    t, y = t0, np.asarray(y0, dtype=float)
-    f = fun(t, y)
-    h = h0
-    g_old = {name: g(y) for name, (g, _) in events.items()}
-    for n in range(MAX_STEPS):
-        if t + h > t_max:
-            h = t_max - t
-        y_new, f_new, err, k = dopri_step(fun, t, y, f, h)
-        scale = atol + rtol * np.maximum(np.abs(y), np.abs(y_new))
-        err_norm = float(np.sqrt(np.mean((err / scale) ** 2)))
-        if not err_norm <= 1.0:  # NaN too
-            h *= max(MIN_FACTOR, SAFETY * err_norm ** -0.2) if np.isfinite(err_norm) else MIN_FACTOR
-            continue
-        hits = []
-        for name, (g, direction) in events.items():
-            g_new = g(y_new)
-            if (direction > 0 and g_old[name] < 0.0 <= g_new) or (direction < 0 and g_old[name] > 0.0 >= g_new):
-                lo, hi = 0.0, 1.0
-                while (hi - lo) > EVENT_TOLERANCE:
-                    mid = 0.5 * (lo + hi)
-                    gm = g(dense(y, h, k, mid))
-                    if (direction > 0 and gm < 0.0) or (direction < 0 and gm > 0.0):
-                        lo = mid
-                    else:
-                        hi = mid
-                hits.append((hi, name))
-            g_old[name] = g_new
-        if hits:
-            theta, name = min(hits)
-            return EventHit(name, t + theta * h, dense(y, h, k, theta)), n + 1
-        t, y, f = t + h, y_new, f_new
-        if t >= t_max:
-            return EventHit("t_max", t, y), n + 1
-        h *= min(MAX_FACTOR, SAFETY * max(err_norm, 1e-10) ** -0.2)
-    raise RuntimeError(f"no event after {MAX_STEPS} steps")
+    """The continuous extension at ``t + theta h`` of a step from ``y`` with stages ``k`` (``theta`` a number, or one
+    per lane)."""
+    theta = np.asarray(theta, dtype=float)
+    b = P @ np.array([theta, theta ** 2, theta ** 3, theta ** 4])  # (7,) or (7, lanes)
+    if theta.ndim == 0:
+        return y + h * np.tensordot(b, k, axes=1)
+    return y + h * np.einsum("sl,sl...->l...", b, k)
 
 
 class CohesiveImpact(NamedTuple):
@@ -172,49 +129,96 @@ def _contact(imp, delta, vn):
     return Contact(False, imp.radius_i * one, imp.radius_j * one, radsum * one, (radsum - delta) * one, vn * one)
 
 
-class _Forces:
-    """``_force`` of one impact problem with its constant one-element arrays made once (the same doubles as
-    building them at each call: an impact evaluates the force some 10^3-10^4 times)."""
+CONTACT, BRIDGE, FREE = 0, 1, 2  # the phases of an impact (module docstring)
 
-    def __init__(self, imp):
-        self.imp = imp
-        self.p1, self.p2, self.radius, self.mass = (np.array([x]) for x in (imp.p1, imp.p2, imp.radius, imp.mass))
-        one = np.ones(1)
-        if imp.radius_j is None:
-            self.wall, self.ri, self.rj, self.radsum = True, imp.radius_i * one, 0.0 * one, imp.radius_i * one
-            self.r0 = imp.radius_i
-        else:
-            radsum = imp.radius_i + imp.radius_j
-            self.wall, self.ri, self.rj, self.radsum = False, imp.radius_i * one, imp.radius_j * one, radsum * one
-            self.r0 = radsum
-        self.bridge_min = -BRIDGE_MIN_GAP_PER_RADIUS * imp.radius_i
 
-    def contact(self, delta, vn):
-        return Contact(self.wall, self.ri, self.rj, self.radsum, np.array([self.r0 - delta]), np.array([vn]))
+def _group_key(imp):
+    """What the lanes of one vectorised run share: the functions and the switches."""
+    return (imp.normal_force, imp.kernel, bool(imp.limit_force), imp.radius_j is None, bool(imp.close_on_wall))
 
-    def __call__(self, phase, delta, u):
-        """The total force along the normal (repulsive > 0) in ``phase``."""
-        imp, vn = self.imp, -u
-        if phase == "contact":  # continued past delta = 0 as at delta = 0 (the exit step stays finite)
-            delta = max(delta, 0.0)
-            fn = float(imp.normal_force(np.array([delta]), np.array([vn]), self.p1, self.p2, self.radius,
-                                        self.mass)[0])
-            if imp.limit_force:
-                fn = max(fn, 0.0)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                fc = imp.kernel.touching(imp.params, self.contact(delta, vn), np.ones(1)).fn
-            return fn + float(fc[0])
-        if phase == "bridge":  # continued past contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0)
-            delta = min(delta, self.bridge_min)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                c = imp.kernel.close(imp.params, self.contact(delta, vn), np.ones(1))
-            return float(c.fn[0]) if c.acting[0] else 0.0
-        return 0.0
+
+class _Lanes:
+    """The force of many impact problems of one :func:`_group_key` at once, one problem per lane (arrays ``(n,)``;
+    a single problem broadcasts against any number of overlaps)."""
+
+    FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min")
+
+    def __init__(self, imps, arrays=None, params=None):
+        first = imps[0]
+        self.imps = imps
+        self.normal_force, self.kernel, self.limit_force, self.wall, _ = _group_key(first)
+        if arrays is None:
+            col = lambda get: np.array([float(get(i)) for i in imps])
+            ri = col(lambda i: i.radius_i)
+            rj = np.zeros_like(ri) if self.wall else col(lambda i: i.radius_j)
+            arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=ri if self.wall else ri + rj,
+                          p1=col(lambda i: i.p1), p2=col(lambda i: i.p2), radius=col(lambda i: i.radius),
+                          gravity=col(lambda i: i.gravity), rupture=col(lambda i: _rupture_gap(i) or 0.0),
+                          bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
+            params = type(first.params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in imps])
+                                          for f in first.params._fields))
+        self.a, self.params = arrays, params
+        self.one = np.ones(len(imps))
+
+    def take(self, index):
+        """The lanes ``index`` (a new object)."""
+        return _Lanes([self.imps[i] for i in index], {k: v[index] for k, v in self.a.items()},
+                      self.params.take(index))
+
+    def force(self, phase, delta, u):
+        """The total force along the normal (repulsive > 0) of each lane in its ``phase``: the contact phase
+        continued past ``delta = 0`` as at ``delta = 0`` (the exit step stays finite), the bridge continued past
+        contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0), nothing in free flight."""
+        a, vn = self.a, -u
+        r0 = a["radsum"]
+        in_contact = phase == CONTACT
+        with np.errstate(invalid="ignore", divide="ignore"):
+            dc = np.maximum(delta, 0.0)
+            fn = self.normal_force(dc, vn, a["p1"], a["p2"], a["radius"], a["mass"])
+            if self.limit_force:
+                fn = np.maximum(fn, 0.0)
+            touching = self.kernel.touching(self.params, Contact(self.wall, a["ri"], a["rj"], r0, r0 - dc, vn),
+                                            self.one)
+            total = np.where(in_contact, fn + touching.fn, 0.0)
+            in_bridge = phase == BRIDGE
+            if self.kernel.close is not None and np.any(in_bridge):
+                db = np.minimum(delta, a["bridge_min"])
+                close = self.kernel.close(self.params, Contact(self.wall, a["ri"], a["rj"], r0, r0 - db, vn),
+                                          self.one)
+                total = np.where(in_bridge, np.where(close.acting, close.fn, 0.0), total)
+        return total
+
+
+class _Groups:
+    """Lanes of several :func:`_group_key` groups in one integration: the lanes of each group contiguous, in the
+    order given; :meth:`force` evaluates each group on its block (:class:`_Lanes`), :meth:`take` keeps the order."""
+
+    def __init__(self, blocks):
+        self.blocks = list(blocks)
+        self.sizes = [len(b.imps) for b in self.blocks]
+        self.a = {k: np.concatenate([b.a[k] for b in self.blocks]) for k in _Lanes.FIELDS}
+        self.forms_apart = np.concatenate([np.full(n, bool(b.kernel.forms_apart)) for b, n in
+                                           zip(self.blocks, self.sizes)])
+
+    def take(self, index):
+        """The lanes ``index`` (increasing; a new object)."""
+        edges = np.cumsum([0] + self.sizes)
+        picks = [(b, index[(index >= lo) & (index < hi)] - lo) for b, lo, hi in zip(self.blocks, edges[:-1], edges[1:])]
+        return _Groups([b.take(i) for b, i in picks if i.size])
+
+    def force(self, phase, delta, u):
+        """:meth:`_Lanes.force` of every lane."""
+        if len(self.blocks) == 1:
+            return self.blocks[0].force(phase, delta, u)
+        cut = np.cumsum(self.sizes)[:-1]
+        return np.concatenate([b.force(p, d, v) for b, p, d, v in
+                               zip(self.blocks, np.split(phase, cut), np.split(delta, cut), np.split(u, cut))])
 
 
 def _force(imp, phase, delta, u):
-    """The total force along the normal (repulsive > 0) in ``phase``."""
-    return _Forces(imp)(phase, delta, u)
+    """The total force along the normal (repulsive > 0) of one problem in ``phase``."""
+    f = _Lanes([imp]).force(np.array([phase]), np.array([float(delta)]), np.array([float(u)]))
+    return float(f[0])
 
 
 _RUPTURE_CACHE = {}  # id(imp) -> (imp, gap): the rupture gap of the problems in use (a bisection of 200 steps)
@@ -253,158 +257,243 @@ def _bridge_acting(imp, gap):
     return bool(c.acting[0])
 
 
+# the events of a phase, in the order that breaks ties (alphabetical, as the names sort): (name, component of y,
+# direction, phases where it acts); the rupture's g is y0 + rupture gap, the others a component of y
+EVENTS = (("exit", 0, -1, (CONTACT,)), ("peak", 1, -1, (CONTACT,)), ("rupture", 0, -1, (BRIDGE,)),
+          ("touch", 0, +1, (BRIDGE, FREE)), ("turn_back", 1, +1, (CONTACT, BRIDGE)))
+EVENT_ITERATIONS = 200  # the most Newton steps of one event location (it ends at EVENT_TOLERANCE in ~6)
+
+
+def _event_values(y, rupture):
+    """``g`` of every event at the states ``y`` (lanes, 2): shape (events, lanes)."""
+    out = np.empty((len(EVENTS), y.shape[0]))
+    for e, (name, c, _, _) in enumerate(EVENTS):
+        out[e] = y[:, c] + rupture if name == "rupture" else y[:, c]
+    return out
+
+
+ACTS = np.array([[p in phases for p in (CONTACT, BRIDGE, FREE)] for *_, phases in EVENTS])  # (event, phase)
+DIRECTIONS = np.array([d for _, _, d, _ in EVENTS])[:, None]
+
+
+def _locate(g0, q, direction):
+    """The ``theta`` in (0, 1] where the quartic ``g(theta) = g0 + q1 theta + ... + q4 theta^4`` (the event's ``g``
+    on the dense output; ``q``: (4, m)) crosses 0 in ``direction``: the end past the crossing of a bracket of
+    width <= EVENT_TOLERANCE, by Newton's method kept inside the bracket (bisection where it would leave it; a
+    step of half the tolerance across the root once it has converged on one side)."""
+    poly = lambda th: g0 + th * (q[0] + th * (q[1] + th * (q[2] + th * q[3])))
+    slope = lambda th: q[0] + th * (2.0 * q[1] + th * (3.0 * q[2] + th * 4.0 * q[3]))
+    s = float(direction)  # s * g < 0 before the crossing
+    lo, hi = np.zeros_like(g0), np.ones_like(g0)
+    f_lo, f_hi = s * g0, s * poly(hi)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        x = np.clip(lo - f_lo * (hi - lo) / (f_hi - f_lo), 0.0, 1.0)  # regula falsi to start
+    x = np.where(np.isfinite(x), x, 0.5)
+    for _ in range(EVENT_ITERATIONS):
+        before = s * poly(x) < 0.0
+        lo, hi = np.where(before, x, lo), np.where(before, hi, x)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x_new = x - poly(x) / slope(x)
+        # done: the bracket is narrow, or Newton puts the root within half the tolerance of its far end
+        if np.all((hi - lo <= EVENT_TOLERANCE) | (np.abs(x_new - hi) <= 0.5 * EVENT_TOLERANCE)):
+            break
+        x_new = np.where(np.isfinite(x_new) & (x_new > lo) & (x_new < hi), x_new, 0.5 * (lo + hi))
+        stalled = np.abs(x_new - x) <= 0.25 * EVENT_TOLERANCE
+        x = np.where(stalled, np.where(before, np.minimum(x + 0.5 * EVENT_TOLERANCE, hi),
+                                       np.maximum(x - 0.5 * EVENT_TOLERANCE, lo)), x_new)
+    return hi
+
+
+def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
+    """The :class:`Outcome` of each impact ``imps[k]`` at ``speeds_m_per_s[k]`` (``rtol`` a number or one per
+    impact), all integrated together: one DP5(4) step of every lane at a time, each lane with its own step size,
+    phase and events (the impacts of one :func:`_group_key` share the force evaluations; their outcomes are those
+    of separate integrations; the groups' lanes step together).  The impact starts at first touch
+    (``delta = 0``); a washino bridge, which forms on approach, starts just inside its rupture gap."""
+    speeds = np.broadcast_to(np.asarray(speeds_m_per_s, dtype=float), (len(imps),))
+    rtols = np.broadcast_to(np.asarray(rtol, dtype=float), (len(imps),))
+    groups = {}
+    for k, imp in enumerate(imps):
+        groups.setdefault(_group_key(imp), []).append(k)
+    order = [k for members in groups.values() for k in members]
+    out = [None] * len(imps)
+    with numpy_ufuncs():
+        lanes = _Groups([_Lanes([imps[k] for k in members]) for members in groups.values()])
+        for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s)):
+            out[k] = o
+    return out
+
+
 def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
     """The :class:`Outcome` of an impact at ``speed_m_per_s``, starting at first touch (``delta = 0``)."""
-    m, g = imp.mass, imp.gravity
-    scale_len = imp.radius_i
-    atol = np.array([atol_scale * scale_len, atol_scale * max(speed_m_per_s, 1e-12)])
-    t_char = np.sqrt(m * scale_len / max(abs(_force(imp, "contact", 1e-3 * scale_len, 0.0)), 1e-300)) * 1e-3
-    t_max = 1e6 * t_char if t_max_s is None else t_max_s
-    rupture = _rupture_gap(imp)
+    return impacts([imp], [speed_m_per_s], rtol=rtol, atol_scale=atol_scale, t_max_s=t_max_s)[0]
 
-    force = _Forces(imp)
 
-    def rhs(phase):
-        return lambda t, y: np.array([y[1], (-force(phase, y[0], y[1]) + m * g) / m])
+def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
+    """:func:`impacts` of the lanes of one group; the state of the running lanes is kept compacted."""
+    n = speed.size
+    a = lanes.a
+    ri = a["ri"]
+    f_char = lanes.force(np.full(n, CONTACT), 1e-3 * ri, np.zeros(n))
+    t_char = np.sqrt(a["mass"] * ri / np.maximum(np.abs(f_char), 1e-300)) * 1e-3
+    y = np.stack([np.zeros(n), speed], axis=1)
+    phase = np.full(n, CONTACT)
+    rupture = a["rupture"]
+    if lanes.forms_apart.any():  # washino: the bridge forms on approach
+        apart = lanes.forms_apart & (rupture > 0.0)
+        y[apart, 0] = -rupture[apart] * (1.0 - 1e-12)
+        phase[apart] = BRIDGE
+    s = dict(idx=np.arange(n), speed=speed, m=a["mass"], grav=a["gravity"], rupture=rupture,
+             atol=np.stack([atol_scale * ri, atol_scale * np.maximum(speed, 1e-12)], axis=1), rtol=rtol[:, None],
+             t_char=t_char, t_max=1e6 * t_char if t_max_s is None else np.full(n, float(t_max_s)), t=np.zeros(n),
+             y=y, h=t_char.copy(), phase=phase, steps=np.zeros(n, dtype=np.int64),
+             phase_steps=np.zeros(n, dtype=np.int64), peak=np.zeros(n))
+    sub = lanes
+    results = [None] * n
 
-    y = np.array([0.0, float(speed_m_per_s)])
-    t, steps, peak, phase = 0.0, 0, 0.0, "contact"
-    if getattr(imp.kernel, "forms_apart", False) and rupture:  # washino: the bridge forms on approach
-        y, phase = np.array([-rupture * (1.0 - 1e-12), float(speed_m_per_s)]), "bridge"
-    h0 = t_char
+    def rhs(ln, ph, mass, mg):
+        def fun(_t, yy):
+            out = np.empty_like(yy)
+            out[:, 0] = yy[:, 1]
+            out[:, 1] = (mg - ln.force(ph, yy[:, 0], yy[:, 1])) / mass
+            return out
+        return fun
+
+    s["f"] = rhs(sub, s["phase"], s["m"], s["m"] * s["grav"])(s["t"], s["y"])
+    s["g_old"] = _event_values(s["y"], s["rupture"])
+    while s["idx"].size:
+        t, y, f, ph = s["t"], s["y"], s["f"], s["phase"]
+        hl = np.minimum(s["h"], s["t_max"] - t)
+        y_new, f_new, err, k = dopri_step(rhs(sub, ph, s["m"], s["m"] * s["grav"]), t, y, f, hl[:, None])
+        scale = s["atol"] + s["rtol"] * np.maximum(np.abs(y), np.abs(y_new))
+        err_norm = np.sqrt(np.mean((err / scale) ** 2, axis=1))
+        ok = err_norm <= 1.0  # NaN too
+        s["steps"] += 1
+        s["phase_steps"] += 1
+        if s["phase_steps"].max() > MAX_STEPS:
+            raise RuntimeError(f"no event after {MAX_STEPS} steps")
+        g_new = _event_values(y_new, s["rupture"])
+        go = s["g_old"]
+        cross = ok & ACTS[:, ph] & np.where(DIRECTIONS > 0, (go < 0.0) & (g_new >= 0.0), (go > 0.0) & (g_new <= 0.0))
+        s["g_old"] = np.where(ok, g_new, go)
+        hit = cross.any(axis=0)
+        moved = ok & ~hit
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            factor = np.where(ok, np.minimum(MAX_FACTOR, SAFETY * np.maximum(err_norm, 1e-10) ** -0.2),
+                              np.where(np.isfinite(err_norm), np.maximum(MIN_FACTOR, SAFETY * err_norm ** -0.2),
+                                       MIN_FACTOR))
+        s["h"] = np.where(hit, hl, hl * factor)
+        s["t"] = np.where(moved, t + hl, t)
+        s["y"] = np.where(moved[:, None], y_new, y)
+        s["f"] = np.where(moved[:, None], f_new, f)
+        done = np.zeros(s["idx"].size, dtype=bool)
+        for j in np.flatnonzero(moved & (s["t"] >= s["t_max"])):
+            results[s["idx"][j]] = Outcome(np.nan, False, s["peak"][j], s["t"][j], int(s["steps"][j]), np.nan)
+            done[j] = True
+        restart = np.zeros_like(done)
+        if hit.any():
+            _events_hit(s, cross, hit, hl, k, y, results, done, restart)
+        if restart.any():  # a new phase (or the same after a peak) starts as a new integration: h0, f and g afresh
+            r = np.flatnonzero(restart)
+            s["h"][r] = s["t_char"][r]
+            s["phase_steps"][r] = 0
+            s["f"][r] = rhs(sub.take(r), s["phase"][r], s["m"][r], s["m"][r] * s["grav"][r])(s["t"][r], s["y"][r])
+            s["g_old"][:, r] = _event_values(s["y"][r], s["rupture"][r])
+        if done.any():
+            keep = np.flatnonzero(~done)
+            s = {key: (v[:, keep] if key == "g_old" else v[keep]) for key, v in s.items()}
+            if keep.size:
+                sub = sub.take(keep)
+    return results
+
+
+def _events_hit(s, cross, hit, hl, k, y, results, done, restart):
+    """The lanes of state ``s`` whose accepted step crossed an event: locate the first event of each on the dense
+    output and act on it (module docstring: the phase changes, the end of the impact)."""
+    jh = np.flatnonzero(hit)
+    theta = np.full((len(EVENTS), jh.size), np.inf)
+    for e_idx, (name, comp, direction, _) in enumerate(EVENTS):
+        rows = np.flatnonzero(cross[e_idx, jh])
+        if not rows.size:
+            continue
+        js = jh[rows]
+        # the coefficients of theta^1..theta^4 of the event's component on the dense output (see dense)
+        q = hl[js][None, :] * np.einsum("sl,sj->jl", k[:, js, comp], P)
+        g0 = y[js, comp] + (s["rupture"][js] if name == "rupture" else 0.0)
+        theta[e_idx, rows] = _locate(g0, q, direction)
+    first = np.argmin(theta, axis=0)  # ties: the first event in EVENTS' order
+    th = theta[first, np.arange(jh.size)]
+    y_hit = dense(y[jh], hl[jh, None], k[:, jh], th)
+    for j, e_idx, yh, tj in zip(jh, first, y_hit, th):
+        name, i = EVENTS[e_idx][0], s["idx"][j]
+        t_hit = s["t"][j] + tj * hl[j]
+        out = lambda e, trapped, gap, turn=np.nan: Outcome(e, trapped, float(s["peak"][j]), float(t_hit),
+                                                           int(s["steps"][j]), gap, turn)
+        if name == "peak":  # the largest overlap; the integration starts afresh from it
+            s["peak"][j] = max(s["peak"][j], float(yh[0]))
+            s["y"][j], s["t"][j], restart[j] = yh, t_hit, True
+        elif name == "turn_back":
+            results[i], done[j] = out(0.0, True, np.nan, float(yh[0])), True
+        elif name == "exit" and not s["rupture"][j]:
+            results[i], done[j] = out(float(-yh[1] / s["speed"][j]), False, 0.0), True
+        elif name == "rupture" and s["grav"][j] == 0.0:
+            results[i], done[j] = out(float(-yh[1] / s["speed"][j]), False, float(s["rupture"][j])), True
+        else:  # exit into the bridge, rupture into free flight under gravity, touch into contact
+            new_phase = {"exit": BRIDGE, "rupture": FREE, "touch": CONTACT}[name]
+            s["phase"][j], s["t"][j], restart[j] = new_phase, t_hit, True
+            s["y"][j] = yh if name == "rupture" else (0.0, yh[1])
+
+
+STICK_TRIALS = 144  # trial speeds per problem and round of the sticking-speed search: a factor-8 bracket to 1e-4 in 2
+
+
+def bracket_round(imps, lo, hi, *, rtol, trials=STICK_TRIALS, extra=()):
+    """One round of the sticking-speed search: ``trials`` geometric trial speeds inside each bracket
+    ``[lo[k], hi[k]]`` of ``imps[k]`` (``lo`` trapped, ``hi`` leaving), all problems' trials integrated together
+    (:func:`impacts`); returns the new brackets (the two trials around the first that leaves; the log width falls
+    by ``trials + 1``) and the outcomes of the ``extra`` impacts ``(imp, speed, rtol)`` run in the same call."""
+    grid = np.array([np.geomspace(a, b, trials + 2)[1:-1] for a, b in zip(lo, hi)]).reshape(len(imps), trials)
+    speeds = np.concatenate([grid.ravel(), [x[1] for x in extra]])
+    rtols = np.concatenate([np.full(grid.size, float(rtol)), [x[2] for x in extra]])
+    outs = impacts([imp for imp in imps for _ in range(trials)] + [x[0] for x in extra], speeds, rtol=rtols)
+    leaves = ~np.array([o.trapped for o in outs[:grid.size]], dtype=bool).reshape(grid.shape)
+    new_lo, new_hi = np.array(lo, dtype=float), np.array(hi, dtype=float)
+    for k in range(len(imps)):
+        first = int(np.argmax(leaves[k])) if leaves[k].any() else trials
+        new_lo[k] = grid[k, first - 1] if first > 0 else new_lo[k]
+        new_hi[k] = grid[k, first] if first < trials else new_hi[k]
+    return new_lo, new_hi, outs[grid.size:]
+
+
+def sticking_speeds(imps, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9, trials=STICK_TRIALS, out_low=None,
+                    out_high=None):
+    """The impact speed below which each body of ``imps`` is trapped: the middle of a bracket ``[lo, hi]`` (``lo``
+    trapped, ``hi`` leaving, ``hi - lo <= speed_rtol hi``), from ``[v_low[k], v_high[k]]`` (``v_low`` must be
+    trapped, ``v_high`` must leave; ValueError otherwise), by :func:`bracket_round` until every bracket is that
+    narrow.  ``out_low``, ``out_high``: the outcomes at the ends if already computed (at the same ``rtol``).
+    Returns ``(v_stick, impacts_run)``."""
+    lo, hi = (np.array(np.broadcast_to(np.asarray(v, dtype=float), (len(imps),))) for v in (v_low, v_high))
+    run = 0
+    if out_low is None or out_high is None:
+        outs = impacts(list(imps) * 2, np.concatenate([lo, hi]), rtol=rtol)
+        out_low, out_high, run = outs[:len(imps)], outs[len(imps):], len(outs)
+    for k, (ol, oh) in enumerate(zip(out_low, out_high)):
+        if not ol.trapped or oh.trapped:
+            raise ValueError(f"sticking speed not bracketed: {lo[k]} m/s trapped={ol.trapped}, "
+                             f"{hi[k]} m/s trapped={oh.trapped}")
     while True:
-        events = {"turn_back": (lambda y: y[1], +1)}
-        if phase == "contact":
-            events["exit"] = (lambda y: y[0], -1)
-            events["peak"] = (lambda y: y[1], -1)
-        if phase == "bridge":
-            events["rupture"] = (lambda y: y[0] + rupture, -1)
-            events["touch"] = (lambda y: y[0], +1)
-        if phase == "free":
-            events = {"touch": (lambda y: y[0], +1)}
-        hit, n = solve_until(rhs(phase), y, t, events, rtol=rtol, atol=atol, h0=h0, t_max=t_max)
-        steps += n
-        t, y = hit.t, hit.y
-        if hit.name == "peak":
-            peak = max(peak, float(y[0]))
-            continue
-        if hit.name == "t_max":
-            return Outcome(np.nan, False, peak, t, steps, np.nan)
-        if hit.name == "turn_back":
-            return Outcome(0.0, True, peak, t, steps, np.nan, float(y[0]))
-        if hit.name == "exit":
-            if rupture:
-                phase, y = "bridge", np.array([0.0, y[1]])
-                continue
-            return Outcome(-y[1] / speed_m_per_s, False, peak, t, steps, 0.0)
-        if hit.name == "rupture":
-            if g == 0.0:
-                return Outcome(-y[1] / speed_m_per_s, False, peak, t, steps, rupture)
-            phase = "free"
-            continue
-        if hit.name == "touch":
-            phase, y = "contact", np.array([0.0, y[1]])
-            continue
+        open_ = np.flatnonzero((hi - lo) > speed_rtol * hi)
+        if not open_.size:
+            return 0.5 * (lo + hi), run
+        lo[open_], hi[open_], _ = bracket_round([imps[k] for k in open_], lo[open_], hi[open_], rtol=rtol,
+                                                trials=trials)
+        run += open_.size * trials
 
 
-def sticking_speed(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9):
-    """The impact speed below which the body is trapped, by bisection on :func:`impact` in ``[v_low, v_high]``
-    (``v_low`` must be trapped, ``v_high`` must leave; ValueError otherwise).  Returns ``(v_stick, steps)``."""
-    lo, hi = float(v_low), float(v_high)
-    out_lo, out_hi = impact(imp, lo, rtol=rtol), impact(imp, hi, rtol=rtol)
-    if not out_lo.trapped or out_hi.trapped:
-        raise ValueError(f"sticking speed not bracketed: {lo} m/s trapped={out_lo.trapped}, "
-                         f"{hi} m/s trapped={out_hi.trapped}")
-    steps = out_lo.steps + out_hi.steps
-    while (hi - lo) > speed_rtol * hi:
-        mid = np.sqrt(lo * hi)
-        out = impact(imp, mid, rtol=rtol)
-        steps += out.steps
-        if out.trapped:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi), steps
-
-
-MARGIN_NODES, MARGIN_WEIGHTS = np.polynomial.legendre.leggauss(8)  # quadrature of the work still needed
-
-
-def _work_to_leave(imp, delta_turn):
-    """The static work (J) from the turning overlap ``delta_turn`` (``-gap`` in a bridge) to where the last force
-    ends: ``int (m g - F(delta, 0)) d delta`` over the contact (from ``delta_turn`` to 0) and the bridge (to the
-    rupture), 8-point Gauss-Legendre on each part (a guide for the root-find only, damping left out)."""
-    rupture = _rupture_gap(imp) or 0.0
-    mg, force = imp.mass * imp.gravity, _Forces(imp)
-
-    def part(phase, a, b):  # int_a^b (m g - F) d delta, b > a
-        if b <= a:
-            return 0.0
-        x = 0.5 * (b - a) * MARGIN_NODES + 0.5 * (a + b)
-        return 0.5 * (b - a) * sum(w * (mg - force(phase, d, 0.0)) for w, d in zip(MARGIN_WEIGHTS, x))
-
-    work = part("contact", 0.0, delta_turn) if delta_turn > 0.0 else 0.0
-    if rupture:
-        work += part("bridge", -rupture, min(delta_turn, 0.0))
-    return work
-
-
-def stick_margin(imp, outcome, speed_m_per_s):
-    """A signed energy margin (J) of an :class:`Outcome` at ``speed_m_per_s``, continuous across the sticking
-    threshold: the exit kinetic energy ``m (e v)^2 / 2`` (> 0) if the body left, minus the static work still
-    needed from the turning point to the end of the last force (< 0) if it was trapped; both tend to 0 at the
-    threshold (the body reaches the end with zero speed), and near it both are about linear in ``v^2``.  Only its
-    sign says trapped or not (the outcome's own flag); its size guides :func:`sticking_speed_root`."""
-    if outcome.trapped:
-        return -max(_work_to_leave(imp, float(outcome.turn_overlap_m)), 0.0)
-    return 0.5 * imp.mass * (float(outcome.e) * speed_m_per_s) ** 2
-
-
-def sticking_speed_root(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9, out_low=None, out_high=None):
-    """The sticking speed as :func:`sticking_speed` gives it (the middle of a bracket ``[lo, hi]``, ``lo`` trapped,
-    ``hi`` leaving, ``hi - lo <= speed_rtol hi``), found by regula falsi in ``v^2`` on :func:`stick_margin`
-    (and, once one end has moved twice in a row, the secant of that end's last two points aimed a little past
-    the root, so that the other end moves too) instead of bisection: the same outcome of :func:`impact` decides
-    each side, so the bracket is as sure as bisection's; it only needs fewer impacts (the 17 cohesion contacts of
-    the test decks and in.cohesion, with check's factor-8 bracket search, to 1e-4: 150 impacts against the
-    bisection's 347, 5-13 per contact).  A trial within ``0.45 speed_rtol hi`` of an end is moved to that
-    distance, and a bisection step follows three trials that did not halve the bracket.  ``out_low``, ``out_high``: the
-    impacts at ``v_low``, ``v_high`` if already computed (at the same ``rtol``).  Returns ``(v_stick, steps)``."""
-    lo, hi = float(v_low), float(v_high)
-    out_lo = impact(imp, lo, rtol=rtol) if out_low is None else out_low
-    out_hi = impact(imp, hi, rtol=rtol) if out_high is None else out_high
-    if not out_lo.trapped or out_hi.trapped:
-        raise ValueError(f"sticking speed not bracketed: {lo} m/s trapped={out_lo.trapped}, "
-                         f"{hi} m/s trapped={out_hi.trapped}")
-    steps = out_lo.steps + out_hi.steps
-    f_lo, f_hi = stick_margin(imp, out_lo, lo), stick_margin(imp, out_hi, hi)
-    side, width_ref, tries, prev = 0, hi - lo, 0, None  # prev: the moving end's last (v, f) before it moved
-    while (hi - lo) > speed_rtol * hi:
-        tol = 0.45 * speed_rtol * hi
-        # regula falsi in v^2 across the bracket (the margin is about linear in the impact energy near it)
-        mid = math.sqrt((lo * lo * f_hi - hi * hi * f_lo) / (f_hi - f_lo)) if f_hi > f_lo else math.nan
-        if prev is not None:  # one end moved twice in a row: the secant of its last two points, aimed past
-            (v_a, f_a), (v_b, f_b) = prev, ((lo, f_lo) if side < 0 else (hi, f_hi))
-            if f_b != f_a:
-                root2 = v_b * v_b - f_b * (v_b * v_b - v_a * v_a) / (f_b - f_a)
-                mid = math.sqrt(root2) if root2 > 0.0 else math.nan
-                mid = mid - side * max(tol, 0.2 * abs(mid - v_b))  # aim past it, onto the other side
-        if tries >= 3 or not math.isfinite(mid):  # three trials without halving the bracket: bisect
-            mid = 0.5 * (lo + hi)
-        mid = min(max(mid, lo + tol), hi - tol)
-        out = impact(imp, mid, rtol=rtol)
-        steps += out.steps
-        f_mid = stick_margin(imp, out, mid)
-        tries += 1
-        if out.trapped:
-            prev = (lo, f_lo) if side < 0 else None
-            lo, f_lo, side = mid, min(f_mid, -1e-300), -1
-        else:
-            prev = (hi, f_hi) if side > 0 else None
-            hi, f_hi, side = mid, max(f_mid, 1e-300), +1
-        if (hi - lo) <= 0.5 * width_ref:
-            tries, width_ref = 0, hi - lo
-    return 0.5 * (lo + hi), steps
+def sticking_speed(imp, v_low, v_high, *, rtol=1e-10, speed_rtol=1e-9, trials=STICK_TRIALS):
+    """:func:`sticking_speeds` of one problem: ``(v_stick, impacts_run)``."""
+    v, run = sticking_speeds([imp], [v_low], [v_high], rtol=rtol, speed_rtol=speed_rtol, trials=trials)
+    return float(v[0]), run
 
 
 def rupture_gap_m(imp):
@@ -424,10 +513,11 @@ def resting_overlap_m(imp):
     force is repulsive at every overlap and there is no gravity (nothing holds the bodies together); NaN when
     it is attractive up to ``R_i`` (the body sinks: a linear spring softened past zero)."""
     r = imp.radius_i
-    force = _Forces(imp)
-    net = lambda d: force("contact", d, 0.0) - imp.mass * imp.gravity
+    lanes = _Lanes([imp])
+    net = lambda d: lanes.force(np.full(np.size(d), CONTACT), np.atleast_1d(d), np.zeros(np.size(d))) - \
+        imp.mass * imp.gravity
     deltas = np.geomspace(1e-12 * r, r, RESTING_SCAN_POINTS)
-    values = np.array([net(d) for d in deltas])
+    values = net(deltas)  # the scan in one call
     if values[-1] <= 0.0:
         return np.nan
     below = np.flatnonzero(values <= 0.0)
@@ -436,7 +526,7 @@ def resting_overlap_m(imp):
     lo, hi = deltas[below[-1]], deltas[below[-1] + 1]
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if net(mid) <= 0.0:
+        if net(mid)[0] <= 0.0:
             lo = mid
         else:
             hi = mid

@@ -45,7 +45,10 @@ def test_damping_calibration_holds_in_liggghts(model, cohesion, keys, g, v, e, t
     mat = cc.CohesiveMaterial(model, HERTZ if model == "hertz" else HOOKE, 2500.0, 1.0e-3, cohesion, keys,
                               gravity_m_per_s2=g)
     res = cc.calibrate_damping(mat, e, v, workdir=tmp_path)
-    assert res.e_reference == pytest.approx(e, abs=1e-10)  # the secant stops at 1e-12; reference rtol 1e-10
+    # the secant stops at |e - target| < 1e-12 or a bracket 1e-12 wide; the reference's e (DP5, rtol 1e-10) is not
+    # smooth below its error: for hooke + sjkr with gravity it varies by +-3e-10 between coefficients 1e-12 apart
+    # (measured with the one-lane and the earlier integrator alike), so the target is met within 5e-10
+    assert res.e_reference == pytest.approx(e, abs=5e-10)
     assert res.liggghts_status == "ok"
     assert abs(res.e_liggghts_error) <= res.tolerance
 

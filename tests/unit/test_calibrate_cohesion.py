@@ -65,7 +65,9 @@ def test_restitution_with_cohesion_reaches_the_target():
     x, start, (e_min, e_max), _ = cc.invert_restitution(mat, 0.3, 0.05)
     assert e_min == 0.0 and e_max == pytest.approx(1.0, abs=1e-7)  # sticks at 0.05; no damping: conservative
     assert start == pytest.approx(0.3, rel=1e-4)  # hertz without cohesion gives the requested e back
-    assert cc.e_at(mat, x, 0.05) == pytest.approx(0.3, abs=1e-11)  # the secant stops at |e - target| < 1e-12
+    # the secant stops at |e - target| < 1e-12 or at a bracket 1e-12 wide; the reference's e (DP5, rtol 1e-10) moves
+    # in steps of its local error as the coefficient changes its step choices, so e is within 1e-10 (3.4e-11 here)
+    assert cc.e_at(mat, x, 0.05) == pytest.approx(0.3, abs=1e-10)
     assert x > 0.5  # cohesion takes energy: more requested e for the same rebound
 
 

@@ -11,8 +11,8 @@ from mastercurve.models import LAWS
 from mastercurve.models.cohesion import MODELS
 from mastercurve.models.cohesion_cases import cohesion_law, prepared, wall_replica
 from mastercurve.physics import cohesion as C
-from mastercurve.physics.cohesion_reference import (CohesiveImpact, dense, dopri_step, impact, sticking_speed,
-                                                   sticking_speed_root)
+from mastercurve.physics.cohesion_reference import (CohesiveImpact, dense, dopri_step, impact, impacts,
+                                                   sticking_speed, sticking_speeds)
 
 R = 5.0e-4
 HERTZ = dict(model="hertz", youngs_modulus=5.0e7, poisson_ratio=0.3, youngs_modulus_wall=7.0e10,
@@ -115,17 +115,42 @@ def test_sticking_speed_scales_as_k_to_the_five_halves_with_hertz_and_sjkr2():
     assert math.log(v[1] / v[0]) / math.log(2.0) == pytest.approx(2.5, abs=1e-6)  # bisection 1e-8, rtol 1e-10
 
 
-def test_sticking_speed_root_find_brackets_the_same_threshold_as_bisection_in_fewer_impacts():
-    # both return the middle of a bracket [trapped, leaving] of relative width <= 1e-4 decided by the same
-    # impact outcomes, so they agree to 1e-4 (the bracket width); the root-find takes fewer DP5 steps
-    for cohesion, k in (("sjkr2", 3.0e5), ("sjkr", 3.0e5)):
-        _, imp = _hertz_impact(cohesion, k)
-        v_bis, steps_bis = sticking_speed(imp, 1e-4, 0.5, rtol=1e-8, speed_rtol=1e-4)
-        v_root, steps_root = sticking_speed_root(imp, 1e-4, 0.5, rtol=1e-8, speed_rtol=1e-4)
-        assert v_root == pytest.approx(v_bis, rel=1e-4)
-        assert impact(imp, v_root * (1 - 1e-4), rtol=1e-8).trapped
-        assert not impact(imp, v_root * (1 + 1e-4), rtol=1e-8).trapped
-        assert steps_root < steps_bis
+def _bisection(imp, lo, hi, rtol, speed_rtol):
+    """A plain bisection on single impacts: the independent check of the lane search."""
+    while (hi - lo) > speed_rtol * hi:
+        mid = math.sqrt(lo * hi)
+        lo, hi = (mid, hi) if impact(imp, mid, rtol=rtol).trapped else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def test_sticking_speed_search_of_many_problems_at_once_brackets_the_threshold_of_a_plain_bisection():
+    # the rounds of sticking_speeds (all problems' trial speeds integrated together) and a bisection on single
+    # impacts both return the middle of a bracket [trapped, leaving] of relative width <= 1e-4, so they agree to
+    # 1e-4 (the bracket width), and the impacts just outside it are trapped and leave
+    imps = [_hertz_impact(cohesion, k)[1] for cohesion, k in (("sjkr2", 3.0e5), ("sjkr", 3.0e5), ("sjkr2", 4.0e5))]
+    v, run = sticking_speeds(imps, 1e-4, 0.5, rtol=1e-8, speed_rtol=1e-4)
+    for imp, v_lanes in zip(imps, v):
+        assert v_lanes == pytest.approx(_bisection(imp, 1e-4, 0.5, 1e-8, 1e-4), rel=1e-4)
+        assert impact(imp, v_lanes * (1 - 1e-4), rtol=1e-8).trapped
+        assert not impact(imp, v_lanes * (1 + 1e-4), rtol=1e-8).trapped
+    assert run == 6 + 3 * 3 * 144  # the two ends, then three rounds of 144 trials bring 8.5 in log width to 1e-4
+
+
+def test_impacts_integrated_together_are_the_impacts_integrated_alone():
+    # lanes of different problems (sjkr and sjkr2) and speeds step together, each with its own step size, phase and
+    # events: the outcomes are those of one-lane runs, e to rel 1e-8.  The stage sums of a wider array round
+    # differently (1e-16), an event is located until every lane of the call has converged (its time within 1e-14
+    # of the step either way), and sjkr's wall area (R^2 - r^2) pi (cohesion_model_sjkr.h:96) loses its digits as
+    # the overlap vanishes, so e moves by up to 3.3e-9 (measured; sjkr2: 5e-11) and a restart at the peak may take
+    # a few steps more or fewer
+    problems = [_hertz_impact("sjkr2")[1], _hertz_impact("sjkr", 2.0e5)[1]]
+    speeds = [0.01, 0.05, 0.2]
+    together = impacts([p for p in problems for _ in speeds], speeds * 2, rtol=1e-9)
+    for out, (p, v) in zip(together, [(p, v) for p in problems for v in speeds]):
+        alone = impact(p, v, rtol=1e-9)
+        assert out.trapped == alone.trapped
+        assert out.e == pytest.approx(alone.e, rel=1e-8, abs=1e-12)
+        assert abs(out.steps - alone.steps) <= 0.05 * alone.steps
 
 
 def test_resting_overlap_of_hertz_with_sjkr2_is_the_closed_form():

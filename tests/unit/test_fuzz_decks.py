@@ -37,6 +37,7 @@ import dataclasses
 from mastercurve import models
 from mastercurve.check import cohesion as check_cohesion
 from mastercurve.cli import main as cli
+from mastercurve.physics.cohesion_reference import Outcome
 from mastercurve.physics.linear import Rebound
 
 from conftest import DECKS
@@ -145,18 +146,20 @@ def _reference_stand_in(cases, gravity_m_per_s2, steps_per_contact=None):
                    t_separation_s=np.ones(n))
 
 
-def _sticking_reference_stand_in(imp, v0, outcome_v0):
-    """What the reference's sticking-speed search needs, asserted; a plausible speed returned."""
-    for name in ("mass", "radius_i", "radius", "p1"):
-        x = float(getattr(imp, name))
-        if not (np.isfinite(x) and x > 0):
-            raise _BadReferenceInput(f"sticking speed given {name} = {x!r}")
-    if not (np.isfinite(imp.gravity) and np.isfinite(imp.p2) and np.isfinite(v0) and v0 > 0):
-        raise _BadReferenceInput(f"sticking speed given gravity {imp.gravity!r}, p2 {imp.p2!r}, v0 {v0!r}")
-    return 0.1 * v0
+def _sticking_references_stand_in(imps, v0s):
+    """What the reference's impacts and sticking-speed search need, asserted; plausible outcomes returned."""
+    for imp, v0 in zip(imps, v0s):
+        for name in ("mass", "radius_i", "radius", "p1"):
+            x = float(getattr(imp, name))
+            if not (np.isfinite(x) and x > 0):
+                raise _BadReferenceInput(f"sticking speed given {name} = {x!r}")
+        if not (np.isfinite(imp.gravity) and np.isfinite(imp.p2) and np.isfinite(v0) and v0 > 0):
+            raise _BadReferenceInput(f"sticking speed given gravity {imp.gravity!r}, p2 {imp.p2!r}, v0 {v0!r}")
+    out = Outcome(0.5, False, 1e-6, 1e-4, 1, 0.0)
+    return [out] * len(imps), [0.1 * v0 for v0 in v0s], [out] * len(imps)
 
 
-def _sticking_dt_stand_in(rep, keys, dt, v_ref, imp, gap0, rupture):
+def _sticking_dt_stand_in(rep, keys, dt, v_ref, outcome, gap0, rupture):
     """What the replica's sticking-speed search needs, asserted; the reference's value returned."""
     if not (np.isfinite(dt) and dt > 0 and np.isfinite(gap0) and gap0 >= 0 and np.isfinite(rupture) and rupture >= 0):
         raise _BadReferenceInput(f"replica search given dt {dt!r}, gap0 {gap0!r}, rupture {rupture!r}")
@@ -170,7 +173,7 @@ def _with_stand_ins(monkeypatch, real):
         if not law.closed_form:
             monkeypatch.setitem(models.LAWS, name, dataclasses.replace(
                 law, reference=_reference_stand_in, e_no_gravity=lambda c: np.full(len(c), 0.5)))
-    monkeypatch.setattr(check_cohesion, "_sticking_reference", _sticking_reference_stand_in)
+    monkeypatch.setattr(check_cohesion, "_sticking_references", _sticking_references_stand_in)
     monkeypatch.setattr(check_cohesion, "sticking_speed_at_dt", _sticking_dt_stand_in)
 
 
@@ -181,7 +184,7 @@ def _alarm(signum, frame):
 def test_fuzz_check_in_process(workspace, monkeypatch):
     monkeypatch.chdir(workspace)  # a 'shell' line must never run; if it did, it would be here
     real_laws = dict(models.LAWS)
-    real_searches = check_cohesion._sticking_reference, check_cohesion.sticking_speed_at_dt
+    real_searches = check_cohesion._sticking_references, check_cohesion.sticking_speed_at_dt
     old = signal.signal(signal.SIGALRM, _alarm)
     failures, statuses = [], {}
     try:
@@ -189,7 +192,7 @@ def test_fuzz_check_in_process(workspace, monkeypatch):
             target, flags, label = _case(workspace, seed)
             if seed % 8 == 0:
                 models.LAWS.update(real_laws)  # the real RK4 references on one mutation in eight
-                monkeypatch.setattr(check_cohesion, "_sticking_reference", real_searches[0])
+                monkeypatch.setattr(check_cohesion, "_sticking_references", real_searches[0])
                 monkeypatch.setattr(check_cohesion, "sticking_speed_at_dt", real_searches[1])
             else:
                 _with_stand_ins(monkeypatch, real_laws)
