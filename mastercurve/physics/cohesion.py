@@ -309,6 +309,7 @@ class CohesionKernel(NamedTuple):
     close: Callable | None = None
     contact_distance_factor: Callable = lambda p: np.ones_like(p.energy_density)
     forms_apart: bool = False  # the bridge forms on approach at its rupture distance (washino), not at contact
+    formation_m: Callable | None = None  # forms_apart: (p, c) -> (distMax, break distance), the dists it forms below
 
 
 def _sjkr_touching(area_wall, area_pair):
@@ -430,10 +431,19 @@ def _washino_close(p, c, bridge):
     return _close_common(p, c, bridge, lambda radj: _washino_volume(p, c, radj), capillary, forms_apart=True)
 
 
+def _washino_formation_m(p, c):
+    """``(distMax, break distance)`` of :func:`_close_common` for washino (``:369, 374``): a bridge forms apart
+    where ``dist`` is below both (case (ii) of :func:`_bridge_state`).  Per case: no ``dist`` in it."""
+    radj = c.radius_i if c.wall else c.radius_j  # washino :343
+    vb = _washino_volume(p, c, radj)
+    return lian_rupture_distance_m(vb, _theta(p)), break_distance_m(p.max_separation_ratio, c.radius_i, radj)
+
+
 EASO = CohesionKernel("easo/capillary/viscous", _easo_touching, _easo_close,
                       lambda p: capillary_contact_distance_factor(p.max_separation_ratio))
 WASHINO = CohesionKernel("washino/capillary/viscous", _washino_touching, _washino_close,
-                         lambda p: capillary_contact_distance_factor(p.max_separation_ratio), forms_apart=True)
+                         lambda p: capillary_contact_distance_factor(p.max_separation_ratio), forms_apart=True,
+                         formation_m=_washino_formation_m)
 
 
 def coulomb_normal_force(fn_normal_N, cohesion_fn_N, tangential_reduce):
@@ -588,6 +598,25 @@ class Cohesion3D:
         if self.kernel.close is None or (radius_j_m is None and not self.close_on_wall):
             return np.zeros(gap_m.shape, dtype=bool)
         return (gap_m > 0.0) & (gap_m < close_window_gap_m(self.cdf, radius_i_m, radius_j_m))
+
+    def idle_apart(self, dist_m, radius_i_m, radius_j_m=None):
+        """Where a step of the close path (:meth:`close`) at the surface distance ``dist_m`` (shape ``(..., n)``)
+        changes nothing: no force and the bridge history as it is.  That is where no bridge exists (``contflag``
+        not 1, :func:`_bridge_state`) and, for a model that forms one apart (washino), ``dist`` is not below both
+        ``distMax`` and the break distance: case (ii) of :func:`_bridge_state` then neither forms nor breaks one.
+        ``radius_j_m`` None: a wall."""
+        idle = ~(np.abs(self.bridge - 1.0) <= 1e-6)  # not compDouble(contflag, 1.0, 1e-6)
+        shape = np.broadcast_shapes(np.shape(dist_m), idle.shape)
+        if self.kernel.close is None or not self.kernel.forms_apart:
+            return np.broadcast_to(idle, shape)
+        if self.kernel.formation_m is None:  # where it forms one is not known: never idle
+            return np.zeros(shape, dtype=bool)
+        wall = radius_j_m is None
+        radj = radius_i_m if wall else radius_j_m
+        zero = np.zeros_like(radius_i_m)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            dist_max, far = self.kernel.formation_m(self.params, Contact(wall, radius_i_m, radj, zero, zero, zero))
+        return idle & ~((dist_m < dist_max) & (dist_m < far))
 
     def close(self, contact, en, d, rinv, vr, wi, wj, window, touch, wall):
         """``(force, torque_i, torque_j)`` of the cases in the close window (zero elsewhere), easo ``:274-446``;

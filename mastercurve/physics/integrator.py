@@ -32,6 +32,7 @@ from .linear import STANDARD_GRAVITY_M_PER_S2
 from .normal_force import spring_dashpot_force
 
 _CHUNK_STEPS = 64  # steps between checks for finished cases (then the arrays are compacted)
+_FLIGHT_BUDGET = 500_000  # doubles per array of a free-flight jump (_fly_replay)
 
 
 class FinalState(NamedTuple):
@@ -97,6 +98,62 @@ def _flight_jump(m, r, z, vz, dt, steps, g, reach=0.0):
     z += vz * t - 0.5 * g * t * t
     vz -= g * t
     return k_skip
+
+
+def _fly_replay(z, vz, f, dt, dtf_m, r, left, cohesion=None, budget=_FLIGHT_BUDGET):
+    """Advance the cases that are off the wall to the step before they touch it (or to their last step), in
+    place on ``z``, ``vz``, ``left`` (and the bridge history of ``cohesion``), with the doubles of the step loop
+    (:func:`_step`); returns the steps each case advanced.  ``f`` is the force of the last step (or of setup),
+    taken at the present positions.
+
+    Off the wall ``f`` is ``0 + F_g`` at every step (:func:`_step`), unless a cohesion model acts across the gap
+    (``WallCohesion1D.force_z``: only with ``close_on_wall``, inside its close window ``gap < (cdf - 1) R``; those
+    steps are left to the loop).  With a constant ``f`` the half kick ``dtf/m f`` is the same double at each
+    step, so ``vz`` after each half kick is ``vz0 + c + c + ...`` and ``z`` after each drift ``z0 + dt vz_1/2 +
+    dt vz_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time, as the loop.  Off the
+    wall the overlap is negative, so ``overlap_max`` keeps its value.  The bridge history: kept inside the close
+    window, zeroed on a step outside it (``force_z``); so it is zeroed where a jumped step is outside.  The jump
+    ends before the first step whose drift brings a contact (``r - |z| >= 0``, or not a number), or with
+    ``close_on_wall`` the close window (the same tests on the same doubles).
+    """
+    advanced = np.zeros(left.size, dtype=np.int64)
+    close_acts = cohesion is not None and cohesion.close_on_wall and cohesion.kernel.close is not None
+
+    def apart(overlap, radius, cdf):  # (free to jump, outside the close window) at overlaps of any leading shape
+        free = overlap < 0.0  # off the wall (a NaN is left to the loop)
+        if cdf is None:
+            return free, free
+        outside = ~(-overlap < (cdf - 1.0) * radius)  # force_z: close = ~touching & (gap < (cdf - 1) R)
+        return (free & outside if close_acts else free), outside  # in the window the close path may act
+
+    cdf = None if cohesion is None else cohesion.cdf
+    free, _ = apart(r - np.abs(z), r, cdf)
+    flying = np.flatnonzero(free & (left > 0))
+    if not flying.size:
+        return advanced
+    r_f, cdf_f = r[flying], None if cdf is None else cdf[flying]
+    ahead = int(min(left[flying].max(), max(16, budget // flying.size)))
+    v = np.empty((2 * ahead + 1, flying.size))
+    v[0] = vz[flying]
+    v[1:] = dtf_m[flying] * f[flying]  # the half kick (initial and final), formed from the same f each step
+    np.add.accumulate(v, axis=0, out=v)  # vz after every half kick: [vz0, vz_1/2, vz_1, vz_3/2, ...]
+    x = np.empty((ahead + 1, flying.size))
+    x[0] = z[flying]
+    np.multiply(dt[flying], v[1::2], out=x[1:])  # dt * vz of each drift
+    np.add.accumulate(x, axis=0, out=x)
+    free_ahead, outside_ahead = apart(r_f - np.abs(x[1:]), r_f, cdf_f)  # (ahead, flying): steps 1, 2, ... ahead
+    stop = ~free_ahead
+    first = np.where(stop.any(axis=0), stop.argmax(axis=0), ahead)  # steps before the first that needs the loop
+    jump = np.minimum(first, left[flying])
+    cols = np.arange(flying.size)
+    z[flying] = x[jump, cols]
+    vz[flying] = v[2 * jump, cols]
+    left[flying] -= jump
+    advanced[flying] = jump
+    if cohesion is not None:  # a jumped step outside the close window zeroes the history
+        zeroed = (outside_ahead & (np.arange(ahead)[:, None] < jump)).any(axis=0)
+        cohesion.bridge[flying] = np.where(zeroed, 0.0, cohesion.bridge[flying])
+    return advanced
 
 
 class _StepBuffers:
@@ -218,6 +275,8 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
     with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked in _step
         while alive.size:
             m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_, reach_ = state
+            if replay:  # flights are jumped with the loop's doubles (f_: the force at the present positions)
+                _fly_replay(z_, vz_, f_, dt_, dtf_m_, r_, left_, coh)
             chunk = int(min(left_.min(), _CHUNK_STEPS))
             work = _StepBuffers(dtf_m_, f_, fg_)
             for _ in range(chunk):

@@ -191,6 +191,7 @@ class ImpactState(NamedTuple):
     (``record=True`` only): what ``dump ... every record_every steps`` shows at the end of
     step k = 0 (setup), every, 2 every, ... n: ``x`` after the drift, the force ``f`` computed
     there, ``v`` and ``omega`` after the final kick (NaN after a case's last step).
+    ``bridge``: the cohesion model's bridge history (``contflag``) after the last step (None without one).
     """
 
     x_m: np.ndarray
@@ -206,6 +207,7 @@ class ImpactState(NamedTuple):
     series_f_N: np.ndarray | None = None  # and the force of those steps (step 0: setup), as a dump at every step
     series_v_m_per_s: np.ndarray | None = None  # and the velocity and spin at the end of those steps
     series_omega_rad_per_s: np.ndarray | None = None
+    bridge: np.ndarray | None = None  # with a cohesion model: its bridge history after the last step, (cases,)
 
 
 def _arr(value, n):
@@ -647,37 +649,72 @@ def gravity_acceleration(magnitude_m_per_s2, direction=(0.0, 0.0, -1.0)):
     return tuple(g * (c / length) for c in (x, y, z))
 
 
-def _touching(xs, rs, pair):
-    """The contact test of :func:`_wall_forces` / :func:`_pair_forces` on positions of any leading shape
-    (``xs[a]``: ``(..., n, 3)``, ``rs[a]``: ``(n,)``), and the signs of ``delta`` (the contact normal's)."""
+FREE, IDLE, STEPPED = 0, 1, 2  # what a step does at a position (_regime)
+
+
+def _regime(xs, rs, pair, cohesion=None):
+    """What a step at the positions ``xs`` (any leading shape: ``xs[a]`` ``(..., n, 3)``, ``rs[a]`` ``(n,)``) does
+    in the force functions (:func:`_wall_forces`, :func:`_pair_forces`, their tests on the same doubles), and the
+    signs of ``delta`` (the contact normal's).
+
+    :data:`STEPPED` where the bodies touch, or are inside the window of a cohesion model's ``surfacesClose`` path
+    (``cohesion``: the :class:`~mastercurve.physics.cohesion.Cohesion3D` of these ``n`` cases; a pair's
+    ``rsq < cdf^2 radsum^2``, ``pair_gran_base.h:224, 414``, for the models that act across a gap; a wall's
+    :meth:`~mastercurve.physics.cohesion.Cohesion3D.close_window`) and it may act there; :data:`IDLE` inside that
+    window where its step changes nothing (:meth:`~mastercurve.physics.cohesion.Cohesion3D.idle_apart`, on the
+    ``dist`` of ``_close_common``); :data:`FREE` elsewhere.
+    """
     if pair:
         d = xs[0] - xs[1]
         rsq = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
         radsum = rs[0] + rs[1]
-        return rsq < radsum * radsum, np.signbit(d)
-    pz = xs[0][..., 2]
-    gap = np.where(pz > 0.0, pz - 0.0 - rs[0], 0.0 - pz - rs[0])  # primitive_wall_definitions.h:135-140
-    return gap <= 0.0, np.signbit(pz)[..., None]
+        touch = rsq < radsum * radsum
+        signs = np.signbit(d)
+        if cohesion is None or cohesion.kernel.close is None:
+            return np.where(touch, STEPPED, FREE), signs
+        cdf = cohesion.cdf
+        window = ~touch & (rsq < cdf * cdf * radsum * radsum)  # as _pair_forces
+        r = np.sqrt(rsq)  # the geometry's r (_pair_forces), then _close_common's sqrt(r r) - (ri + rj)
+        idle = cohesion.idle_apart(np.sqrt(r * r) - (rs[0] + rs[1]), rs[0], rs[1])
+    else:
+        pz = xs[0][..., 2]
+        gap = np.where(pz > 0.0, pz - 0.0 - rs[0], 0.0 - pz - rs[0])  # primitive_wall_definitions.h:135-140
+        touch = gap <= 0.0
+        signs = np.signbit(pz)[..., None]
+        if cohesion is None:
+            return np.where(touch, STEPPED, FREE), signs
+        window = cohesion.close_window(gap, rs[0])  # as _wall_forces (empty unless close_on_wall)
+        deltan = -gap
+        r = rs[0] - deltan  # fix_wall_gran_base.h:181, then _close_common's sqrt(r r) - ri
+        idle = cohesion.idle_apart(np.sqrt(r * r) - rs[0], rs[0])
+    return np.where(touch | (window & ~idle), STEPPED, np.where(window, IDLE, FREE)), signs
 
 
 def _fly(s, pair, budget=_FLIGHT_BUDGET):
     """Advance the cases of state ``s`` (of :func:`_run`) that are in free flight to the step before their next
     contact (or to their last step), as the step loop would; returns the steps each case advanced.
 
-    Free flight is exact without time steps.  Out of contact (no cohesion model, no textbook option) a step's
+    Free flight is exact without time steps.  Out of contact (no textbook option) a step's
     force is the same doubles at every step: ``+0.0`` from the contact and ``m g`` from ``fix gravity``
     (``0.0 + m g``), its torque a zero whose sign follows the signs of ``delta``; the spring, the rolling
     history and the diagnostics are left as they are (a pair's zeroed), once the flight's first step has been
-    taken.  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``, and ``x`` after each drift
+    taken.  A cohesion model (``law.cohesion``) adds nothing there outside the window of its ``surfacesClose``
+    path (:data:`FREE` of :func:`_regime`): the touching call adds ``+0.0`` and keeps the bridge history
+    (``Cohesion3D.touching``), the close call is masked out and keeps a pair's history as it is and zeroes a
+    wall's (``Cohesion3D.close``: already zero after the flight's first step).  Inside the window where the
+    model cannot act (:data:`IDLE`: no bridge, none to form) the close call keeps the history and its force and
+    torques are the same zeros at every step, ``0.0 + 0.0`` (``+0.0`` on both bodies, where a free step gives
+    ``-0.0`` on j).  So a case flies while every step stays in the regime of the flight's first one.  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``, and ``x`` after each drift
     ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time (it is
     not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the step loop.  The spin adds zeros:
     unchanged while the signs of ``delta`` are those of the last step (checked at every step ahead; a change
-    ends the jump like a contact).  The jump ends before the first step whose drift brings a contact (the test
-    of :func:`_touching`, on the same doubles), so the step loop takes that step.
+    ends the jump like a contact).  The jump ends before the first step whose drift brings a contact or another
+    regime (:func:`_regime`, on the same doubles), so the step loop takes that step.
     """
     n = s["steps"].size
-    touch, signs = _touching(s["xs"], s["rs"], pair)
-    flying = np.flatnonzero(~touch & (s["steps"] > 0))
+    cohesion = s["law"].cohesion
+    regime, signs = _regime(s["xs"], s["rs"], pair, cohesion)
+    flying = np.flatnonzero((regime != STEPPED) & (s["steps"] > 0))
     advanced = np.zeros(n, dtype=np.int64)
     if not flying.size:
         return advanced
@@ -696,10 +733,12 @@ def _fly(s, pair, budget=_FLIGHT_BUDGET):
         np.add.accumulate(x, axis=0, out=x)
         xs.append(x)
         vs.append(v)
-    touch_ahead, signs_ahead = _touching(xs, [r[flying] for r in s["rs"]], pair)
-    stop = touch_ahead[1:] | (signs_ahead[1:] != signs[flying]).any(axis=-1)  # (ahead, flying)
+    regime_ahead, signs_ahead = _regime(xs, [r[flying] for r in s["rs"]], pair,
+                                        None if cohesion is None else cohesion.take(flying))
+    stop = (regime_ahead[1:] != regime[flying]) | (signs_ahead[1:] != signs[flying]).any(axis=-1)  # (ahead, flying)
     first = np.where(stop.any(axis=0), stop.argmax(axis=0), ahead)  # steps before the first that needs the loop
     jump = np.minimum(first, s["steps"][flying])
+    s["blocked"] = bool((first == 0).any())  # a case whose next step brings another regime: the loop's, then fly
     for a in range(k_spheres):
         s["xs"][a][flying] = xs[a][jump, np.arange(flying.size)]
         s["vs"][a][flying] = vs[a][2 * jump, np.arange(flying.size)]
@@ -720,6 +759,7 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
     k = len(xs)
     out = [[np.empty((n, 3)) for _ in range(4)] for _ in range(k)]
     out_diag = _Diag(n)
+    out_bridge = None if law.cohesion is None else np.zeros(n)
     dtf = 0.5 * dt  # fix_nve.cpp:86 (ftm2v = 1 in SI)
     dtfm = [dtf / m for m in ms]  # fix_nve_sphere.cpp:167 (onePlusCAddRhoFluid = 1)
     dtirot = [(dtf / INERTIA) / (r * r * m) for r, m in zip(rs, ms)]  # :158, :178
@@ -737,13 +777,14 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
         return [f], [t]
 
     idx = np.arange(n)
-    # flights jump (_fly) where a step out of contact changes nothing but v and x: no series asked for, no
-    # cohesion model (its window acts across a gap), no textbook option
-    may_fly = series is None and law.cohesion is None and not textbook
+    # flights jump (_fly) where a step out of contact (and out of a cohesion model's window) changes nothing but
+    # v and x: no series asked for, no textbook option
+    may_fly = series is None and not textbook
     if g is not None:  # one acceleration per case, compacted with the cases
         g = tuple(np.broadcast_to(np.asarray(c, dtype=float), (n,)).copy() for c in g)
     f, t = forces(xs, vs, ws, shear, rs, ms, law, consts, dt, False, None, rolling, g)  # setup: shearupdate = 0
     step = 0  # steps taken by every alive case (they all start together)
+    wait = 0  # steps of the next chunk while a case waits for a step into its next regime (0: none waits)
 
     def keep_series(idx_, xs_, f_):
         if series is not None and step % every == 0:
@@ -770,6 +811,8 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
                     out[a][slot][idx[finished]] = arr[finished]
             for name in ("contact", "slip", "over", "ratio", "attractive"):
                 getattr(out_diag, name)[idx[finished]] = getattr(s["diag"], name)[finished]
+            if out_bridge is not None:
+                out_bridge[idx[finished]] = s["law"].cohesion.bridge[finished]
             keep = ~finished
             idx = idx[keep]
             state = s = dict(
@@ -786,6 +829,9 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
         if may_fly and step > 0 and _fly(s, pair).any() and (s["steps"] <= 0).any():
             continue  # cases that flew to their last step: out first
         chunk = int(min(s["steps"].min(), _CHUNK_STEPS))
+        if may_fly:  # a flight starts after a step of the loop: the first one, or one into a new regime
+            wait = (1 if not wait else min(2 * wait, _CHUNK_STEPS)) if step == 0 or s.pop("blocked", False) else 0
+            chunk = min(chunk, wait or chunk)
         xs_, vs_, ws_, f, t = s["xs"], s["vs"], s["ws"], s["f"], s["t"]
         dtv = s["dt"][:, None]
         for _ in range(chunk):
@@ -808,5 +854,6 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
         states.append(ImpactState(out[a][0], out[a][1], out[a][2], out[a][3], out_diag.contact.copy(),
                                   out_diag.slip.copy(), out_diag.over.copy(), out_diag.ratio.copy(),
                                   out_diag.attractive.copy(),
-                                  *(() if series is None else tuple(series[a]))))
+                                  *((None,) * 4 if series is None else tuple(series[a])),
+                                  None if out_bridge is None else out_bridge.copy()))
     return states[0] if not pair else tuple(states)
