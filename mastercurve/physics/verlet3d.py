@@ -684,6 +684,8 @@ def _regime(xs, rs, pair, cohesion=None):
         if cohesion is None:
             return np.where(touch, STEPPED, FREE), signs
         window = cohesion.close_window(gap, rs[0])  # as _wall_forces (empty unless close_on_wall)
+        if not window.any():
+            return np.where(touch, STEPPED, FREE), signs
         deltan = -gap
         r = rs[0] - deltan  # fix_wall_gran_base.h:181, then _close_common's sqrt(r r) - ri
         idle = cohesion.idle_apart(np.sqrt(r * r) - rs[0], rs[0])

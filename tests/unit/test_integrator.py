@@ -59,3 +59,69 @@ def test_stability_limit():
     assert largest_stable_dt_s(M, KAPPA, 0.0) == pytest.approx(2.0 / omega0, rel=1e-9)
     # damping lowers the limit
     assert largest_stable_dt_s(M, KAPPA, 5.0) < 2.0 / omega0
+
+
+# ----------------------------------------------------------------------------- flights jumped with cohesion
+
+COH_R = 5.0e-4
+COH_M = sphere_mass_kg(2500.0, 2.0 * COH_R)
+
+
+def _wall_cohesion(name, n, close_on_wall):
+    """A WallCohesion1D with the e2e decks' values (tests/e2e/test_cohesion_liggghts.py)."""
+    from mastercurve.physics import cohesion as C
+    kernel = {"sjkr": C.SJKR, "sjkr2": C.SJKR2, "easo": C.EASO, "washino": C.WASHINO}[name]
+    if name.startswith("sjkr"):
+        params = C.cohesion_params(n, energy_density=3.0e5)
+    else:
+        params = C.cohesion_params(n, surface_tension=0.072, contact_angle_i_rad=C.contact_angle_rad(20.0),
+                                   contact_angle_j_rad=C.contact_angle_rad(40.0), fluid_viscosity=1.0e-3,
+                                   min_separation_ratio=0.01, max_separation_ratio=1.1, liquid_i=0.01,
+                                   liquid_j=0.01, bond_fraction=0.05 if name == "washino" else 0.0)
+    return C.WallCohesion1D(kernel, params, close_on_wall=close_on_wall)
+
+
+@pytest.mark.parametrize("close_on_wall", [False, True])
+@pytest.mark.parametrize("name", ["sjkr", "sjkr2", "easo", "washino"])
+def test_replay_flights_with_cohesion_give_the_step_loop(monkeypatch, name, close_on_wall):
+    """replay=True jumps the flights off the wall (_fly_replay) with the doubles of the step loop: final z, vz,
+    overlap_max and the bridge history at tolerance 0, signs of zeros included, against the loop with the jumps
+    replaced by none.  The spheres start 1 um and 2e-5 m (inside the close window, 0.21 R) above the plane, with
+    gravity (slow ones bounce back onto it: they leave the contact, some the window, and land again) and without
+    (they leave for good)."""
+    import mastercurve.physics.integrator as I
+    speed = np.array([0.02, 0.03, 0.05, 0.1, 0.3, 1.0])
+    gap0 = np.array([1.0e-6, 1.0e-6, 2.0e-5, 1.0e-6, 2.0e-5, 1.0e-6])
+    n = speed.size
+    kappa, eta = np.full(n, 1.0e4), np.full(n, 0.01)
+    for g in (9.81, 0.0):
+        args = (COH_M, COH_R, kappa, eta, COH_R + gap0, -speed, 5.0e-7, 8000)  # the same steps: the loop compacts no case
+        jumps, zeroed = [], []
+
+        def recording(z, vz, f, dt, dtf_m, r, left, coh):  # the steps jumped, and bridges a jump zeroed
+            before = coh.bridge.copy()
+            jumps.append(fly(z, vz, f, dt, dtf_m, r, left, coh))
+            zeroed.append(bool(((before == 1.0) & (coh.bridge == 0.0)).any()))
+            return jumps[-1]
+
+        with monkeypatch.context() as mp:
+            fly = I._fly_replay
+            mp.setattr(I, "_fly_replay", recording)
+            coh_jumped = _wall_cohesion(name, n, close_on_wall)
+            jumped = liggghts_verlet(*args, gravity_m_per_s2=g, replay=True, cohesion=coh_jumped)
+        touching = []
+        with monkeypatch.context() as mp:
+            mp.setattr(I, "_fly_replay", lambda *a, **k: None)
+            step = I._step
+            mp.setattr(I, "_step", lambda z, *a, **k: (step(z, *a, **k), touching.append(COH_R - np.abs(z) >= 0.0)))
+            coh_loop = _wall_cohesion(name, n, close_on_wall)
+            loop = liggghts_verlet(*args, gravity_m_per_s2=g, replay=True, cohesion=coh_loop)
+        for x, y in zip((*jumped, coh_jumped.bridge), (*loop, coh_loop.bridge)):  # tolerance 0, sign bits too
+            assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+        touching = np.array(touching)
+        contacts = (touching[1:] & ~touching[:-1]).sum(axis=0) + touching[0]
+        assert contacts.min() >= 1 and sum(int(a.sum()) for a in jumps) > 0
+        if g > 0.0:
+            assert contacts.max() >= 2  # one bounces back onto the wall between jumps
+        if name in ("easo", "washino") and not close_on_wall and g == 0.0:
+            assert any(zeroed)  # a jump out of the close window took the history kept inside it
