@@ -230,8 +230,9 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
     limit_force : bool
         Clip attractive normal forces to zero (``limitForce on``).
     replay : bool
-        True: take every one of the ``n_steps`` steps, so the final state is
-        LIGGGHTS' final frame to the last bit.  False (default): step only
+        True: every one of the ``n_steps`` steps, so the final state is
+        LIGGGHTS' final frame to the last bit (flights off the wall are jumped
+        with the step loop's doubles, :func:`_fly_replay`).  False (default): step only
         what the physics needs; the free fall before the first touch is
         jumped over exactly, and a case stops once it has left the wall
         moving up (its rebound height is then fixed, see

@@ -696,18 +696,19 @@ def _fly(s, pair, budget=_FLIGHT_BUDGET):
     """Advance the cases of state ``s`` (of :func:`_run`) that are in free flight to the step before their next
     contact (or to their last step), as the step loop would; returns the steps each case advanced.
 
-    Free flight is exact without time steps.  Out of contact (no textbook option) a step's
-    force is the same doubles at every step: ``+0.0`` from the contact and ``m g`` from ``fix gravity``
-    (``0.0 + m g``), its torque a zero whose sign follows the signs of ``delta``; the spring, the rolling
-    history and the diagnostics are left as they are (a pair's zeroed), once the flight's first step has been
-    taken.  A cohesion model (``law.cohesion``) adds nothing there outside the window of its ``surfacesClose``
-    path (:data:`FREE` of :func:`_regime`): the touching call adds ``+0.0`` and keeps the bridge history
-    (``Cohesion3D.touching``), the close call is masked out and keeps a pair's history as it is and zeroes a
-    wall's (``Cohesion3D.close``: already zero after the flight's first step).  Inside the window where the
-    model cannot act (:data:`IDLE`: no bridge, none to form) the close call keeps the history and its force and
-    torques are the same zeros at every step, ``0.0 + 0.0`` (``+0.0`` on both bodies, where a free step gives
-    ``-0.0`` on j).  So a case flies while every step stays in the regime of the flight's first one.  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``, and ``x`` after each drift
-    ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time (it is
+    Free flight is exact without time steps.  Out of contact (no textbook option) a step's force is the same
+    doubles at every step: ``+0.0`` from the contact and ``m g`` from ``fix gravity`` (``0.0 + m g``), its
+    torque a zero whose sign follows the signs of ``delta``; the spring, the rolling history and the
+    diagnostics are left as they are (a pair's zeroed), once the flight's first step has been taken.  A cohesion
+    model (``law.cohesion``) adds nothing there outside the window of its ``surfacesClose`` path (:data:`FREE`
+    of :func:`_regime`): the touching call adds ``+0.0`` and keeps the bridge history (``Cohesion3D.touching``),
+    the close call is masked out and keeps a pair's history as it is and zeroes a wall's (``Cohesion3D.close``:
+    already zero after the flight's first step).  Inside the window where the model cannot act (:data:`IDLE`:
+    no bridge, none to form) the close call keeps the history, and its force and torques are the same zeros
+    at every step, ``0.0 + 0.0`` (``+0.0`` on both bodies, where a free step gives ``-0.0`` on j).  A case
+    flies while every step stays in the regime of the step before the flight (the loop takes the first step
+    of each regime, :func:`_run`).  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``,
+    and ``x`` after each drift ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time (it is
     not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the step loop.  The spin adds zeros:
     unchanged while the signs of ``delta`` are those of the last step (checked at every step ahead; a change
     ends the jump like a contact).  The jump ends before the first step whose drift brings a contact or another
