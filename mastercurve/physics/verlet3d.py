@@ -708,10 +708,10 @@ def _fly(s, pair, budget=_FLIGHT_BUDGET):
     at every step, ``0.0 + 0.0`` (``+0.0`` on both bodies, where a free step gives ``-0.0`` on j).  A case
     flies while every step stays in the regime of the step before the flight (the loop takes the first step
     of each regime, :func:`_run`).  So ``v`` after each half kick is ``v0 + c + c + ...`` with ``c = dtfm f``,
-    and ``x`` after each drift ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order, one addition at a time (it is
-    not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the step loop.  The spin adds zeros:
-    unchanged while the signs of ``delta`` are those of the last step (checked at every step ahead; a change
-    ends the jump like a contact).  The jump ends before the first step whose drift brings a contact or another
+    and ``x`` after each drift ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order,
+    one addition at a time (it is not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the
+    step loop.  The spin adds zeros: unchanged while the signs of ``delta`` are those of the last step
+    (checked at every step ahead; a change ends the jump like a contact).  The jump ends before the first step whose drift brings a contact or another
     regime (:func:`_regime`, on the same doubles), so the step loop takes that step.
     """
     n = s["steps"].size

@@ -95,7 +95,7 @@ def test_replay_flights_with_cohesion_give_the_step_loop(monkeypatch, name, clos
     n = speed.size
     kappa, eta = np.full(n, 1.0e4), np.full(n, 0.01)
     for g in (9.81, 0.0):
-        args = (COH_M, COH_R, kappa, eta, COH_R + gap0, -speed, 5.0e-7, 8000)  # the same steps: the loop compacts no case
+        args = (COH_M, COH_R, kappa, eta, COH_R + gap0, -speed, 5.0e-7, 8000)  # one step count: no compaction
         jumps, zeroed = [], []
 
         def recording(z, vz, f, dt, dtf_m, r, left, coh):  # the steps jumped, and bridges a jump zeroed
