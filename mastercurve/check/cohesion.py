@@ -56,9 +56,12 @@ STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking 
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
 STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (then two rounds of 144 trials)
 NEAR_STICK = 1.05  # the replica's search runs last RUN_MARGIN times the reference's time to exit at this times v_stick
-REPLICA_TRIALS = 24  # trial speeds per round of the replica's vectorised bisection
-REPLICA_ROUNDS = 3  # rounds: the bracket's log width shrinks by REPLICA_TRIALS + 1 each round (4 -> 1e-4)
-REPLICA_BRACKETS = ((0.5, 2.0), (0.05, 20.0))  # times the reference's sticking speed: the first that holds it
+REPLICA_TRIALS = 36  # trial speeds per round of the replica's vectorised bisection
+REPLICA_ROUNDS = 3  # the rounds the step budget counts: the bracket's log width shrinks by REPLICA_TRIALS + 1 each
+REPLICA_SPEED_RTOL = 1e-4  # rounds go on until the bracket's log width is this (2 from the first bracket, 3 else)
+# times the reference's sticking speed: the first that holds the replica's threshold (LIGGGHTS' scheme error at
+# 25-3200 steps per contact is 0.01-2 %, docs/cohesion.md, so the first nearly always does)
+REPLICA_BRACKETS = ((0.95, 1.05), (0.5, 2.0), (0.05, 20.0))
 REPLICA_STEP_BUDGET = 3_000  # steps of the vectorised replica runs of one contact's search (~1 s for a pair)
 RUN_MARGIN = 2.0  # LIGGGHTS runs RUN_MARGIN times the reference's time from touch to exit (or rupture)
 MIN_RUN_STEPS = 50
@@ -248,17 +251,17 @@ def _sinks(rep, name, rows):
 # ---------------------------------------------------------------------------------------------- measuring
 def _sticking_references(imps, v0s):
     """The reference's sticking speed of every problem ``imps[k]`` (its impact speed ``v0s[k]``) and its impact at
-    NEAR_STICK times it, with the impact at ``v0s[k]`` itself, all contacts' impacts integrated together in three
+    NEAR_STICK times it, with the impact at ``v0s[k]`` itself, all contacts' impacts integrated together in four
     rounds (:func:`~mastercurve.physics.cohesion_reference.impacts`).
 
     Returns ``(at_v0, v_stick, near)``: the outcomes at ``v0`` (REFERENCE_RTOL), the sticking speeds (0 if nothing
     traps down to ``STICK_BRACKET[0] v0``, inf if everything does up to ``STICK_BRACKET[1] v0``) and the outcomes
-    at NEAR_STICK times the bracket's middle before its last round (None where the speed is 0 or inf; it sizes the
-    replica's search, :func:`sticking_speed_at_dt`).  Round 1: the impacts at ``v0`` and at ``v0 8^(+-j)`` (clipped
+    at NEAR_STICK times them (None where the speed is 0 or inf; it sizes the replica's search,
+    :func:`sticking_speed_at_dt`, in a fourth round).  Round 1: the impacts at ``v0`` and at ``v0 8^(+-j)`` (clipped
     to STICK_BRACKET), the first of which that changes the outcome of ``v0`` (at STICK_REFERENCE_RTOL), in the
     direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP bracket.  Rounds 2 and 3:
     :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL (DP5 at
-    STICK_REFERENCE_RTOL), the impacts near the threshold in the last."""
+    STICK_REFERENCE_RTOL); round 4: the impacts at NEAR_STICK v_stick."""
     ladders = []
     for v0 in v0s:
         lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
@@ -290,17 +293,17 @@ def _sticking_references(imps, v0s):
         else:
             v_stick[k] = math.inf if trapped else 0.0
     open_ = sorted(lo)
-    for last in (False, True):
+    for _ in range(2):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        extra = [(imps[k], NEAR_STICK * math.sqrt(lo[k] * hi[k]), REFERENCE_RTOL) for k in open_] if last else ()
-        new_lo, new_hi, near_outs = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
-                                                  [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
+        new_lo, new_hi, _ = bracket_round([imps[k] for k in keys], [lo[k] for k in keys], [hi[k] for k in keys],
+                                          rtol=STICK_REFERENCE_RTOL)
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
-        for k, o in zip(open_ if last else (), near_outs):
-            near[k] = o
     for k in open_:
         v_stick[k] = 0.5 * (lo[k] + hi[k])
+    for k, o in zip(open_, impacts([imps[k] for k in open_], [NEAR_STICK * v_stick[k] for k in open_],
+                                   rtol=REFERENCE_RTOL)):
+        near[k] = o
     return at_v0, v_stick, near
 
 
@@ -345,7 +348,8 @@ class SearchTooCostly(Exception):
 
 def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
-    REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together; each run lasts RUN_MARGIN times
+    REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together, from the first of REPLICA_BRACKETS
+    that holds the threshold until the bracket is REPLICA_SPEED_RTOL wide in log; each run lasts RUN_MARGIN times
     the reference's time to exit at NEAR_STICK ``v_ref`` (``outcome``: that impact of the reference; a body still
     touching at the end counts as trapped).  At a
     coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
@@ -374,7 +378,7 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     else:
         return math.nan  # no bracket holds the replica's threshold
     lo, hi = trial[k - 1], trial[k]
-    for _ in range(REPLICA_ROUNDS - 1):
+    while math.log(hi / lo) > REPLICA_SPEED_RTOL:
         trial = np.geomspace(lo, hi, REPLICA_TRIALS + 2)
         k = first_leaving(trial)
         if k is None or k == 0:

@@ -1,6 +1,10 @@
 """The accurate reference of the normal impact with cohesion: the replicas' force law solved with Dormand-Prince
 5(4), the contact exit, the bridge rupture and the trapped state located as events on the dense output, and the
-sticking speed by bisection on it.
+sticking speed by rounds of trial speeds on it.  Many impacts (problems and speeds) are integrated together
+(:func:`impacts`): each lane its own step size, phase and events, the force evaluated for all lanes of a
+normal law and cohesion model at once, so that a check's references cost a few integrations, not one per
+impact.  Inside the reference ``libm`` uses NumPy's ufuncs (:func:`mastercurve.physics.libm.numpy_ufuncs`):
+the models' formulas, not LIGGGHTS' last bits.
 
 The problem (one sphere on a wall, or a pair reduced to ``m*``, ``R*``): the overlap ``delta`` (> 0 in contact,
 ``-delta`` the gap) and its rate ``u = d delta / dt`` (> 0 approaching) obey
@@ -20,7 +24,8 @@ the energy only falls, so the interval it can reach only shrinks, and it never l
 
 Dormand & Prince (1980) 5(4) with the 4th-order continuous extension of Hairer, Norsett & Wanner (1993, II.6)
 (the same tableau and dense-output matrix as scipy's ``RK45``, written here in NumPy); error control on the
-5th-order solution with the usual ``rtol``, ``atol`` norm.  ``tests/unit/test_cohesion_reference.py`` shows the
+5th-order solution with the usual ``rtol``, ``atol`` norm; an event's time by Newton's method on the quartic
+dense output (kept in its bracket, to 1e-14 of the step).  ``tests/unit/test_cohesion_reference.py`` shows the
 order on closed forms, the convergence of ``e`` and of the sticking speed as ``rtol`` falls, and the sticking
 speed's scaling with the cohesion energy density.
 
