@@ -63,6 +63,7 @@ P = np.array([  # dense output: y(t + th h) = y + h K^T P [th, th^2, th^3, th^4]
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0  # step-size controller (Hairer II.4)
 EVENT_TOLERANCE = 1e-14  # relative width of an event's time bracket after bisection on the dense output
 MAX_STEPS = 2_000_000  # accepted and rejected steps of one phase
+H_COLLAPSE = 1e-12  # a lane whose step falls below this times its t_char ends without an outcome (NaN)
 BRIDGE_MIN_GAP_PER_RADIUS = 1e-12  # the bridge force is evaluated at no smaller gap (past contact within a step)
 
 
@@ -392,7 +393,8 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
         s["y"] = np.where(moved[:, None], y_new, y)
         s["f"] = np.where(moved[:, None], f_new, f)
         done = np.zeros(s["idx"].size, dtype=bool)
-        for j in np.flatnonzero(moved & (s["t"] >= s["t_max"])):
+        # the end of the time allowed, or a step size collapsed (a force that is not finite): no outcome (NaN)
+        for j in np.flatnonzero((moved & (s["t"] >= s["t_max"])) | ~(s["h"] >= H_COLLAPSE * s["t_char"])):
             results[s["idx"][j]] = Outcome(np.nan, False, s["peak"][j], s["t"][j], int(s["steps"][j]), np.nan)
             done[j] = True
         restart = np.zeros_like(done)

@@ -190,3 +190,14 @@ def test_zero_cohesion_leaves_both_replicas_bit_for_bit_unchanged():
 def test_tangential_reduce_moves_the_coulomb_cap_only():
     fn, coh = np.array([1.0, 1.0]), np.array([-0.3, -0.3])
     np.testing.assert_array_equal(C.coulomb_normal_force(fn, coh, np.array([False, True])), [1.0, 0.7])
+
+
+def test_a_lane_whose_force_is_not_finite_ends_without_an_outcome_and_the_others_go_on():
+    # a NaN force rejects every step of its lane until the step collapses (H_COLLAPSE): that lane's outcome is
+    # NaN, not a hang of the whole call, and the other lanes give their one-lane outcomes
+    _, imp = _hertz_impact("sjkr2")
+    bad = imp._replace(params=imp.params._replace(energy_density=np.array([np.nan])))
+    outs = impacts([imp, bad, imp], [0.05, 0.05, 0.2], rtol=1e-9)
+    assert np.isnan(outs[1].e) and not outs[1].trapped
+    for out, v in ((outs[0], 0.05), (outs[2], 0.2)):
+        assert out.e == pytest.approx(impact(imp, v, rtol=1e-9).e, rel=1e-8)  # as in the test above
