@@ -27,8 +27,8 @@ from __future__ import annotations
 import math
 import tempfile
 from dataclasses import dataclass, replace
-from typing import NamedTuple
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd

@@ -61,7 +61,7 @@ P = np.array([  # dense output: y(t + th h) = y + h K^T P [th, th^2, th^3, th^4]
     [0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
     [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0  # step-size controller (Hairer II.4)
-EVENT_TOLERANCE = 1e-14  # relative width of an event's time bracket after bisection on the dense output
+EVENT_TOLERANCE = 1e-14  # relative width of an event's time bracket on the dense output (:func:`_locate`)
 MAX_STEPS = 2_000_000  # accepted and rejected steps of one phase
 H_COLLAPSE = 1e-12  # a lane whose step falls below this times its t_char ends without an outcome (NaN)
 BRIDGE_MIN_GAP_PER_RADIUS = 1e-12  # the bridge force is evaluated at no smaller gap (past contact within a step)
@@ -209,7 +209,8 @@ class _Groups:
     def take(self, index):
         """The lanes ``index`` (increasing; a new object)."""
         edges = np.cumsum([0] + self.sizes)
-        picks = [(b, index[(index >= lo) & (index < hi)] - lo) for b, lo, hi in zip(self.blocks, edges[:-1], edges[1:])]
+        picks = [(b, index[(index >= lo) & (index < hi)] - lo)
+                 for b, lo, hi in zip(self.blocks, edges[:-1], edges[1:])]
         return _Groups([b.take(i) for b, i in picks if i.size])
 
     def force(self, phase, delta, u):
@@ -219,12 +220,6 @@ class _Groups:
         cut = np.cumsum(self.sizes)[:-1]
         return np.concatenate([b.force(p, d, v) for b, p, d, v in
                                zip(self.blocks, np.split(phase, cut), np.split(delta, cut), np.split(u, cut))])
-
-
-def _force(imp, phase, delta, u):
-    """The total force along the normal (repulsive > 0) of one problem in ``phase``."""
-    f = _Lanes([imp]).force(np.array([phase]), np.array([float(delta)]), np.array([float(u)]))
-    return float(f[0])
 
 
 _RUPTURE_CACHE = {}  # id(imp) -> (imp, gap): the rupture gap of the problems in use (a bisection of 200 steps)
@@ -336,7 +331,7 @@ def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
 
 
 def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
-    """:func:`impacts` of the lanes of one group; the state of the running lanes is kept compacted."""
+    """:func:`impacts` of the lanes ``lanes`` (:class:`_Groups`); the state of the running lanes is kept compacted."""
     n = speed.size
     a = lanes.a
     ri = a["ri"]

@@ -15,25 +15,26 @@ one call per array instead of one per element.
 from __future__ import annotations
 
 import math
+import threading
 from contextlib import contextmanager
 
 import numpy as np
 
 NUMPY_TWIN = {math.log: np.log, math.pow: np.power, math.exp: np.exp, math.cbrt: np.cbrt, math.cos: np.cos,
               math.sin: np.sin}  # a math function -> the NumPy ufunc of the same function
-_use_ufuncs = False
+_state = threading.local()  # use_ufuncs: per thread, so a reference never changes another thread's replica
 
 
 @contextmanager
 def numpy_ufuncs():
-    """Within the block :func:`libm` evaluates with NumPy's ufuncs (:data:`NUMPY_TWIN`): for references, never for
-    the replicas, whose bits must be LIGGGHTS'.  Not thread-safe: the block is the calling thread's work."""
-    global _use_ufuncs
-    before, _use_ufuncs = _use_ufuncs, True
+    """Within the block :func:`libm` evaluates with NumPy's ufuncs (:data:`NUMPY_TWIN`) in this thread: for
+    references, never for the replicas, whose bits must be LIGGGHTS'."""
+    before = getattr(_state, "use_ufuncs", False)
+    _state.use_ufuncs = True
     try:
         yield
     finally:
-        _use_ufuncs = before
+        _state.use_ufuncs = before
 
 
 def libm(fn, *arrays):
@@ -44,7 +45,7 @@ def libm(fn, *arrays):
     the same single call of ``fn``, the same double.  Inside :func:`numpy_ufuncs`:
     ``fn``'s NumPy twin on the whole arrays.
     """
-    if _use_ufuncs:
+    if getattr(_state, "use_ufuncs", False):
         return NUMPY_TWIN[fn](*(np.asarray(a, dtype=float) for a in arrays))
     arrays = [np.asarray(a, dtype=float) for a in arrays]
     if all(a.size == 1 for a in arrays):

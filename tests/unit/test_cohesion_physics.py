@@ -201,3 +201,21 @@ def test_a_lane_whose_force_is_not_finite_ends_without_an_outcome_and_the_others
     assert np.isnan(outs[1].e) and not outs[1].trapped
     for out, v in ((outs[0], 0.05), (outs[2], 0.2)):
         assert out.e == pytest.approx(impact(imp, v, rtol=1e-9).e, rel=1e-8)  # as in the test above
+
+
+def test_libm_gives_the_c_library_bits_outside_the_reference_and_numpy_ufuncs_inside_it_per_thread():
+    import threading
+
+    from mastercurve.physics import libm as L
+
+    x = np.linspace(0.1, 3.0, 7)
+    c_bits = np.array([math.exp(v) for v in x])
+    assert np.array_equal(L.libm(math.exp, x), c_bits)  # element by element: the C library's doubles
+    seen = {}
+    with L.numpy_ufuncs():
+        assert np.array_equal(L.libm(math.exp, x), np.exp(x))  # the NumPy twin inside the block
+        worker = threading.Thread(target=lambda: seen.setdefault("other", L.libm(math.exp, x)))
+        worker.start()
+        worker.join()
+    assert np.array_equal(seen["other"], c_bits)  # another thread keeps the C library's
+    assert np.array_equal(L.libm(math.exp, x), c_bits)
