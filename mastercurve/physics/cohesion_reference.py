@@ -202,6 +202,8 @@ class _Groups:
     def __init__(self, blocks):
         self.blocks = list(blocks)
         self.sizes = [len(b.imps) for b in self.blocks]
+        edges = np.cumsum([0] + self.sizes)
+        self.slices = [slice(lo, hi) for lo, hi in zip(edges[:-1], edges[1:])]
         self.a = {k: np.concatenate([b.a[k] for b in self.blocks]) for k in _Lanes.FIELDS}
         self.forms_apart = np.concatenate([np.full(n, bool(b.kernel.forms_apart)) for b, n in
                                            zip(self.blocks, self.sizes)])
@@ -217,9 +219,10 @@ class _Groups:
         """:meth:`_Lanes.force` of every lane."""
         if len(self.blocks) == 1:
             return self.blocks[0].force(phase, delta, u)
-        cut = np.cumsum(self.sizes)[:-1]
-        return np.concatenate([b.force(p, d, v) for b, p, d, v in
-                               zip(self.blocks, np.split(phase, cut), np.split(delta, cut), np.split(u, cut))])
+        out = np.empty(delta.shape)
+        for b, cut in zip(self.blocks, self.slices):
+            out[cut] = b.force(phase[cut], delta[cut], u[cut])
+        return out
 
 
 _RUPTURE_CACHE = {}  # id(imp) -> (imp, gap): the rupture gap of the problems in use (a bisection of 200 steps)
