@@ -16,6 +16,8 @@ from mastercurve.physics import cohesion as C
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 
+from conftest import assert_same_states
+
 Y, NU, RHO, D = 5.0e7, 0.3, 2500.0, 1.0e-3
 R, M = 0.5 * D, sphere_mass_kg(RHO, D)
 KERNELS = {"sjkr": C.SJKR, "sjkr2": C.SJKR2, "easo": C.EASO, "washino": C.WASHINO}
@@ -56,18 +58,6 @@ def _jumped_regimes(monkeypatch, pair):
     return seen
 
 
-def _same(a, b):
-    """Every field of two ImpactStates equal, NaN where NaN, and the same sign bits."""
-    for name, x, y in zip(a._fields, a, b):
-        if x is None and y is None:
-            continue
-        x, y = np.asarray(x), np.asarray(y)
-        assert x.dtype == y.dtype and x.shape == y.shape, name
-        assert np.array_equal(x, y, equal_nan=x.dtype.kind == "f"), name
-        if x.dtype.kind == "f":
-            assert np.array_equal(np.signbit(x), np.signbit(y)), name
-
-
 def _both(monkeypatch, run, pair):
     """``run(record)`` with the jumps (and the regimes they jumped) and with the plain step loop, recorded (the
     series: what the cases went through); every field but the series compared."""
@@ -78,7 +68,7 @@ def _both(monkeypatch, run, pair):
         _no_flight(mp)
         loop = run(True)
     for a, b in zip(jumped if pair else [jumped], loop if pair else [loop]):
-        _same(a._replace(**SERIES), b._replace(**SERIES))
+        assert_same_states(a._replace(**SERIES), b._replace(**SERIES))
     return jumped, loop, seen
 
 

@@ -11,6 +11,8 @@ from mastercurve.models import replica_kernel
 from mastercurve.physics import verlet3d as V
 from mastercurve.physics.linear import sphere_mass_kg
 
+from conftest import assert_same_states
+
 Y, NU, RHO, D = 5.0e7, 0.3, 2500.0, 0.004
 R, M = 0.5 * D, sphere_mass_kg(RHO, D)
 N_CASES = 12  # within LANES_MAX_CASES: wall_impact takes the lanes
@@ -22,18 +24,6 @@ def _no_lanes(monkeypatch):
 
 def _no_flight(monkeypatch):
     monkeypatch.setattr(V, "_fly", lambda s, pair: np.zeros(s["steps"].size, dtype=np.int64))
-
-
-def _same(a, b):
-    """Every field of two ImpactStates equal, NaN where NaN, and the same sign bits."""
-    for name, x, y in zip(a._fields, a, b):
-        if x is None and y is None:
-            continue
-        x, y = np.asarray(x), np.asarray(y)
-        assert x.dtype == y.dtype and x.shape == y.shape, name
-        assert np.array_equal(x, y, equal_nan=x.dtype.kind == "f"), name
-        if x.dtype.kind == "f":
-            assert np.array_equal(np.signbit(x), np.signbit(y)), name
 
 
 def _wall_cases(model, limit_force, damping):
@@ -69,16 +59,16 @@ def test_lanes_and_flight_jumps_give_the_step_loop(monkeypatch, model, limit_for
         jumps = V.wall_impact(*args, gravity_m_per_s2=9.81)
         _no_flight(mp)
         loop = V.wall_impact(*args, gravity_m_per_s2=9.81)
-    _same(lanes, loop)
-    _same(jumps, loop)
+    assert_same_states(lanes, loop)
+    assert_same_states(jumps, loop)
     # without gravity: after the contact the sphere flies away for the rest of the run (one jump)
     with monkeypatch.context() as mp:
         _no_lanes(mp)
         jumps = V.wall_impact(*args)
         _no_flight(mp)
         loop = V.wall_impact(*args)
-    _same(V.wall_impact(*args), loop)
-    _same(jumps, loop)
+    assert_same_states(V.wall_impact(*args), loop)
+    assert_same_states(jumps, loop)
 
 
 def test_flight_jumps_of_sphere_pairs(monkeypatch):
@@ -99,7 +89,7 @@ def test_flight_jumps_of_sphere_pairs(monkeypatch):
         loop = V.sphere_impact(*args)
     assert jumped[0].contact_steps[:3].min() > 0 and jumped[0].contact_steps[3:5].max() == 0
     for a, b in zip(jumped, loop):
-        _same(a, b)
+        assert_same_states(a, b)
 
 
 @pytest.mark.parametrize("name", ["cdt", "epsd", "epsd2", "epsd3"])
@@ -127,4 +117,4 @@ def test_lanes_with_rolling_models_and_series(monkeypatch, name):
     with monkeypatch.context() as mp:
         _no_lanes(mp)
         loop = V.wall_impact(*args, **kw)
-    _same(lanes, loop)
+    assert_same_states(lanes, loop)
