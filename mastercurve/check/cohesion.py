@@ -350,8 +350,10 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together, from the first of REPLICA_BRACKETS
     that holds the threshold until the bracket is REPLICA_SPEED_RTOL wide in log; each run lasts RUN_MARGIN times
-    the reference's time to exit at NEAR_STICK ``v_ref`` (``outcome``: that impact of the reference; a body still
-    touching at the end counts as trapped).  At a
+    the reference's time to exit at NEAR_STICK ``v_ref`` (``outcome``: that impact of the reference).  A sphere on
+    a wall left if its first contact ended at some step (under gravity a slow one lands again within the run: it
+    left all the same, as the reference's exit says); a pair left if it is apart beyond the bridge's reach and
+    separating at the end.  At a
     coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
     contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that."""
     if not (0.0 < v_ref < math.inf):
@@ -366,8 +368,12 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
                               "is given)")
 
     def first_leaving(trial):
-        state = _replica_state(_rows(rep, keys, trial, dt, n, gap0), rep.kind)
-        left = np.array([rebound(rep.kind, s, v, r_i, r_j, g, rupture)[0] > 0.0 for s, v in zip(state, trial)])
+        rows = _rows(rep, keys, trial, dt, n, gap0)
+        if rep.kind == WALL:  # the first contact ended, as the reference's exit: a hop that lands again still left
+            left = wall_replica(rows, track_separation=True)["left_wall"].to_numpy(dtype=bool)
+        else:
+            state = _replica_state(rows, rep.kind)
+            left = np.array([rebound(rep.kind, s, v, r_i, r_j, g, rupture)[0] > 0.0 for s, v in zip(state, trial)])
         return None if left.all() or not left.any() else int(np.argmax(left))
 
     for low, high in REPLICA_BRACKETS:

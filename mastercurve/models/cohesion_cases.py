@@ -50,9 +50,10 @@ def cohesion_law(rows):
     return COHESION_MODELS[rows["cohesion"].iat[0]]
 
 
-def wall_replica(rows, replay=True):
+def wall_replica(rows, replay=True, track_separation=False):
     """Final ``(z, vz, bridge)`` of each wall row from the 1-D replica (``liggghts_verlet`` with the cohesion
-    model's composition point).  ``rows``: :func:`prepared` rows."""
+    model's composition point), and ``left_wall`` with ``track_separation`` (the first contact ended at some
+    step, :class:`~mastercurve.physics.integrator.FinalState`).  ``rows``: :func:`prepared` rows."""
     law, coh_law = LAWS[rows["model"].iat[0]], cohesion_law(rows)
     p1, p2 = (column(rows, c) for c in law.force_columns)
     coh = WallCohesion1D(coh_law.kernel, coh_law.params(rows))
@@ -60,8 +61,10 @@ def wall_replica(rows, replay=True):
     st = liggghts_verlet(column(rows, "mass"), r, p1, p2, r + column(rows, "gap0"), -column(rows, "impact_speed"),
                          column(rows, "dt"), rows["n_steps"].to_numpy(dtype=np.int64),
                          gravity_m_per_s2=float(rows["gravity"].iat[0]), limit_force=bool(rows["limit_force"].iat[0]),
-                         replay=replay, normal_force=law.liggghts_force, cohesion=coh)
-    return pd.DataFrame({"z": st.z_m, "vz": st.vz_m_per_s, "bridge": coh.bridge})
+                         replay=replay, normal_force=law.liggghts_force, cohesion=coh,
+                         track_separation=track_separation)
+    out = pd.DataFrame({"z": st.z_m, "vz": st.vz_m_per_s, "bridge": coh.bridge})
+    return out.assign(left_wall=st.left_wall) if track_separation else out
 
 
 def material_3d(rows, wall=False):

@@ -39,12 +39,16 @@ class FinalState(NamedTuple):
     """State after the last step, one element per case (SI units).
 
     ``z_m`` is the height of the centre, ``vz_m_per_s`` the vertical velocity
-    and ``overlap_max_m`` the largest overlap seen at any step.
+    and ``overlap_max_m`` the largest overlap seen at any step; ``left_wall``
+    (with ``track_separation``, else None) whether the sphere was off the wall
+    at some step after it had touched it: its first contact ended, whether or
+    not it landed again before the last step.
     """
 
     z_m: np.ndarray
     vz_m_per_s: np.ndarray
     overlap_max_m: np.ndarray
+    left_wall: np.ndarray | None = None
 
 
 def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
@@ -213,7 +217,7 @@ def _step(z, vz, f, overlap_max, m, r, p1, p2, dt, dtf_m, gravity_force, limit_f
 
 def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
                     dt_s, n_steps, *, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2, limit_force=False,
-                    replay=False, normal_force=hooke_stiffness_wall_force, cohesion=None):
+                    replay=False, normal_force=hooke_stiffness_wall_force, cohesion=None, track_separation=False):
     """Run LIGGGHTS' velocity-Verlet scheme for every case at once.
 
     Parameters
@@ -229,6 +233,9 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
         Magnitude of gravity along -z.
     limit_force : bool
         Clip attractive normal forces to zero (``limitForce on``).
+    track_separation : bool
+        Also return ``left_wall`` (:class:`FinalState`): checked after every step, it reads the state only (the
+        doubles are the same).
     replay : bool
         True: every one of the ``n_steps`` steps, so the final state is
         LIGGGHTS' final frame to the last bit (flights off the wall are jumped
@@ -269,19 +276,23 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
     overlap_max = overlap.copy()
     touched = overlap > 0.0
     out_z, out_vz, out_overlap = z.copy(), vz.copy(), overlap_max.copy()
+    separated = np.zeros(z.shape, dtype=bool)  # off the wall after a touch (track_separation)
+    out_separated = separated.copy()
     alive = np.flatnonzero(steps_left > 0)
     state = [a[alive] for a in (m, r, p1, p2, z, vz, dt, dtf_m, gravity_force, f, overlap_max, touched,
-                                steps_left, reach)]
+                                steps_left, reach, separated)]
     coh = None if cohesion is None else cohesion.take(alive)
     with np.errstate(invalid="ignore"):  # Hertz: sqrt of negative overlaps out of contact, masked in _step
         while alive.size:
-            m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_, reach_ = state
+            m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_, reach_, sep_ = state
             if replay:  # flights are jumped with the loop's doubles (f_: the force at the present positions)
                 _fly_replay(z_, vz_, f_, dt_, dtf_m_, r_, left_, coh)
             chunk = int(min(left_.min(), _CHUNK_STEPS))
             work = _StepBuffers(dtf_m_, f_, fg_)
             for _ in range(chunk):
                 _step(z_, vz_, f_, ovmax_, m_, r_, p1_, p2_, dt_, dtf_m_, fg_, limit_force, normal_force, work, coh)
+                if track_separation:  # off the wall now, touched at an earlier step (overlap_max > 0)
+                    sep_ |= work.off_wall & (ovmax_ > 0.0)
             left_ -= chunk
             touched_ |= ovmax_ > 0.0
             done = left_ <= 0
@@ -289,16 +300,18 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
                 done |= touched_ & (np.abs(z_) - r_ > reach_) & (vz_ > 0.0)
             finished = alive[done]
             out_z[finished], out_vz[finished], out_overlap[finished] = z_[done], vz_[done], ovmax_[done]
+            out_separated[finished] = sep_[done]
             keep = ~done
             if coh is not None:
                 coh_all.bridge[finished] = coh.bridge[done]
                 coh = coh.take(keep)
             alive = alive[keep]
             state = [a[keep] for a in (m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_,
-                                       reach_)]
+                                       reach_, sep_)]
     shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
-                      overlap_max_m=out_overlap.reshape(shape))
+                      overlap_max_m=out_overlap.reshape(shape),
+                      left_wall=out_separated.reshape(shape) if track_separation else None)
 
 
 def rebound_height_m(z_m, vz_m_per_s, radius_m, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2):

@@ -116,7 +116,7 @@ def test_replay_flights_with_cohesion_give_the_step_loop(monkeypatch, name, clos
             mp.setattr(I, "_step", lambda z, *a, **k: (step(z, *a, **k), touching.append(COH_R - np.abs(z) >= 0.0)))
             coh_loop = _wall_cohesion(name, n, close_on_wall)
             loop = liggghts_verlet(*args, gravity_m_per_s2=g, replay=True, cohesion=coh_loop)
-        for x, y in zip((*jumped, coh_jumped.bridge), (*loop, coh_loop.bridge)):  # tolerance 0, sign bits too
+        for x, y in zip((*jumped[:3], coh_jumped.bridge), (*loop[:3], coh_loop.bridge)):  # tolerance 0, sign bits too
             assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
         touching = np.array(touching)
         contacts = (touching[1:] & ~touching[:-1]).sum(axis=0) + touching[0]
@@ -125,3 +125,25 @@ def test_replay_flights_with_cohesion_give_the_step_loop(monkeypatch, name, clos
             assert contacts.max() >= 2  # one bounces back onto the wall between jumps
         if name in ("easo", "washino") and not close_on_wall and g == 0.0:
             assert any(zeroed)  # a jump out of the close window took the history kept inside it
+
+
+def test_track_separation_reads_the_state_only_and_says_whether_the_first_contact_ended():
+    """With track_separation the doubles are the same (tolerance 0), and ``left_wall`` says whether the first
+    contact ended.  hooke (1e4 N/m) with sjkr2 under gravity: at 0.005 m/s the sphere hops off the wall and is
+    back on it at the last step (it left all the same), at 0.3 m/s it is in flight at the end; with
+    cohesionEnergyDensity 5e6 J/m^3 (kc = 2 pi R k = 1.6 kn: the spring softened past zero) it sinks and never
+    leaves (measured, 8000 steps of 5e-7 s)."""
+    from mastercurve.physics import cohesion as C
+    speed = np.array([0.005, 0.3, 0.05])
+    n = speed.size
+    kappa, eta = np.full(n, 1.0e4), np.full(n, 0.01)
+    args = (COH_M, COH_R, kappa, eta, np.full(n, COH_R), -speed, 5.0e-7, 8000)
+    coh = lambda: C.WallCohesion1D(C.SJKR2, C.cohesion_params(n, energy_density=np.array([3e5, 3e5, 5e6])))
+    plain = liggghts_verlet(*args, gravity_m_per_s2=9.81, replay=True, cohesion=coh())
+    tracked = liggghts_verlet(*args, gravity_m_per_s2=9.81, replay=True, cohesion=coh(), track_separation=True)
+    assert plain.left_wall is None
+    for x, y in zip(plain[:3], tracked[:3]):
+        assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+    on_wall = COH_R - np.abs(tracked.z_m) >= 0.0  # the LIGGGHTS contact test at the last step
+    assert tracked.left_wall.tolist() == [True, True, False]
+    assert on_wall.tolist() == [True, False, True]
