@@ -86,7 +86,7 @@ def test_reference_converges_as_rtol_falls():
     e = [impact(imp, 0.05, rtol=r).e for r in (1e-6, 1e-8, 1e-10, 1e-12)]
     d = np.abs(np.diff(e))
     assert d[1] < d[0] and d[2] < d[1]  # each tightening moves e less
-    # measured: 1.4e-5, 4.9e-7, 2.9e-9 -- e moves by 2.9e-9 from rtol 1e-10 to 1e-12, so the rtol 1e-12 value the
+    # measured: 1.4e-5, 4.9e-7, 3.3e-9 -- e moves by 3.3e-9 from rtol 1e-10 to 1e-12, so the rtol 1e-12 value the
     # replica tests use is good to ~1e-10 (each factor 100 in rtol gains > 30 here)
     assert d[2] < 5e-9 and d[1] / d[2] > 30
 
