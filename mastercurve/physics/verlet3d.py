@@ -711,8 +711,9 @@ def _fly(s, pair, budget=_FLIGHT_BUDGET):
     and ``x`` after each drift ``x0 + dt v_1/2 + dt v_3/2 + ...``: ``np.add.accumulate`` adds in that order,
     one addition at a time (it is not the pairwise sum of ``np.add.reduce``), so it gives the doubles of the
     step loop.  The spin adds zeros: unchanged while the signs of ``delta`` are those of the last step
-    (checked at every step ahead; a change ends the jump like a contact).  The jump ends before the first step whose drift brings a contact or another
-    regime (:func:`_regime`, on the same doubles), so the step loop takes that step.
+    (checked at every step ahead; a change ends the jump like a contact).  The jump ends before the first
+    step whose drift brings a contact or another regime (:func:`_regime`, on the same doubles), so the step
+    loop takes that step.
     """
     n = s["steps"].size
     cohesion = s["law"].cohesion
