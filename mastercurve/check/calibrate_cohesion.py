@@ -40,8 +40,8 @@ from ..models import LAWS
 from ..models.base import COEFFICIENT_RESTITUTION, LawInputError, MIN_COEFFICIENT_RESTITUTION, POSITIVE
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import prepared
-from ..physics import cohesion as C
 from ..physics.cohesion_reference import CohesiveImpact, impact, sticking_speed
+from ..physics.cohesion_reference import resting_overlap_m as reference_resting_overlap_m  # the static balance
 from .calibrate import CalibrationError, default_steps_per_contact
 
 # the registry's laws whose damping setting is coefficientRestitution (calibrated key e), and its cohesion models
@@ -316,31 +316,11 @@ def reference_sticking_speed(mat, e_requested, k, v_guess, pair=False):
 
 
 def resting_overlap_m(mat, e_requested, k):
-    """The overlap the sphere rests at (the force balance ``Fn(d, 0) + F_coh(d) = m g`` by bisection; hertz +
-    sjkr2 without gravity: :func:`~mastercurve.physics.cohesion.hertz_sjkr2_resting_overlap_m`)."""
-    rows = rows_of(mat, e_requested, 1.0, {"cohesion_energy_density": k})
-    imp = impact_of(rows)
-
-    def f(d):  # the static normal force (repulsive > 0) less the weight
-        one = lambda x: np.array([x])
-        fn = float(imp.normal_force(one(d), one(0.0), one(imp.p1), one(imp.p2), one(imp.radius), one(imp.mass))[0])
-        fn = max(fn, 0.0) if imp.limit_force else fn
-        contact = C.Contact(True, one(imp.radius_i), one(0.0), one(imp.radius_i), one(imp.radius_i - d), one(0.0))
-        return fn + float(imp.kernel.touching(imp.params, contact, np.ones(1)).fn[0]) - imp.mass * imp.gravity
-    lo, hi = 1e-12 * mat.radius_m, 1e-12 * mat.radius_m
-    if f(lo) > 0.0:  # repulsive at once: no resting overlap of the cohesion
-        return 0.0
-    while f(hi) <= 0.0 and hi < mat.radius_m:
-        hi *= 2.0
-    if f(hi) <= 0.0:
-        return math.inf  # softened past zero stiffness: it sinks
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if f(mid) <= 0.0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    """The overlap the sphere rests at: the reference's static balance ``Fn(d, 0) + F_coh(d) = m g``
+    (:func:`~mastercurve.physics.cohesion_reference.resting_overlap_m`); 0 where nothing holds the sphere, inf
+    where the spring is softened past zero stiffness and it sinks."""
+    rest = reference_resting_overlap_m(impact_of(rows_of(mat, e_requested, 1.0, {"cohesion_energy_density": k})))
+    return math.inf if math.isnan(rest) else float(rest)
 
 
 def calibrate_energy_density(mat, v_stick_target_m_per_s, e_requested, steps_per_contact=None, run_liggghts=True,
