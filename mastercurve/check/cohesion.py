@@ -55,7 +55,8 @@ STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
 STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (then two rounds of 144 trials)
-NEAR_STICK = 1.05  # the replica's search runs last RUN_MARGIN times the reference's time to exit at this times v_stick
+NEAR_STICK = 1.05  # the replica's search runs last RUN_MARGIN times the reference's time to exit at this times
+# the bracket's upper end after its second round (within 1.5 % of v_stick)
 REPLICA_TRIALS = 36  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # the rounds the step budget counts: the bracket's log width shrinks by REPLICA_TRIALS + 1 each
 REPLICA_SPEED_RTOL = 1e-4  # rounds go on until the bracket's log width is this (2 from the first bracket, 3 else)
@@ -250,18 +251,19 @@ def _sinks(rep, name, rows):
 
 # ---------------------------------------------------------------------------------------------- measuring
 def _sticking_references(imps, v0s):
-    """The reference's sticking speed of every problem ``imps[k]`` (its impact speed ``v0s[k]``) and its impact at
-    NEAR_STICK times it, with the impact at ``v0s[k]`` itself, all contacts' impacts integrated together in four
+    """The reference's sticking speed of every problem ``imps[k]`` (its impact speed ``v0s[k]``) and an impact just
+    above it, with the impact at ``v0s[k]`` itself, all contacts' impacts integrated together in three
     rounds (:func:`~mastercurve.physics.cohesion_reference.impacts`).
 
     Returns ``(at_v0, v_stick, near)``: the outcomes at ``v0`` (REFERENCE_RTOL), the sticking speeds (0 if nothing
     traps down to ``STICK_BRACKET[0] v0``, inf if everything does up to ``STICK_BRACKET[1] v0``) and the outcomes
-    at NEAR_STICK times them (None where the speed is 0 or inf; it sizes the replica's search,
-    :func:`sticking_speed_at_dt`, in a fourth round).  Round 1: the impacts at ``v0`` and at ``v0 8^(+-j)`` (clipped
-    to STICK_BRACKET), the first of which that changes the outcome of ``v0`` (at STICK_REFERENCE_RTOL), in the
-    direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP bracket.  Rounds 2 and 3:
-    :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL (DP5 at
-    STICK_REFERENCE_RTOL); round 4: the impacts at NEAR_STICK v_stick."""
+    at NEAR_STICK times the upper end of the bracket after round 2 (1 to 1.015 times ``v_stick``; None where the
+    speed is 0 or inf), which size the replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
+    ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
+    (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
+    bracket.  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
+    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed (a round of their own would
+    cost as much as a round of all trials)."""
     ladders = []
     for v0 in v0s:
         lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
@@ -293,17 +295,17 @@ def _sticking_references(imps, v0s):
         else:
             v_stick[k] = math.inf if trapped else 0.0
     open_ = sorted(lo)
-    for _ in range(2):
+    for last in (False, True):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        new_lo, new_hi, _ = bracket_round([imps[k] for k in keys], [lo[k] for k in keys], [hi[k] for k in keys],
-                                          rtol=STICK_REFERENCE_RTOL)
+        extra = [(imps[k], NEAR_STICK * hi[k], REFERENCE_RTOL) for k in open_] if last else []
+        new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
+                                                  [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
+        for k, o in zip(open_, extra_out):
+            near[k] = o
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
     for k in open_:
         v_stick[k] = 0.5 * (lo[k] + hi[k])
-    for k, o in zip(open_, impacts([imps[k] for k in open_], [NEAR_STICK * v_stick[k] for k in open_],
-                                   rtol=REFERENCE_RTOL)):
-        near[k] = o
     return at_v0, v_stick, near
 
 
@@ -350,7 +352,8 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together, from the first of REPLICA_BRACKETS
     that holds the threshold until the bracket is REPLICA_SPEED_RTOL wide in log; each run lasts RUN_MARGIN times
-    the reference's time to exit at NEAR_STICK ``v_ref`` (``outcome``: that impact of the reference).  A sphere on
+    the reference's time to exit just above ``v_ref`` (``outcome``: the reference's impact near the sticking
+    speed, :func:`_sticking_references`).  A sphere on
     a wall left if its first contact ended at some step (under gravity a slow one lands again within the run: it
     left all the same, as the reference's exit says); a pair left if it is apart beyond the bridge's reach and
     separating at the end.  At a

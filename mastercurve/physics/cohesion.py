@@ -24,7 +24,7 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 
-from .libm import libm
+from .libm import libm, using_numpy_ufuncs
 
 M_PI = math.pi  # <cmath> M_PI, the double nearest pi
 # Debian's LIGGGHTS 3.8.0 applies no surfacesClose force on a primitive wall (measured: a capillary bridge on
@@ -93,8 +93,12 @@ def viscous_normal_N(fluid_viscosity_Pa_s, reff_m, vn_m_per_s, separation_ratio)
     """``stokesPreFactor*vn/ratio``, ``stokesPreFactor = -6.*M_PI*fluidViscosity*rEff`` (easo ``:225-226``,
     ``:397-398``; washino ``:281-282``, ``:449-450``).  ``separation_ratio``: ``minSeparationDistanceRatio``
     while touching, ``max(minSep, dist / rEff)`` when apart."""
-    stokes = -6.0 * M_PI * fluid_viscosity_Pa_s * reff_m
-    return stokes * vn_m_per_s / separation_ratio
+    return stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m) * vn_m_per_s / separation_ratio
+
+
+def stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m):
+    """``stokesPreFactor = -6.*M_PI*fluidViscosity*rEff`` (easo ``:225``, ``:397``; washino ``:281``, ``:449``)."""
+    return -6.0 * M_PI * fluid_viscosity_Pa_s * reff_m
 
 
 def bridge_viscous_work_J(fluid_viscosity_Pa_s, reff_m, speed_m_per_s, min_separation_ratio, rupture_gap_m):
@@ -129,7 +133,7 @@ def touching_viscous_work_linear_J(fluid_viscosity_Pa_s, reff_m, min_separation_
 def viscous_tangential_coefficient(fluid_viscosity_Pa_s, reff_m, log_inverse_ratio):
     """``FviscT_over_vt = (0.5333333*ln(1/ratio) + 0.9588) * stokesPreFactor`` (easo ``:227``, ``:399``):
     the tangential viscous force is this times ``vtr``.  ``log_inverse_ratio``: ``log(1./ratio)``."""
-    stokes = -6.0 * M_PI * fluid_viscosity_Pa_s * reff_m
+    stokes = stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m)
     return (VISCOUS_TANGENTIAL_SLOPE * log_inverse_ratio + VISCOUS_TANGENTIAL_OFFSET) * stokes
 
 
@@ -172,8 +176,7 @@ def easo_bond_volumes_1000(radius_i_m, radius_j_m, radsum_m, volume_i_1000, volu
 
 def easo_scaled_volume(bond_volume_1000, radius_i_m, radius_j_m):
     """``volBondScaled = volBond1000*R2inv*0.001*R2inv*R2inv``, ``R2 = max(radi, radj)`` (easo ``:216-218``)."""
-    r2 = np.where(radius_i_m >= radius_j_m, radius_i_m, radius_j_m)
-    r2inv = 1.0 / r2
+    r2inv = 1.0 / larger_radius_m(radius_i_m, radius_j_m)
     return bond_volume_1000 * r2inv * 0.001 * r2inv * r2inv
 
 
@@ -186,17 +189,33 @@ def easo_capillary_parameters(scaled_volume, contact_angle_eff_rad):
     return a, b, c
 
 
+def easo_capillary_prefactor_N(surface_tension_N_per_m, radius_i_m, radius_j_m):
+    """``-M_PI*surfaceTension*sqrt(radi*radj)``, the factor of easo's capillary forces (``:221``, ``:348``; the
+    products are taken left to right, so the forces below are this times their bracket)."""
+    return -M_PI * surface_tension_N_per_m * np.sqrt(radius_i_m * radius_j_m)
+
+
 def easo_capillary_touching_N(surface_tension_N_per_m, radius_i_m, radius_j_m, b, c):
     """``-M_PI*surfaceTension*sqrt(radi*radj)*(exp(B)+C)`` (easo ``:221``): the ``dist = 0`` force of a touching
     contact (no dependence on the overlap)."""
-    return -M_PI * surface_tension_N_per_m * np.sqrt(radius_i_m * radius_j_m) * (libm(math.exp, b) + c)
+    return easo_capillary_prefactor_N(surface_tension_N_per_m, radius_i_m, radius_j_m) * (libm(math.exp, b) + c)
+
+
+def larger_radius_m(radius_i_m, radius_j_m):
+    """``R2 = max(radi, radj)`` (easo ``:216``, ``:348``)."""
+    return np.where(radius_i_m >= radius_j_m, radius_i_m, radius_j_m)
+
+
+def easo_capillary_close_of_N(prefactor_N, r2_m, dist_m, a, b, c):
+    """:func:`easo_capillary_close_N` from its prefactor (:func:`easo_capillary_prefactor_N`) and ``R2``."""
+    arg = a * dist_m / r2_m + b
+    return prefactor_N * (libm(math.exp, arg) + c)
 
 
 def easo_capillary_close_N(surface_tension_N_per_m, radius_i_m, radius_j_m, dist_m, a, b, c):
     """``-M_PI*surfaceTension*sqrt(radi*radj)*(exp(A*dist/R2+B)+C)`` (easo ``:348``), ``R2 = max(radi, radj)``."""
-    r2 = np.where(radius_i_m >= radius_j_m, radius_i_m, radius_j_m)
-    arg = a * dist_m / r2 + b
-    return -M_PI * surface_tension_N_per_m * np.sqrt(radius_i_m * radius_j_m) * (libm(math.exp, arg) + c)
+    return easo_capillary_close_of_N(easo_capillary_prefactor_N(surface_tension_N_per_m, radius_i_m, radius_j_m),
+                                     larger_radius_m(radius_i_m, radius_j_m), dist_m, a, b, c)
 
 
 # --------------------------------------------------------------------------------------------------- washino
@@ -212,23 +231,49 @@ def washino_capillary_touching_N(surface_tension_N_per_m, reff_m, contact_angle_
     """``-2.*M_PI*rEff*surfaceTension*cos(theta)*(1.-dist*sqrt(1000.*M_PI*rEff/(2.*volBond1000)))``
     (washino ``:277``; Rabinovich et al. 2005 eq A11), ``dist <= 0`` while touching.  On a primitive wall
     LIGGGHTS' ``rEff`` is 0 here (``sidata.radj`` is never set, ``contact_interface.h:105``)."""
-    cos_t = libm(math.cos, contact_angle_eff_rad)
-    root = np.sqrt(1000.0 * M_PI * reff_m / (2.0 * bond_volume_1000))
-    return -2.0 * M_PI * reff_m * surface_tension_N_per_m * cos_t * (1.0 - dist_m * root)
+    return washino_touching_of_N(washino_touching_prefactor_N(surface_tension_N_per_m, reff_m,
+                                                              contact_angle_eff_rad),
+                                 washino_touching_root_per_m(reff_m, bond_volume_1000), dist_m)
+
+
+def washino_touching_prefactor_N(surface_tension_N_per_m, reff_m, contact_angle_eff_rad):
+    """``-2.*M_PI*rEff*surfaceTension*cos(theta)`` of washino ``:277`` (the products left to right)."""
+    return washino_prefactor_N(surface_tension_N_per_m, reff_m) * libm(math.cos, contact_angle_eff_rad)
+
+
+def washino_touching_root_per_m(reff_m, bond_volume_1000):
+    """``sqrt(1000.*M_PI*rEff/(2.*volBond1000))`` of washino ``:277``."""
+    return np.sqrt(1000.0 * M_PI * reff_m / (2.0 * bond_volume_1000))
+
+
+def washino_touching_of_N(prefactor_N, root_per_m, dist_m):
+    """:func:`washino_capillary_touching_N` from its prefactor and root: ``prefactor*(1.-dist*root)``."""
+    return prefactor_N * (1.0 - dist_m * root_per_m)
+
+
+def washino_prefactor_N(surface_tension_N_per_m, reff_m):
+    """``-2.*M_PI*rEff*surfaceTension``, the factor of washino's capillary forces (``:277``, ``:401``)."""
+    return -2.0 * M_PI * reff_m * surface_tension_N_per_m
 
 
 def washino_capillary_close_N(surface_tension_N_per_m, reff_m, contact_angle_eff_rad, dist_m, bond_volume_1000):
     """Rabinovich et al. 2005 eq 19, 20, A3 as washino writes them (``:398-401``): with
     ``p = -1 + sqrt(1 + 2 V_b/(pi R* dist^2))``, ``dSpSp = dist p / 2``, ``alpha = sqrt(dist p / R*)``,
     ``F = -2 pi R* gamma (cos(theta)/(1 + dist/(2 dSpSp)) + sin(alpha) sin(alpha + theta))``."""
+    return washino_close_of_N(washino_prefactor_N(surface_tension_N_per_m, reff_m),
+                              libm(math.cos, contact_angle_eff_rad), reff_m, contact_angle_eff_rad, dist_m,
+                              bond_volume_1000)
+
+
+def washino_close_of_N(prefactor_N, cos_theta, reff_m, contact_angle_eff_rad, dist_m, bond_volume_1000):
+    """:func:`washino_capillary_close_N` from its prefactor (:func:`washino_prefactor_N`) and ``cos(theta)``."""
     d = dist_m
     prefactor = -1.0 + np.sqrt(1.0 + 2.0 * bond_volume_1000 / (M_PI * reff_m * 1000.0 * d * d))
     d_sp = 0.5 * d * prefactor
     alpha = np.sqrt(d / reff_m * prefactor)
-    cos_t = libm(math.cos, contact_angle_eff_rad)
     sin_a = libm(math.sin, alpha)
     sin_at = libm(math.sin, alpha + contact_angle_eff_rad)
-    return -2.0 * M_PI * reff_m * surface_tension_N_per_m * (cos_t / (1.0 + d / (2.0 * d_sp)) + sin_a * sin_at)
+    return prefactor_N * (cos_theta / (1.0 + d / (2.0 * d_sp)) + sin_a * sin_at)
 
 
 # ------------------------------------------------------------------------------- the kernel the replicas call
@@ -345,31 +390,72 @@ def _theta(p):
     return contact_angle_eff_rad(p.contact_angle_i_rad, p.contact_angle_j_rad)
 
 
+def per_case(constants):
+    """``constants(p, c) -> dict`` of a capillary model's per-case values (its volumes, coefficients, forces at
+    contact: everything not of the contact's distance or speed), memoized: a replica or a reference calls its
+    model thousands of times on the same cases.  An entry serves a call whose parameters are the same object
+    (kept alive by the entry, so its ``id`` is not reused), whose radii have the same bytes and whose ``libm``
+    mode (:func:`~mastercurve.physics.libm.using_numpy_ufuncs`) is the same: the same operations on the same
+    doubles, so the same values.  Its arrays are read-only, so a caller that changed one in place would fail,
+    not change the next call's force."""
+    cache = {}
+
+    def cached(p, c):
+        key = (using_numpy_ufuncs(), id(p), c.wall, *(_bytes_of(x) for x in (c.radius_i, c.radius_j, c.radsum)))
+        hit = cache.get(key)
+        if hit is not None and hit[0] is p:
+            return hit[1]
+        if len(cache) >= PER_CASE_CACHE_SIZE:
+            cache.clear()
+        values = {k: np.asarray(v) for k, v in constants(p, c).items()}
+        for v in values.values():
+            v.flags.writeable = False
+        cache[key] = (p, values)
+        return values
+    cached.cache = cache
+    return cached
+
+
+def _bytes_of(x):
+    """``(shape, bytes)`` of ``x`` as doubles: equal exactly where the arrays are bit for bit the same."""
+    arr = np.asarray(x, dtype=float)
+    return arr.shape, arr.tobytes()
+
+
+PER_CASE_CACHE_SIZE = 32  # entries of one model's per-case memo (:func:`per_case`): a check's contacts and lanes
+
+
 def _easo_volumes(p, c, radj):
     vi = liquid_volume_1000(c.radius_i, p.liquid_i)
     vj = 0.0 * vi if c.wall else liquid_volume_1000(radj, p.liquid_j)
     return easo_bond_volumes_1000(c.radius_i, radj, c.radsum, vi, vj)
 
 
-def _easo_touching(p, c, bridge):
+@per_case
+def _easo_touching_constants(p, c):
     radj = c.radius_i if c.wall else c.radius_j  # easo :191
     _, _, vb = _easo_volumes(p, c, radj)
     reff = c.radius_i * radj / (c.radius_i + radj)
-    theta = _theta(p)
     vs = easo_scaled_volume(vb, c.radius_i, radj)
-    _, b, cc = easo_capillary_parameters(vs, theta)
-    fcap = easo_capillary_touching_N(p.surface_tension, c.radius_i, radj, b, cc)
-    fvisc = viscous_normal_N(p.fluid_viscosity, reff, c.vn, p.min_separation_ratio)
-    ft = viscous_tangential_coefficient(p.fluid_viscosity, reff, libm(math.log, 1.0 / p.min_separation_ratio))
+    _, b, cc = easo_capillary_parameters(vs, _theta(p))
     acting = vb >= SKIP_BOND_VOLUME_1000
-    bridge = np.ones_like(vb)  # contflag = 1 (:198), also where the volume is skipped
-    return CohesionForce(np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), np.ones_like(acting), bridge)
+    ft = viscous_tangential_coefficient(p.fluid_viscosity, reff, libm(math.log, 1.0 / p.min_separation_ratio))
+    return dict(fcap=easo_capillary_touching_N(p.surface_tension, c.radius_i, radj, b, cc),
+                stokes=stokes_prefactor_N_s_per_m(p.fluid_viscosity, reff), acting=acting,
+                ft=np.where(acting, ft, 0.0), ones=np.ones_like(acting), bridge=np.ones_like(vb))
 
 
-def _bridge_state(p, c, bridge, dist, dist_max, radj, forms_apart):
-    """Cases (i)-(iii) of easo ``:283-322`` / washino ``:374-381``: ``(active, breaks)``."""
+def _easo_touching(p, c, bridge):
+    k = _easo_touching_constants(p, c)
+    fvisc = k["stokes"] * c.vn / p.min_separation_ratio  # viscous_normal_N
+    # contflag = 1 (:198), also where the volume is skipped
+    return CohesionForce(np.where(k["acting"], k["fcap"] + fvisc, 0.0), k["ft"], k["ones"], k["bridge"])
+
+
+def _bridge_state(p, c, bridge, dist, dist_max, far, forms_apart):
+    """Cases (i)-(iii) of easo ``:283-322`` / washino ``:374-381``: ``(active, breaks)``; ``far`` the break
+    distance (:func:`break_distance_m`)."""
     exists = np.abs(bridge - 1.0) <= 1e-6  # MathExtraLiggghts::compDouble(contflag, 1.0, 1e-6)
-    far = break_distance_m(p.max_separation_ratio, c.radius_i, radj)
     breaks_far = (dist > far) & exists
     inside = (dist < dist_max) & (dist < far)
     active = ~breaks_far & inside & (exists | forms_apart)
@@ -377,31 +463,44 @@ def _bridge_state(p, c, bridge, dist, dist_max, radj, forms_apart):
     return active, breaks
 
 
-def _close_common(p, c, bridge, volumes, capillary, forms_apart):
-    radj = c.radius_i if c.wall else c.radius_j  # easo :296, washino :343
-    r = np.sqrt(c.r * c.r)  # :297, sqrt(scdata.rsq)
-    dist = r - c.radius_i if c.wall else r - (c.radius_i + radj)
-    vb = volumes(radj)
+def _close_constants(p, c, vb, radj):
+    """The per-case values of the close path shared by easo and washino (:func:`_close_common`)."""
     reff = c.radius_i * radj / (c.radius_i + radj)
     theta = _theta(p)
-    dist_max = lian_rupture_distance_m(vb, theta)
-    active, breaks = _bridge_state(p, c, bridge, dist, dist_max, radj, forms_apart)
-    ratio = np.maximum(p.min_separation_ratio, dist / reff)
+    return dict(radj=radj, vb=vb, reff=reff, theta=theta, dist_max=lian_rupture_distance_m(vb, theta),
+                far=break_distance_m(p.max_separation_ratio, c.radius_i, radj),
+                stokes=stokes_prefactor_N_s_per_m(p.fluid_viscosity, reff), volume=vb >= SKIP_BOND_VOLUME_1000)
+
+
+def _close_common(p, c, bridge, k, capillary, forms_apart):
+    """The close path (easo ``:283-446``, washino ``:336-475``) from the model's per-case values ``k``
+    (:func:`_close_constants` and the model's own) and its ``capillary(k, dist)``."""
+    r = np.sqrt(c.r * c.r)  # :297, sqrt(scdata.rsq)
+    dist = r - c.radius_i if c.wall else r - (c.radius_i + k["radj"])
+    active, breaks = _bridge_state(p, c, bridge, dist, k["dist_max"], k["far"], forms_apart)
+    ratio = np.maximum(p.min_separation_ratio, dist / k["reff"])
     with np.errstate(invalid="ignore", divide="ignore"):
-        fcap = capillary(radj, reff, theta, dist, vb)
-        fvisc = viscous_normal_N(p.fluid_viscosity, reff, c.vn, ratio)
-        ft = viscous_tangential_coefficient(p.fluid_viscosity, reff, libm(math.log, 1.0 / ratio))
-    acting = active & (vb >= SKIP_BOND_VOLUME_1000)
+        fcap = capillary(k, dist)
+        fvisc = k["stokes"] * c.vn / ratio  # viscous_normal_N
+        ft = (VISCOUS_TANGENTIAL_SLOPE * libm(math.log, 1.0 / ratio) + VISCOUS_TANGENTIAL_OFFSET) * k["stokes"]
+    acting = active & k["volume"]
     new_bridge = np.where(active, 1.0, np.where(breaks, 0.0, bridge))
     return CohesionForce(np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), acting, new_bridge)
 
 
+@per_case
+def _easo_close_constants(p, c):
+    radj = c.radius_i if c.wall else c.radius_j  # easo :296
+    vb = _easo_volumes(p, c, radj)[2]
+    k = _close_constants(p, c, vb, radj)
+    a, b, cc = easo_capillary_parameters(easo_scaled_volume(vb, c.radius_i, radj), k["theta"])
+    return dict(k, a=a, b=b, c=cc, r2=larger_radius_m(c.radius_i, radj),
+                prefactor=easo_capillary_prefactor_N(p.surface_tension, c.radius_i, radj))
+
+
 def _easo_close(p, c, bridge):
-    def capillary(radj, reff, theta, dist, vb):
-        vs = easo_scaled_volume(vb, c.radius_i, radj)
-        a, b, cc = easo_capillary_parameters(vs, theta)
-        return easo_capillary_close_N(p.surface_tension, c.radius_i, radj, dist, a, b, cc)
-    return _close_common(p, c, bridge, lambda radj: _easo_volumes(p, c, radj)[2], capillary, forms_apart=False)
+    capillary = lambda k, dist: easo_capillary_close_of_N(k["prefactor"], k["r2"], dist, k["a"], k["b"], k["c"])
+    return _close_common(p, c, bridge, _easo_close_constants(p, c), capillary, forms_apart=False)
 
 
 def _washino_volume(p, c, radj):
@@ -410,25 +509,40 @@ def _washino_volume(p, c, radj):
     return washino_bond_volume_1000(vi, vj, p.bond_fraction)
 
 
-def _washino_touching(p, c, bridge):
+@per_case
+def _washino_touching_constants(p, c):
     radj = c.radius_j  # washino :239: sidata.radj, 0 on a wall
-    dist = c.r - c.radius_i if c.wall else c.r - (c.radius_i + radj)  # :241
     vb = _washino_volume(p, c, radj)
     with np.errstate(invalid="ignore", divide="ignore"):
         reff = c.radius_i * radj / (c.radius_i + radj)
-        theta = _theta(p)
-        fcap = washino_capillary_touching_N(p.surface_tension, reff, theta, dist, vb)
-        fvisc = viscous_normal_N(p.fluid_viscosity, reff, c.vn, p.min_separation_ratio)
         ft = viscous_tangential_coefficient(p.fluid_viscosity, reff, libm(math.log, 1.0 / p.min_separation_ratio))
-    acting = vb >= SKIP_BOND_VOLUME_1000
-    return CohesionForce(np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), np.ones_like(acting),
-                         np.ones_like(vb))
+        acting = vb >= SKIP_BOND_VOLUME_1000
+        return dict(radj=radj, acting=acting, prefactor=washino_touching_prefactor_N(p.surface_tension, reff,
+                                                                                     _theta(p)),
+                    root=washino_touching_root_per_m(reff, vb), stokes=stokes_prefactor_N_s_per_m(p.fluid_viscosity,
+                                                                                                 reff),
+                    ft=np.where(acting, ft, 0.0), ones=np.ones_like(acting), bridge=np.ones_like(vb))
+
+
+def _washino_touching(p, c, bridge):
+    k = _washino_touching_constants(p, c)
+    dist = c.r - c.radius_i if c.wall else c.r - (c.radius_i + k["radj"])  # :241
+    with np.errstate(invalid="ignore", divide="ignore"):
+        fcap = washino_touching_of_N(k["prefactor"], k["root"], dist)
+        fvisc = k["stokes"] * c.vn / p.min_separation_ratio  # viscous_normal_N
+    return CohesionForce(np.where(k["acting"], fcap + fvisc, 0.0), k["ft"], k["ones"], k["bridge"])
+
+
+@per_case
+def _washino_close_constants(p, c):
+    radj = c.radius_i if c.wall else c.radius_j  # washino :343
+    k = _close_constants(p, c, _washino_volume(p, c, radj), radj)
+    return dict(k, prefactor=washino_prefactor_N(p.surface_tension, k["reff"]), cos=libm(math.cos, k["theta"]))
 
 
 def _washino_close(p, c, bridge):
-    def capillary(radj, reff, theta, dist, vb):
-        return washino_capillary_close_N(p.surface_tension, reff, theta, dist, vb)
-    return _close_common(p, c, bridge, lambda radj: _washino_volume(p, c, radj), capillary, forms_apart=True)
+    capillary = lambda k, dist: washino_close_of_N(k["prefactor"], k["cos"], k["reff"], k["theta"], dist, k["vb"])
+    return _close_common(p, c, bridge, _washino_close_constants(p, c), capillary, forms_apart=True)
 
 
 def _washino_formation_m(p, c):

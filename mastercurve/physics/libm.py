@@ -37,6 +37,12 @@ def numpy_ufuncs():
         _state.use_ufuncs = before
 
 
+def using_numpy_ufuncs():
+    """Whether :func:`libm` evaluates with NumPy's ufuncs in this thread (inside :func:`numpy_ufuncs`): values
+    computed one way must not stand in for the other's."""
+    return getattr(_state, "use_ufuncs", False)
+
+
 def libm(fn, *arrays):
     """``fn`` (a :mod:`math` function, i.e. the C library's) of the broadcast ``arrays``, element by element.
 

@@ -219,3 +219,106 @@ def test_libm_gives_the_c_library_bits_outside_the_reference_and_numpy_ufuncs_in
         worker.join()
     assert np.array_equal(seen["other"], c_bits)  # another thread keeps the C library's
     assert np.array_equal(L.libm(math.exp, x), c_bits)
+
+
+def _capillary_written_out(model, p, c, bridge):
+    """easo's and washino's forces composed from the formula functions as one expression per source line (the
+    kernels' form before their per-case values were memoized): ``(fn, ft_per_vtr, acting, bridge)``."""
+    wall, ri = c.wall, c.radius_i
+    theta = C.contact_angle_eff_rad(p.contact_angle_i_rad, p.contact_angle_j_rad)
+    vi = C.liquid_volume_1000(ri, p.liquid_i)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        if c.r[0] <= c.radsum[0]:  # touching
+            radj = (ri if wall else c.radius_j) if model == "easo" else c.radius_j
+            vj = 0.0 * vi if wall else C.liquid_volume_1000(radj, p.liquid_j)
+            reff = ri * radj / (ri + radj)
+            if model == "easo":
+                vb = C.easo_bond_volumes_1000(ri, radj, c.radsum, vi, vj)[2]
+                _, b, cc = C.easo_capillary_parameters(C.easo_scaled_volume(vb, ri, radj), theta)
+                fcap = C.easo_capillary_touching_N(p.surface_tension, ri, radj, b, cc)
+            else:
+                vb = C.washino_bond_volume_1000(vi, vj, p.bond_fraction)
+                dist = c.r - ri if wall else c.r - (ri + radj)
+                fcap = C.washino_capillary_touching_N(p.surface_tension, reff, theta, dist, vb)
+            fvisc = C.viscous_normal_N(p.fluid_viscosity, reff, c.vn, p.min_separation_ratio)
+            log_inv = C.libm(math.log, 1.0 / p.min_separation_ratio)
+            ft = C.viscous_tangential_coefficient(p.fluid_viscosity, reff, log_inv)
+            acting = vb >= C.SKIP_BOND_VOLUME_1000
+            return np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), np.ones_like(acting), \
+                np.ones_like(vb)
+        radj = ri if wall else c.radius_j
+        vj = 0.0 * vi if wall else C.liquid_volume_1000(radj, p.liquid_j)
+        vb = (C.easo_bond_volumes_1000(ri, radj, c.radsum, vi, vj)[2] if model == "easo"
+              else C.washino_bond_volume_1000(vi, vj, p.bond_fraction))
+        dist = c.r - ri if wall else c.r - (ri + radj)
+        reff = ri * radj / (ri + radj)
+        dist_max = C.lian_rupture_distance_m(vb, theta)
+        exists = np.abs(bridge - 1.0) <= 1e-6
+        far = C.break_distance_m(p.max_separation_ratio, ri, radj)
+        breaks_far = (dist > far) & exists
+        inside = (dist < dist_max) & (dist < far)
+        active = ~breaks_far & inside & (exists | (model == "washino"))
+        breaks = breaks_far | (~breaks_far & ~inside & exists)
+        ratio = np.maximum(p.min_separation_ratio, dist / reff)
+        if model == "easo":
+            a, b, cc = C.easo_capillary_parameters(C.easo_scaled_volume(vb, ri, radj), theta)
+            fcap = C.easo_capillary_close_N(p.surface_tension, ri, radj, dist, a, b, cc)
+        else:
+            fcap = C.washino_capillary_close_N(p.surface_tension, reff, theta, dist, vb)
+        fvisc = C.viscous_normal_N(p.fluid_viscosity, reff, c.vn, ratio)
+        ft = C.viscous_tangential_coefficient(p.fluid_viscosity, reff, C.libm(math.log, 1.0 / ratio))
+        acting = active & (vb >= C.SKIP_BOND_VOLUME_1000)
+        new_bridge = np.where(active, 1.0, np.where(breaks, 0.0, bridge))
+        return np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), acting, new_bridge
+
+
+@pytest.mark.parametrize("model", ["easo", "washino"])
+def test_capillary_forces_with_their_per_case_values_memoized_are_the_formulas_bit_for_bit(model):
+    from mastercurve.physics.libm import numpy_ufuncs
+
+    kernel = C.EASO if model == "easo" else C.WASHINO
+    n = 3
+    p = C.cohesion_params(n, surface_tension=0.072, contact_angle_i_rad=np.radians([0.0, 20.0, 40.0]),
+                          contact_angle_j_rad=np.radians([0.0, 20.0, 40.0]), fluid_viscosity=1e-3,
+                          min_separation_ratio=0.01, max_separation_ratio=1.1, liquid_i=[0.01, 0.02, 0.05],
+                          liquid_j=[0.01, 0.03, 0.05], bond_fraction=0.05)
+    ri, rj = np.array([5e-4, 1e-3, 2e-3]), np.array([5e-4, 7e-4, 2e-3])
+    bridge = np.ones(n)
+    for mode in ("libm", "numpy"):  # the C library's bits (replicas) and NumPy's ufuncs (reference)
+        with numpy_ufuncs() if mode == "numpy" else np.errstate():
+            for wall in (True, False):
+                radsum = ri if wall else ri + rj
+                for gap_per_r, vn in ((-1e-3, -0.3), (-1e-6, 0.2), (1e-3, 0.1), (2e-2, -0.05)):
+                    r = radsum + gap_per_r * ri
+                    radj_touch = np.zeros(n) if wall else rj  # LIGGGHTS' sidata.radj: 0 for a wall's touching
+                    c = C.Contact(wall, ri, radj_touch if gap_per_r < 0 else (ri if wall else rj), radsum, r,
+                                  np.full(n, vn))
+                    for _ in range(2):  # the first call fills the memo, the second takes from it
+                        f = (kernel.touching if gap_per_r < 0 else kernel.close)(p, c, bridge)
+                        want = _capillary_written_out(model, p, c, bridge)
+                        # tolerance 0: the same operations on the same doubles
+                        for got, exp in zip((f.fn, f.ft_per_vtr, f.acting, f.bridge), want):
+                            np.testing.assert_array_equal(np.broadcast_to(got, np.shape(exp)), exp)
+
+
+def test_the_per_case_memo_takes_the_radii_by_value_and_its_arrays_are_read_only():
+    calls = []
+
+    @C.per_case
+    def constants(p, c):
+        calls.append(1)
+        return dict(twice=2.0 * c.radius_i)
+
+    p = C.cohesion_params(2)
+    ri = np.array([1e-3, 2e-3])
+    contact = lambda radius: C.Contact(True, radius, np.zeros(2), radius, radius, np.zeros(2))
+    first = constants(p, contact(ri))
+    assert constants(p, contact(ri.copy()))["twice"] is first["twice"] and len(calls) == 1  # equal bytes: a hit
+    moved = ri.copy()
+    moved[1] = np.nextafter(moved[1], 1.0)  # one ulp away: computed again
+    np.testing.assert_array_equal(constants(p, contact(moved))["twice"], 2.0 * moved)
+    assert len(calls) == 2
+    constants(C.cohesion_params(2), contact(ri))  # other parameters (another object): computed again
+    assert len(calls) == 3
+    with pytest.raises(ValueError):
+        first["twice"][0] = 0.0  # read-only: a caller cannot change what the next call gets
