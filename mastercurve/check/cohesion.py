@@ -257,8 +257,9 @@ def _sticking_references(imps, v0s):
 
     Returns ``(at_v0, v_stick, near)``: the outcomes at ``v0`` (REFERENCE_RTOL), the sticking speeds (0 if nothing
     traps down to ``STICK_BRACKET[0] v0``, inf if everything does up to ``STICK_BRACKET[1] v0``) and the outcomes
-    at NEAR_STICK times the upper end of the bracket after round 2 (1 to 1.015 times ``v_stick``; None where the
-    speed is 0 or inf), which size the replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
+    at NEAR_STICK times the upper end of the bracket after round 2 (1 to 1.015 times ``v_stick``, at
+    STICK_REFERENCE_RTOL: their time to exit only sizes runs; None where the speed is 0 or inf), which size the
+    replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
     ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
     (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
     bracket.  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
@@ -297,7 +298,7 @@ def _sticking_references(imps, v0s):
     open_ = sorted(lo)
     for last in (False, True):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        extra = [(imps[k], NEAR_STICK * hi[k], REFERENCE_RTOL) for k in open_] if last else []
+        extra = [(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] if last else []
         new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
                                                   [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
         for k, o in zip(open_, extra_out):

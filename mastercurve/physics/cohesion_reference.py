@@ -153,16 +153,19 @@ class _Lanes:
         first = imps[0]
         self.imps = imps
         self.normal_force, self.kernel, self.limit_force, self.wall, _ = _group_key(first)
-        if arrays is None:
-            col = lambda get: np.array([float(get(i)) for i in imps])
+        if arrays is None:  # from each distinct problem once (a search gives each many lanes), then per lane
+            slot = {}
+            lane_of = np.array([slot.setdefault(id(i), len(slot)) for i in imps], dtype=np.int64)
+            distinct = list({id(i): i for i in imps}.values())
+            col = lambda get: np.array([float(get(i)) for i in distinct])[lane_of]
             ri = col(lambda i: i.radius_i)
             rj = np.zeros_like(ri) if self.wall else col(lambda i: i.radius_j)
             arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=ri if self.wall else ri + rj,
                           p1=col(lambda i: i.p1), p2=col(lambda i: i.p2), radius=col(lambda i: i.radius),
                           gravity=col(lambda i: i.gravity), rupture=col(lambda i: _rupture_gap(i) or 0.0),
                           bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
-            params = type(first.params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in imps])
-                                          for f in first.params._fields))
+            params = type(first.params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in distinct])
+                                          for f in first.params._fields)).take(lane_of)
         self.a, self.params = arrays, params
         self.one = np.ones(len(imps))
 
