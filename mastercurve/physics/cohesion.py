@@ -737,7 +737,7 @@ class Cohesion3D:
         updates the bridge history (a wall's is zeroed outside its window, ``fix_wall_gran.cpp:1145-1151``)."""
         n = en.shape[0]
         zero = np.zeros((n, 3))
-        if self.kernel.close is None:
+        if self.kernel.close is None or not window.any():  # no case in the window: zeros, the history as it is
             if wall:
                 self.bridge = np.where(window | touch, self.bridge, 0.0)
             return zero, zero, zero

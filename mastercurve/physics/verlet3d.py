@@ -323,6 +323,8 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     ``rolling`` is a :class:`_Rolling` (LIGGGHTS' slot order, ``contact_models.h:228-237``).
     Returns ``(Fvec, torque_i, torque_j)`` of shape ``(n, 3)`` and updates ``shear`` (and the rolling history)
     in place.  ``crj`` is None for the wall.  ``deltan_n`` is the overlap the normal model sees."""
+    if APART_SHORTCUT and rolling is None and not textbook and not touch.any():
+        return _contact_apart(cri, crj, en, shear, shearupdate, diag)
     shear_in = shear.copy() if crj is None else None  # a wall keeps its history out of contact
     vn = _dot(vr, en)
     vt = vr - vn[:, None] * en
@@ -401,6 +403,32 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
         diag.attractive += np.where(touch & (fn < 0.0), ftmag * dt, 0.0)
     # out of contact: a wall's history is kept as it was, a pair's zeroed (LIGGGHTS keeps it until a rebuild)
     shear[...] = np.where(touch[:, None], shear, 0.0 if shear_in is None else shear_in)
+    return force, torque_i, torque_j
+
+
+APART_SHORTCUT = True  # _contact with no case touching: its outputs without its operations (_contact_apart)
+
+
+def _contact_apart(cri, crj, en, shear, shearupdate, diag):
+    """What :func:`_contact` gives and does when no case touches (no rolling model, no textbook option): a
+    capillary bridge's stretch is hundreds of such steps.  Every force, torque and history there passes through
+    ``np.where(touch, ..., 0.0)``: ``fn = ft = +0.0``, so the force is ``(0.0 + 0.0 en) + 0.0`` (the cohesion
+    model's term is a third ``+ 0.0``), the torques ``-cr (en x 0.0)`` (their zeros' signs follow ``en``), a
+    pair's spring is zeroed and a wall's kept; the cohesion model leaves the bridge history as it is
+    (``Cohesion3D.touching``), and the diagnostics take a ``+ 0`` (``ratio`` the maximum with 0.0)."""
+    zero = np.zeros_like(en)
+    force = (0.0 + 0.0 * en) + 0.0
+    tor = np.empty_like(en)
+    tor[:, 0] = en[:, 1] * zero[:, 2] - en[:, 2] * zero[:, 1]
+    tor[:, 1] = en[:, 2] * zero[:, 0] - en[:, 0] * zero[:, 2]
+    tor[:, 2] = en[:, 0] * zero[:, 1] - en[:, 1] * zero[:, 0]
+    torque_i = -cri[:, None] * tor
+    torque_j = None if crj is None else -crj[:, None] * tor
+    if crj is not None:
+        shear[...] = 0.0
+    if shearupdate and diag is not None:
+        np.maximum(diag.ratio, 0.0, out=diag.ratio)
+        diag.attractive += 0.0
     return force, torque_i, torque_j
 
 

@@ -141,3 +141,28 @@ def test_wall_flights_with_cohesion_give_the_step_loop(monkeypatch, name, close_
     if close_on_wall and name in ("easo", "washino"):  # the window acts on the wall: jumped where it cannot
         assert V.IDLE in seen
         assert (jumped.bridge == 1.0).any() and (jumped.bridge == 0.0).any()  # held by a bridge; ruptured
+
+
+@pytest.mark.parametrize("wall", [False, True])
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_steps_with_no_case_touching_give_the_full_contact_call(monkeypatch, name, wall):
+    """verlet3d._contact_apart (a step where no case touches: a bridge's stretch, a window crossed) against the
+    full _contact call, the series and the bridge history included (tolerance 0, signs of zeros too)."""
+    if wall:
+        n, args, g = _wall_cases(5000)
+        law = _law(name, n, wall=True, close_on_wall=True)
+        run = lambda: V.wall_impact(law, *args, gravity_m_per_s2=g, record=True)
+    else:
+        n, args = _pair_cases(2500)
+        law = _law(name, n, wall=False)
+        run = lambda: V.sphere_impact(law, *args, record=True)
+    calls = []
+    apart = V._contact_apart
+    monkeypatch.setattr(V, "_contact_apart", lambda *a: calls.append(1) or apart(*a))
+    shortcut = run()
+    with monkeypatch.context() as mp:
+        mp.setattr(V, "APART_SHORTCUT", False)
+        full = run()
+    assert len(calls) > 100  # the shortcut was taken (recorded runs step every flight: many apart steps)
+    for a, b in zip([shortcut] if wall else shortcut, [full] if wall else full):
+        assert_same_states(a, b)
