@@ -11,7 +11,8 @@ split (references, replicas, planning, rest) and whether it is within the goal
 of ``GOAL_OUTSIDE_S``.  ``--before CHECKOUT`` also times the same call of another
 checkout (its ``.venv/bin/python``: e.g. ``/work/main`` before a change) in the
 same way; its LIGGGHTS work is the same (same plans), so its time outside
-LIGGGHTS is given as its total minus this run's ``liggghts_s``.  The machine is
+LIGGGHTS is given as its total minus this run's ``liggghts_s``; a warning says so if
+its interpreter is not this one (the ratios would compare interpreters).  The machine is
 shared: compare ratios, and figures from one run.
 """
 
@@ -64,6 +65,13 @@ def measure_before(checkout, deck, repeats):
     return float(proc.stdout.split()[-1])
 
 
+def interpreter_of(checkout):
+    """``sys.version`` of ``checkout``'s ``.venv/bin/python`` ("" if it does not run)."""
+    python = Path(checkout) / ".venv" / "bin" / "python"
+    proc = subprocess.run([str(python), "-c", "import sys; print(sys.version)"], capture_output=True, text=True)
+    return proc.stdout.strip() if proc.returncode == 0 else ""
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("decks", nargs="*", help="decks (default: tests/fixtures/decks/*.in)")
@@ -76,6 +84,11 @@ def main(argv=None):
     head = (f"{'deck':<22} {'total':>7} {'LIGGGHTS':>8} {'outside':>7} " + " ".join(
         f"{p[:-2]:>10}" for p in TIMING_PARTS[1:]) + f" {'rest':>6}  goal" + ("  before  outside  speed-up"
                                                                               if args.before else ""))
+    if args.before:
+        other = interpreter_of(args.before)
+        if other != sys.version:  # e.g. Debian's python3 runs these loops ~20 % faster than a pyenv build
+            print(f"warning: {args.before}'s interpreter is {other!r}, this one {sys.version!r}: the speed-ups "
+                  "compare the interpreters too", flush=True)
     print(head)
     for deck in decks:
         total, timing = measure(deck, args.repeats)
