@@ -86,7 +86,7 @@ def main(argv=None):
                                                                               if args.before else ""))
     if args.before:
         other = interpreter_of(args.before)
-        if other != sys.version:  # e.g. Debian's python3 runs these loops ~20 % faster than a pyenv build
+        if other != sys.version:  # here Debian's python3 ran these checks 10-25 % faster than a pyenv build
             print(f"warning: {args.before}'s interpreter is {other!r}, this one {sys.version!r}: the speed-ups "
                   "compare the interpreters too", flush=True)
     print(head)

@@ -93,7 +93,12 @@ def viscous_normal_N(fluid_viscosity_Pa_s, reff_m, vn_m_per_s, separation_ratio)
     """``stokesPreFactor*vn/ratio``, ``stokesPreFactor = -6.*M_PI*fluidViscosity*rEff`` (easo ``:225-226``,
     ``:397-398``; washino ``:281-282``, ``:449-450``).  ``separation_ratio``: ``minSeparationDistanceRatio``
     while touching, ``max(minSep, dist / rEff)`` when apart."""
-    return stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m) * vn_m_per_s / separation_ratio
+    return viscous_normal_of_N(stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m), vn_m_per_s, separation_ratio)
+
+
+def viscous_normal_of_N(stokes_N_s_per_m, vn_m_per_s, separation_ratio):
+    """:func:`viscous_normal_N` from ``stokesPreFactor`` (:func:`stokes_prefactor_N_s_per_m`)."""
+    return stokes_N_s_per_m * vn_m_per_s / separation_ratio
 
 
 def stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m):
@@ -133,8 +138,12 @@ def touching_viscous_work_linear_J(fluid_viscosity_Pa_s, reff_m, min_separation_
 def viscous_tangential_coefficient(fluid_viscosity_Pa_s, reff_m, log_inverse_ratio):
     """``FviscT_over_vt = (0.5333333*ln(1/ratio) + 0.9588) * stokesPreFactor`` (easo ``:227``, ``:399``):
     the tangential viscous force is this times ``vtr``.  ``log_inverse_ratio``: ``log(1./ratio)``."""
-    stokes = stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m)
-    return (VISCOUS_TANGENTIAL_SLOPE * log_inverse_ratio + VISCOUS_TANGENTIAL_OFFSET) * stokes
+    return viscous_tangential_of(stokes_prefactor_N_s_per_m(fluid_viscosity_Pa_s, reff_m), log_inverse_ratio)
+
+
+def viscous_tangential_of(stokes_N_s_per_m, log_inverse_ratio):
+    """:func:`viscous_tangential_coefficient` from ``stokesPreFactor`` (:func:`stokes_prefactor_N_s_per_m`)."""
+    return (VISCOUS_TANGENTIAL_SLOPE * log_inverse_ratio + VISCOUS_TANGENTIAL_OFFSET) * stokes_N_s_per_m
 
 
 def lian_rupture_distance_m(bond_volume_1000, contact_angle_eff_rad):
@@ -447,7 +456,7 @@ def _easo_touching_constants(p, c):
 
 def _easo_touching(p, c, bridge):
     k = _easo_touching_constants(p, c)
-    fvisc = k["stokes"] * c.vn / p.min_separation_ratio  # viscous_normal_N
+    fvisc = viscous_normal_of_N(k["stokes"], c.vn, p.min_separation_ratio)
     # contflag = 1 (:198), also where the volume is skipped
     return CohesionForce(np.where(k["acting"], k["fcap"] + fvisc, 0.0), k["ft"], k["ones"], k["bridge"])
 
@@ -481,8 +490,8 @@ def _close_common(p, c, bridge, k, capillary, forms_apart):
     ratio = np.maximum(p.min_separation_ratio, dist / k["reff"])
     with np.errstate(invalid="ignore", divide="ignore"):
         fcap = capillary(k, dist)
-        fvisc = k["stokes"] * c.vn / ratio  # viscous_normal_N
-        ft = (VISCOUS_TANGENTIAL_SLOPE * libm(math.log, 1.0 / ratio) + VISCOUS_TANGENTIAL_OFFSET) * k["stokes"]
+        fvisc = viscous_normal_of_N(k["stokes"], c.vn, ratio)
+        ft = viscous_tangential_of(k["stokes"], libm(math.log, 1.0 / ratio))
     acting = active & k["volume"]
     new_bridge = np.where(active, 1.0, np.where(breaks, 0.0, bridge))
     return CohesionForce(np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), acting, new_bridge)
@@ -517,11 +526,11 @@ def _washino_touching_constants(p, c):
         reff = c.radius_i * radj / (c.radius_i + radj)
         ft = viscous_tangential_coefficient(p.fluid_viscosity, reff, libm(math.log, 1.0 / p.min_separation_ratio))
         acting = vb >= SKIP_BOND_VOLUME_1000
-        return dict(radj=radj, acting=acting, prefactor=washino_touching_prefactor_N(p.surface_tension, reff,
-                                                                                     _theta(p)),
-                    root=washino_touching_root_per_m(reff, vb), stokes=stokes_prefactor_N_s_per_m(p.fluid_viscosity,
-                                                                                                 reff),
-                    ft=np.where(acting, ft, 0.0), ones=np.ones_like(acting), bridge=np.ones_like(vb))
+        prefactor = washino_touching_prefactor_N(p.surface_tension, reff, _theta(p))
+        root = washino_touching_root_per_m(reff, vb)
+        stokes = stokes_prefactor_N_s_per_m(p.fluid_viscosity, reff)
+    return dict(radj=radj, acting=acting, prefactor=prefactor, root=root, stokes=stokes,
+                ft=np.where(acting, ft, 0.0), ones=np.ones_like(acting), bridge=np.ones_like(vb))
 
 
 def _washino_touching(p, c, bridge):
@@ -529,7 +538,7 @@ def _washino_touching(p, c, bridge):
     dist = c.r - c.radius_i if c.wall else c.r - (c.radius_i + k["radj"])  # :241
     with np.errstate(invalid="ignore", divide="ignore"):
         fcap = washino_touching_of_N(k["prefactor"], k["root"], dist)
-        fvisc = k["stokes"] * c.vn / p.min_separation_ratio  # viscous_normal_N
+        fvisc = viscous_normal_of_N(k["stokes"], c.vn, p.min_separation_ratio)
     return CohesionForce(np.where(k["acting"], fcap + fvisc, 0.0), k["ft"], k["ones"], k["bridge"])
 
 

@@ -376,12 +376,7 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     ft = np.where(slip[:, None], ft_slip, ft_stick)
     ft = np.where(touch[:, None], ft, 0.0)
     fn = np.where(touch, fn, 0.0)
-    tor = np.empty_like(ft)
-    tor[:, 0] = en[:, 1] * ft[:, 2] - en[:, 2] * ft[:, 1]
-    tor[:, 1] = en[:, 2] * ft[:, 0] - en[:, 0] * ft[:, 2]
-    tor[:, 2] = en[:, 0] * ft[:, 1] - en[:, 1] * ft[:, 0]
-    torque_i = -cri[:, None] * tor
-    torque_j = None if crj is None else -crj[:, None] * tor
+    torque_i, torque_j = _tangential_torques(en, ft, cri, crj)
     force = (0.0 + fn[:, None] * en) + ft  # delta_F: memset 0, += Fn en (normal model), += Ft (tangential)
     if coh is not None:  # delta_F: memset 0, += Fn en, += the cohesion force, += Ft; its torque before Ft's
         force = ((0.0 + fn[:, None] * en) + np.where(touch[:, None], coh[0], 0.0)) + ft
@@ -416,20 +411,24 @@ def _contact_apart(cri, crj, en, shear, shearupdate, diag):
     model's term is a third ``+ 0.0``), the torques ``-cr (en x 0.0)`` (their zeros' signs follow ``en``), a
     pair's spring is zeroed and a wall's kept; the cohesion model leaves the bridge history as it is
     (``Cohesion3D.touching``), and the diagnostics take a ``+ 0`` (``ratio`` the maximum with 0.0)."""
-    zero = np.zeros_like(en)
     force = (0.0 + 0.0 * en) + 0.0
-    tor = np.empty_like(en)
-    tor[:, 0] = en[:, 1] * zero[:, 2] - en[:, 2] * zero[:, 1]
-    tor[:, 1] = en[:, 2] * zero[:, 0] - en[:, 0] * zero[:, 2]
-    tor[:, 2] = en[:, 0] * zero[:, 1] - en[:, 1] * zero[:, 0]
-    torque_i = -cri[:, None] * tor
-    torque_j = None if crj is None else -crj[:, None] * tor
+    torque_i, torque_j = _tangential_torques(en, np.zeros_like(en), cri, crj)
     if crj is not None:
         shear[...] = 0.0
     if shearupdate and diag is not None:
         np.maximum(diag.ratio, 0.0, out=diag.ratio)
         diag.attractive += 0.0
     return force, torque_i, torque_j
+
+
+def _tangential_torques(en, ft, cri, crj):
+    """``(torque_i, torque_j)`` of the tangential force ``ft``: ``-cr (en x ft)`` on each sphere (``crj`` None: a
+    wall, no ``torque_j``)."""
+    tor = np.empty_like(ft)
+    tor[:, 0] = en[:, 1] * ft[:, 2] - en[:, 2] * ft[:, 1]
+    tor[:, 1] = en[:, 2] * ft[:, 0] - en[:, 0] * ft[:, 2]
+    tor[:, 2] = en[:, 0] * ft[:, 1] - en[:, 1] * ft[:, 0]
+    return -cri[:, None] * tor, None if crj is None else -crj[:, None] * tor
 
 
 def _with_torque(torque, coh_torque, touch):
