@@ -675,6 +675,9 @@ def _cross(a, b):
     return out
 
 
+EMPTY_WINDOW_SHORTCUT = True  # Cohesion3D.close with no case in the window: its zeros without the model's call
+
+
 class Cohesion3D:
     """The cohesion of the 3-D replica (:mod:`mastercurve.physics.verlet3d`): a kernel, its per-case parameters
     and the per-case bridge history (``contflag``).  It rides on the replica's ``MaterialCoefficients.cohesion``,
@@ -746,7 +749,7 @@ class Cohesion3D:
         updates the bridge history (a wall's is zeroed outside its window, ``fix_wall_gran.cpp:1145-1151``)."""
         n = en.shape[0]
         zero = np.zeros((n, 3))
-        if self.kernel.close is None or not window.any():  # no case in the window: zeros, the history as it is
+        if self.kernel.close is None or (EMPTY_WINDOW_SHORTCUT and not window.any()):  # zeros, the history kept
             if wall:
                 self.bridge = np.where(window | touch, self.bridge, 0.0)
             return zero, zero, zero

@@ -146,8 +146,9 @@ def test_wall_flights_with_cohesion_give_the_step_loop(monkeypatch, name, close_
 @pytest.mark.parametrize("wall", [False, True])
 @pytest.mark.parametrize("name", list(KERNELS))
 def test_steps_with_no_case_touching_give_the_full_contact_call(monkeypatch, name, wall):
-    """verlet3d._contact_apart (a step where no case touches: a bridge's stretch, a window crossed) against the
-    full _contact call, the series and the bridge history included (tolerance 0, signs of zeros too)."""
+    """verlet3d._contact_apart (a step where no case touches: a bridge's stretch, a window crossed) and
+    Cohesion3D.close's return with an empty window against the full calls, the series and the bridge history
+    included (tolerance 0, signs of zeros too)."""
     if wall:
         n, args, g = _wall_cases(5000)
         law = _law(name, n, wall=True, close_on_wall=True)
@@ -162,6 +163,7 @@ def test_steps_with_no_case_touching_give_the_full_contact_call(monkeypatch, nam
     shortcut = run()
     with monkeypatch.context() as mp:
         mp.setattr(V, "APART_SHORTCUT", False)
+        mp.setattr(C, "EMPTY_WINDOW_SHORTCUT", False)
         full = run()
     assert len(calls) > 100  # the shortcut was taken (recorded runs step every flight: many apart steps)
     for a, b in zip([shortcut] if wall else shortcut, [full] if wall else full):
