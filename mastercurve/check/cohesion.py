@@ -493,7 +493,8 @@ class _Reference(NamedTuple):
     outcome: object  # the impact at the deck's speed (REFERENCE_RTOL)
     sticking_speed: float
     resting_overlap: float
-    outcome_near_stick: object  # the impact at 1.05 times the sticking speed (None where it is 0 or inf)
+    outcome_near_stick: object  # the impact just above the sticking speed that sizes the replica's search
+    # (_sticking_references: NEAR_STICK times the bracket's upper end; None where the sticking speed is 0 or inf)
 
 
 def _references(items, deck):
