@@ -421,7 +421,6 @@ def per_case(constants):
             v.flags.writeable = False
         cache[key] = (p, values)
         return values
-    cached.cache = cache
     return cached
 
 
@@ -557,9 +556,8 @@ def _washino_close(p, c, bridge):
 def _washino_formation_m(p, c):
     """``(distMax, break distance)`` of :func:`_close_common` for washino (``:369, 374``): a bridge forms apart
     where ``dist`` is below both (case (ii) of :func:`_bridge_state`).  Per case: no ``dist`` in it."""
-    radj = c.radius_i if c.wall else c.radius_j  # washino :343
-    vb = _washino_volume(p, c, radj)
-    return lian_rupture_distance_m(vb, _theta(p)), break_distance_m(p.max_separation_ratio, c.radius_i, radj)
+    k = _washino_close_constants(p, c)
+    return k["dist_max"], k["far"]
 
 
 EASO = CohesionKernel("easo/capillary/viscous", _easo_touching, _easo_close,

@@ -154,9 +154,9 @@ class _Lanes:
         self.imps = imps
         self.normal_force, self.kernel, self.limit_force, self.wall, _ = _group_key(first)
         if arrays is None:  # from each distinct problem once (a search gives each many lanes), then per lane
-            slot = {}
-            lane_of = np.array([slot.setdefault(id(i), len(slot)) for i in imps], dtype=np.int64)
             distinct = list({id(i): i for i in imps}.values())
+            slot = {id(i): k for k, i in enumerate(distinct)}
+            lane_of = np.array([slot[id(i)] for i in imps], dtype=np.int64)
             col = lambda get: np.array([float(get(i)) for i in distinct])[lane_of]
             ri = col(lambda i: i.radius_i)
             rj = np.zeros_like(ri) if self.wall else col(lambda i: i.radius_j)
@@ -213,9 +213,8 @@ class _Groups:
 
     def take(self, index):
         """The lanes ``index`` (increasing; a new object)."""
-        edges = np.cumsum([0] + self.sizes)
-        picks = [(b, index[(index >= lo) & (index < hi)] - lo)
-                 for b, lo, hi in zip(self.blocks, edges[:-1], edges[1:])]
+        picks = [(b, index[(index >= cut.start) & (index < cut.stop)] - cut.start)
+                 for b, cut in zip(self.blocks, self.slices)]
         return _Groups([b.take(i) for b, i in picks if i.size])
 
     def force(self, phase, delta, u):

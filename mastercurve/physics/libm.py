@@ -51,7 +51,7 @@ def libm(fn, *arrays):
     the same single call of ``fn``, the same double.  Inside :func:`numpy_ufuncs`:
     ``fn``'s NumPy twin on the whole arrays.
     """
-    if getattr(_state, "use_ufuncs", False):
+    if using_numpy_ufuncs():
         return NUMPY_TWIN[fn](*(np.asarray(a, dtype=float) for a in arrays))
     arrays = [np.asarray(a, dtype=float) for a in arrays]
     if all(a.size == 1 for a in arrays):
