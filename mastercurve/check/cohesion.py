@@ -263,8 +263,9 @@ def _sticking_references(imps, v0s):
     ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
     (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
     bracket.  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
-    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed (a round of their own would
-    cost as much as a round of all trials)."""
+    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed and the impacts at ``v0`` at
+    REFERENCE_RTOL (a round of their own would cost as much as a round of all trials; in round 1, where the other
+    lanes take 35-80 DP5 steps, an impact at 1e-9 took up to 190 and set the round's cost)."""
     ladders = []
     for v0 in v0s:
         lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
@@ -279,9 +280,8 @@ def _sticking_references(imps, v0s):
         ladders.append((down, up))
     n = len(imps)
     lanes = [(k, v) for k, ladder in enumerate(ladders) for v in [v0s[k], *ladder[0], *ladder[1]]]
-    outs = impacts(list(imps) + [imps[k] for k, _ in lanes], list(v0s) + [v for _, v in lanes],
-                   rtol=np.concatenate([np.full(n, REFERENCE_RTOL), np.full(len(lanes), STICK_REFERENCE_RTOL)]))
-    at_v0, rest = outs[:n], iter(outs[n:])
+    rest = iter(impacts([imps[k] for k, _ in lanes], [v for _, v in lanes], rtol=STICK_REFERENCE_RTOL,
+                        prune=_LadderPruning(ladders)))
     v_stick, near, lo, hi = [math.nan] * n, [None] * n, {}, {}
     for k, (down, up) in enumerate(ladders):
         out_v0 = next(rest)
@@ -298,16 +298,51 @@ def _sticking_references(imps, v0s):
     open_ = sorted(lo)
     for last in (False, True):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        extra = [(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] if last else []
+        extra = ([(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] +
+                 [(imp, v0, REFERENCE_RTOL) for imp, v0 in zip(imps, v0s)]) if last else []
         new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
                                                   [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
         for k, o in zip(open_, extra_out):
             near[k] = o
+        at_v0 = extra_out[len(open_):]
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
     for k in open_:
         v_stick[k] = 0.5 * (lo[k] + hi[k])
     return at_v0, v_stick, near
+
+
+class _LadderPruning:
+    """The ``prune`` of round 1 of :func:`_sticking_references` (:func:`~mastercurve.physics.cohesion_reference.
+    impacts`): the lanes of problem ``k`` are ``v0``, its ``down`` rungs, then its ``up`` rungs (``ladders[k]``),
+    and the bracket comes from the rungs on one side only, up to the first whose outcome is not ``v0``'s.  Once
+    ``v0``'s outcome is known, the rungs of the other side are not needed, nor, once a rung of its side has the
+    other outcome, the rungs beyond it: those lanes stop (in ``box_cohesion.in`` the rungs at 500 and 1000 times
+    ``v0``, above a ``v0`` that leaves, took 170-200 DP5 steps, the others at most 85).  The bracket is the same:
+    every rung it reads runs to its end."""
+
+    def __init__(self, ladders):
+        self.sides, self.problem, self.known = [], [], {}
+        start = 0
+        for k, (down, up) in enumerate(ladders):
+            first_down, first_up = start + 1, start + 1 + len(down)
+            self.sides.append((start, list(range(first_down, first_up)),
+                               list(range(first_up, first_up + len(up)))))
+            self.problem += [k] * (1 + len(down) + len(up))
+            start = first_up + len(up)
+
+    def __call__(self, lane, outcome):
+        self.known[lane] = outcome
+        v0_lane, down, up = self.sides[self.problem[lane]]
+        at_v0 = self.known.get(v0_lane)
+        if at_v0 is None:
+            return []
+        side, other = (up, down) if at_v0.trapped else (down, up)
+        for pos, rung in enumerate(side):
+            found = self.known.get(rung)
+            if found is not None and found.trapped != at_v0.trapped:
+                return other + side[pos + 1:]
+        return other
 
 
 def _run_steps(speed, dt, gap0, outcome):

@@ -67,29 +67,53 @@ H_COLLAPSE = 1e-12  # a lane whose step falls below this times its t_char ends w
 BRIDGE_MIN_GAP_PER_RADIUS = 1e-12  # the bridge force is evaluated at no smaller gap (past contact within a step)
 
 
+def _combination(coefficients, k):
+    """``sum_j coefficients[j] k[j]`` for each element of ``k[j]``, by :func:`numpy.einsum`'s own loop: it sums over
+    ``j`` in order for each element, so a lane's doubles depend on its own values alone, not on how many lanes are
+    computed with it or where it sits among them (a matrix product through BLAS blocks the sums by the array's
+    size and alignment: a lane then rounds differently alone and in a batch)."""
+    return np.einsum("j,j...->...", coefficients, k)
+
+
 def dopri_step(fun, t, y, f, h):
     """One Dormand-Prince step: ``(y_new, f_new, error_estimate, K)`` (``K``: the 7 stages, shape ``(7, *y.shape)``).
 
     ``y`` of any shape: one problem ``(n,)``, or lanes ``(lanes, n)`` with ``h`` of shape ``(lanes, 1)`` and ``t``
-    of shape ``(lanes,)`` (each lane its own step)."""
+    of shape ``(lanes,)`` (each lane its own step).  The stages are combined lane by lane (:func:`_combination`):
+    a lane integrated with others gets the doubles it gets alone."""
     k = np.empty((7,) + y.shape)
-    flat = k.reshape(7, -1)
     k[0] = f
     h_t = np.reshape(h, np.shape(t)) if np.ndim(h) else h
     for s in range(1, 7):
-        k[s] = fun(t + C[s] * h_t, y + h * (A[s] @ flat[:s]).reshape(y.shape))
-    y_new = y + h * (B @ flat).reshape(y.shape)
-    return y_new, k[6], h * (E @ flat).reshape(y.shape), k
+        k[s] = fun(t + C[s] * h_t, y + h * _combination(A[s], k[:s]))
+    y_new = y + h * _combination(B, k)
+    return y_new, k[6], h * _combination(E, k), k
+
+
+def _sum_in_order(terms):
+    """``terms[0] + terms[1] + ...`` from the left, elementwise (None terms skipped)."""
+    total = None
+    for term in terms:
+        if term is not None:
+            total = term if total is None else total + term
+    return total
 
 
 def dense(y, h, k, theta):
     """The continuous extension at ``t + theta h`` of a step from ``y`` with stages ``k`` (``theta`` a number, or one
-    per lane)."""
+    per lane), elementwise: the weights ``P [theta, theta^2, theta^3, theta^4]`` and their sum over the stages
+    term by term (an ``einsum`` over lanes of per-lane weights rounds by the arrays' layout)."""
     theta = np.asarray(theta, dtype=float)
-    b = P @ np.array([theta, theta ** 2, theta ** 3, theta ** 4])  # (7,) or (7, lanes)
-    if theta.ndim == 0:
-        return y + h * np.tensordot(b, k, axes=1)
-    return y + h * np.einsum("sl,sl...->l...", b, k)
+    powers = (theta, theta ** 2, theta ** 3, theta ** 4)
+    column = (lambda w: w) if theta.ndim == 0 else (lambda w: w.reshape((-1,) + (1,) * (k.ndim - 2)))
+    weights = [_sum_in_order([c * p for c, p in zip(row, powers) if c != 0.0]) for row in P]
+    return y + h * _sum_in_order([None if w is None else column(w) * ks for w, ks in zip(weights, k)])
+
+
+def _dense_coefficients(k):
+    """The coefficients of ``theta^1 .. theta^4`` in :func:`dense` of one component, before the factor ``h``:
+    ``sum_s k[s] P[s, j]`` term by term (``k``: (7, lanes)); shape (4, lanes)."""
+    return np.array([_sum_in_order([c * ks for c, ks in zip(P[:, j], k) if c != 0.0]) for j in range(P.shape[1])])
 
 
 class CohesiveImpact(NamedTuple):
@@ -251,6 +275,8 @@ def _rupture_gap_bisection(imp):
         return 0.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
+        if not lo < mid < hi:  # lo and hi adjacent doubles: further halvings change neither
+            break
         if state(mid):
             lo = mid
         else:
@@ -295,13 +321,15 @@ def _locate(g0, q, direction):
     with np.errstate(invalid="ignore", divide="ignore"):
         x = np.clip(lo - f_lo * (hi - lo) / (f_hi - f_lo), 0.0, 1.0)  # regula falsi to start
     x = np.where(np.isfinite(x), x, 0.5)
-    for _ in range(EVENT_ITERATIONS):
+    done = np.zeros(np.shape(g0), dtype=bool)  # a lane's bracket is frozen once it has converged: its own
+    for _ in range(EVENT_ITERATIONS):          # iterations, whatever the other lanes of the call need
         before = s * poly(x) < 0.0
-        lo, hi = np.where(before, x, lo), np.where(before, hi, x)
+        lo, hi = np.where(before & ~done, x, lo), np.where(before | done, hi, x)
         with np.errstate(invalid="ignore", divide="ignore"):
             x_new = x - poly(x) / slope(x)
         # done: the bracket is narrow, or Newton puts the root within half the tolerance of its far end
-        if np.all((hi - lo <= EVENT_TOLERANCE) | (np.abs(x_new - hi) <= 0.5 * EVENT_TOLERANCE)):
+        done = done | (hi - lo <= EVENT_TOLERANCE) | (np.abs(x_new - hi) <= 0.5 * EVENT_TOLERANCE)
+        if np.all(done):
             break
         x_new = np.where(np.isfinite(x_new) & (x_new > lo) & (x_new < hi), x_new, 0.5 * (lo + hi))
         stalled = np.abs(x_new - x) <= 0.25 * EVENT_TOLERANCE
@@ -310,22 +338,31 @@ def _locate(g0, q, direction):
     return hi
 
 
-def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
+def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None, prune=None):
     """The :class:`Outcome` of each impact ``imps[k]`` at ``speeds_m_per_s[k]`` (``rtol`` a number or one per
     impact), all integrated together: one DP5(4) step of every lane at a time, each lane with its own step size,
-    phase and events (the impacts of one :func:`_group_key` share the force evaluations; their outcomes are those
-    of separate integrations; the groups' lanes step together).  The impact starts at first touch
-    (``delta = 0``); a washino bridge, which forms on approach, starts just inside its rupture gap."""
+    phase and events (the impacts of one :func:`_group_key` share the force evaluations; the groups' lanes step
+    together).  Every operation is elementwise, so each outcome is bit for bit that of the impact integrated alone.
+    The impact starts at first touch (``delta = 0``); a washino bridge, which forms on approach, starts just
+    inside its rupture gap.
+
+    ``prune(k, outcome)``, if given, is called as each impact ``k`` ends and returns the impacts whose outcomes are
+    no longer needed (indices into ``imps``): those still running stop, and their outcome is None."""
+    if not len(imps):  # e.g. a search round with no bracket open (no contact traps)
+        return []
     speeds = np.broadcast_to(np.asarray(speeds_m_per_s, dtype=float), (len(imps),))
     rtols = np.broadcast_to(np.asarray(rtol, dtype=float), (len(imps),))
     groups = {}
     for k, imp in enumerate(imps):
         groups.setdefault(_group_key(imp), []).append(k)
     order = [k for members in groups.values() for k in members]
+    inner = np.empty(len(imps), dtype=np.int64)
+    inner[order] = np.arange(len(imps))
+    inner_prune = None if prune is None else lambda j, o: inner[np.asarray(list(prune(order[j], o)), dtype=np.int64)]
     out = [None] * len(imps)
     with numpy_ufuncs():
         lanes = _Groups([_Lanes([imps[k] for k in members]) for members in groups.values()])
-        for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s)):
+        for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s, inner_prune)):
             out[k] = o
     return out
 
@@ -335,8 +372,9 @@ def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
     return impacts([imp], [speed_m_per_s], rtol=rtol, atol_scale=atol_scale, t_max_s=t_max_s)[0]
 
 
-def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
-    """:func:`impacts` of the lanes ``lanes`` (:class:`_Groups`); the state of the running lanes is kept compacted."""
+def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None):
+    """:func:`impacts` of the lanes ``lanes`` (:class:`_Groups`); the state of the running lanes is kept compacted
+    (``s["idx"]``, increasing: the lanes' indices); ``prune(i, outcome)``: the lanes to stop when lane ``i`` ends."""
     n = speed.size
     a = lanes.a
     ri = a["ri"]
@@ -400,6 +438,8 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
         restart = np.zeros_like(done)
         if hit.any():
             _events_hit(s, cross, hit, hl, k, y, results, done, restart)
+        if prune is not None and done.any():
+            _prune(s["idx"], np.flatnonzero(done), results, done, restart, prune)
         if restart.any():  # a new phase (or the same after a peak) starts as a new integration: h0, f and g afresh
             r = np.flatnonzero(restart)
             s["h"][r] = s["t_char"][r]
@@ -414,6 +454,17 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s):
     return results
 
 
+def _prune(idx, ended, results, done, restart, prune):
+    """Stop the running lanes that ``prune`` says are no longer needed now that the lanes at positions ``ended``
+    (of the running lanes ``idx``) have ended (:func:`impacts`); their outcome stays None."""
+    for j in ended:
+        drop = prune(int(idx[j]), results[idx[j]])
+        pos = np.searchsorted(idx, drop)
+        pos = pos[(pos < idx.size) & (idx[np.minimum(pos, idx.size - 1)] == drop)]
+        done[pos] = True
+        restart[pos] = False
+
+
 def _events_hit(s, cross, hit, hl, k, y, results, done, restart):
     """The lanes of state ``s`` whose accepted step crossed an event: locate the first event of each on the dense
     output and act on it (module docstring: the phase changes, the end of the impact)."""
@@ -425,7 +476,7 @@ def _events_hit(s, cross, hit, hl, k, y, results, done, restart):
             continue
         js = jh[rows]
         # the coefficients of theta^1..theta^4 of the event's component on the dense output (see dense)
-        q = hl[js][None, :] * np.einsum("sl,sj->jl", k[:, js, comp], P)
+        q = hl[js][None, :] * _dense_coefficients(k[:, js, comp])
         g0 = y[js, comp] + (s["rupture"][js] if name == "rupture" else 0.0)
         theta[e_idx, rows] = _locate(g0, q, direction)
     first = np.argmin(theta, axis=0)  # ties: the first event in EVENTS' order

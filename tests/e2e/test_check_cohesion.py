@@ -119,10 +119,46 @@ def test_capillary_rows_and_their_warnings(tmp_path):
     # washino on a primitive wall: no force at all, so e is the normal law's (hooke's exact e = 0.5 to 1e-7, DP5)
     assert abs(side.e_reference - 0.5) < 1e-6 and side.sticking_speed_reference_m_per_s == 0.0
     # the pair's bridge breaks at min((1 + theta/2) V_b^(1/3), (maxSep - 1)(R_i + R_j)) = 9.156e-5 m here
-    # (bisection on the kernel's own rule, 200 halvings: 1e-12 relative)
+    # (bisection on the kernel's own rule down to adjacent doubles: 1e-12 relative)
     assert abs(pair.rupture_distance_m - 9.156e-5) < 1e-8
     # hooke at 114 steps per contact: C/N = 0.6/114 = 5e-3 between LIGGGHTS and the reference
     assert abs(pair.e_liggghts - pair.e_reference) < 0.6 / 114
+
+
+NEVER_STICKS = """# A pair with hooke and a weak sjkr: the net spring stays repulsive, so no impact speed traps the pair.
+units si
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+region box block -0.004 0.004 -0.004 0.004 0.0 0.008 units box
+create_box 1 box
+neighbor 0.0001 bin
+fix m1 all property/global youngsModulus peratomtype 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.0
+fix m5 all property/global characteristicVelocity scalar 0.1
+fix m6 all property/global cohesionEnergyDensity peratomtypepair 1 1000
+pair_style gran model hooke tangential history cohesion sjkr
+pair_coeff * *
+create_atoms 1 single 0.0 0.0 0.002
+create_atoms 1 single 0.0 0.0 0.004
+set group all diameter 0.001 density 2500
+timestep 1e-7
+fix integr all nve/sphere
+run 1
+"""
+
+
+def test_a_pair_that_never_sticks_has_sticking_speed_zero(tmp_path):
+    """No contact of the deck traps: the search's later rounds have no bracket to narrow (a traceback before)."""
+    deck = tmp_path / "never_sticks.in"
+    deck.write_text(NEVER_STICKS)
+    t = _table(check_deck(deck, workdir=tmp_path), "pair")
+    assert t.sticking_speed_reference_m_per_s == 0.0  # nothing traps down to 1e-4 times the impact speed
+    assert t.liggghts_status == "ok" and t.replica_identical is True  # tolerance 0
+    assert 0.0 < t.e_reference < 0.5  # sjkr takes energy from hooke's e = 0.5, never all of it
 
 
 def test_hooke_softened_past_zero_is_named_not_run(tmp_path):

@@ -69,3 +69,38 @@ def test_resting_overlap_without_attraction_or_when_sinking():
     kc = C.sjkr2_wall_stiffness_N_per_m(1e6, r)  # 3141.6 N/m > kn = 100 N/m: attractive everywhere
     sinking = none._replace(params=cohesion_params(1, energy_density=1e6))
     assert kc > 100.0 and math.isnan(resting_overlap_m(sinking))
+
+
+def _problem(law, coh, pair=False):
+    from mastercurve.models.cohesion_cases import prepared
+    from mastercurve.studies.cohesion import SPHERE, pair_impact_of, wall_impact_of
+    import pandas as pd
+    run = dict(SPHERE, impact_speed=0.05, gap0=0.0, gravity=0.0, dt=1e-8, n_steps=1)
+    if pair:
+        run |= dict(rho_j=2500.0, diameter_j=SPHERE["diameter"])
+    rows = prepared(pd.DataFrame([dict(run, **law, **coh)]), pair=pair)
+    return pair_impact_of(rows) if pair else wall_impact_of(rows)
+
+
+def test_the_ladder_pruning_gives_what_the_whole_ladder_gives(monkeypatch):
+    # round 1 of the sticking-speed search stops the rungs it will not read (check.cohesion._LadderPruning): the
+    # side away from the threshold, and the rungs past the first that flips.  Every outcome it returns, the
+    # brackets and so the sticking speeds are those of the whole ladder, bit for bit (tolerance 0): a v0 that
+    # leaves (the search goes down), one that is trapped (up), and a pair that never sticks
+    import mastercurve.check.cohesion as CC
+    from mastercurve.studies.cohesion import HERTZ, HOOKE, SJKR, SJKR2
+    imps = [_problem(HERTZ, SJKR2), _problem(HERTZ, SJKR2), _problem(HOOKE, dict(SJKR, cohesion_energy_density=1e3),
+                                                                     pair=True)]
+    v0s = [0.5, 1e-4, 0.1]
+    rounds = []
+    real = CC.impacts
+    monkeypatch.setattr(CC, "impacts", lambda *a, **k: rounds.append(real(*a, **k)) or rounds[-1])
+    pruned = CC._sticking_references(imps, v0s)
+    assert sum(o is None for o in rounds[0]) >= 10  # stopped: the other side's rungs of the first two problems
+    monkeypatch.setattr(CC, "_LadderPruning", lambda ladders: (lambda lane, outcome: []))
+    whole = CC._sticking_references(imps, v0s)
+    assert pruned[1] == whole[1]  # the sticking speeds
+    assert 0.0 < pruned[1][0] < 0.5 and 1e-4 < pruned[1][1] < math.inf and pruned[1][2] == 0.0
+    for a, b in zip(pruned[0] + [o for o in pruned[2] if o is not None], whole[0] + [o for o in whole[2] if o]):
+        assert all(x == y or (x != x and y != y) for x, y in zip(a, b))
+    assert [o is None for o in pruned[2]] == [o is None for o in whole[2]] == [False, False, True]

@@ -136,21 +136,56 @@ def test_sticking_speed_search_of_many_problems_at_once_brackets_the_threshold_o
     assert run == 6 + 3 * 3 * 144  # the two ends, then three rounds of 144 trials bring 8.5 in log width to 1e-4
 
 
+def _same_outcome(a, b):
+    """Two outcomes field by field, bit for bit (NaN equal to NaN)."""
+    return all(x == y or (x != x and y != y) for x, y in zip(a, b))
+
+
+def _capillary_impact(cohesion, pair):
+    """A hooke sphere with a capillary model on a wall (``close_on_wall``: its bridge acts across the gap) or on an
+    equal sphere (mastercurve.studies.cohesion's materials)."""
+    from mastercurve.studies.cohesion import CAPILLARY, HOOKE, SPHERE, pair_impact_of, wall_impact_of
+    run = dict(SPHERE, impact_speed=0.05, gap0=0.0, gravity=0.0, dt=1e-8, n_steps=1)
+    if pair:
+        run |= dict(rho_j=2500.0, diameter_j=2 * R)
+    rows = prepared(pd.DataFrame([dict(run, **HOOKE, **CAPILLARY, cohesion=cohesion)]), pair=pair)
+    return pair_impact_of(rows) if pair else wall_impact_of(rows)._replace(close_on_wall=True)
+
+
 def test_impacts_integrated_together_are_the_impacts_integrated_alone():
-    # lanes of different problems (sjkr and sjkr2) and speeds step together, each with its own step size, phase and
-    # events: the outcomes are those of one-lane runs, e to rel 1e-8.  The stage sums of a wider array round
-    # differently (1e-16), an event is located until every lane of the call has converged (its time within 1e-14
-    # of the step either way), and sjkr's wall area (R^2 - r^2) pi (cohesion_model_sjkr.h:96) loses its digits as
-    # the overlap vanishes, so e moves by up to 3.3e-9 (measured; sjkr2: 5e-11) and a restart at the peak may take
-    # a few steps more or fewer
+    # lanes of different problems (sjkr, sjkr2, easo and washino, walls and pairs) and speeds step together, each
+    # with its own step size, phase and events: every operation is elementwise (the stages summed by einsum's own
+    # loop, the dense output term by term, an event's Newton iterations frozen once that lane has converged), so
+    # each outcome is bit for bit that of a one-lane run (tolerance 0).  With the stages summed by BLAS matrix
+    # products, every one of 62 lanes of the test decks' problems differed from its one-lane run in some bit.
     problems = [_hertz_impact("sjkr2")[1], _hertz_impact("sjkr", 2.0e5)[1]]
+    problems += [_capillary_impact(c, pair) for c in ("easo/capillary/viscous", "washino/capillary/viscous")
+                 for pair in (False, True)]
     speeds = [0.01, 0.05, 0.2]
-    together = impacts([p for p in problems for _ in speeds], speeds * 2, rtol=1e-9)
-    for out, (p, v) in zip(together, [(p, v) for p in problems for v in speeds]):
-        alone = impact(p, v, rtol=1e-9)
-        assert out.trapped == alone.trapped
-        assert out.e == pytest.approx(alone.e, rel=1e-8, abs=1e-12)
-        assert abs(out.steps - alone.steps) <= 0.05 * alone.steps
+    lanes = [(p, v) for p in problems for v in speeds]
+    together = impacts([p for p, _ in lanes], [v for _, v in lanes], rtol=1e-9)
+    for out, (p, v) in zip(together, lanes):
+        assert _same_outcome(out, impact(p, v, rtol=1e-9)), (p.kernel, v)
+    # and in another batch: the same lanes in the reverse order, half of them
+    for out, (p, v) in zip(impacts([p for p, _ in lanes[::2]], [v for _, v in lanes[::2]], rtol=1e-9),
+                           lanes[::2]):
+        assert _same_outcome(out, together[lanes.index((p, v))])
+
+
+def test_pruned_lanes_stop_and_the_others_are_unchanged():
+    _, imp = _hertz_impact("sjkr2")
+    speeds = [0.01, 0.02, 0.05, 0.1, 0.2]
+    full = impacts([imp] * 5, speeds, rtol=1e-9)
+    calls = []
+
+    def prune(k, outcome):  # once the first lane has ended, the last two are not needed
+        calls.append(k)
+        return [3, 4] if k == 0 else []
+    pruned = impacts([imp] * 5, speeds, rtol=1e-9, prune=prune)
+    assert pruned[3] is None and pruned[4] is None  # full[3], full[4] end later than full[0]
+    assert all(_same_outcome(a, b) for a, b in zip(pruned[:3], full[:3]))
+    assert sorted(calls) == [0, 1, 2]  # called once per lane that ended
+    assert impacts([], []) == []  # a round with no lane (no contact traps)
 
 
 def test_resting_overlap_of_hertz_with_sjkr2_is_the_closed_form():
