@@ -384,7 +384,7 @@ class SearchTooCostly(Exception):
     """The replica's sticking-speed search would take more than REPLICA_STEP_BUDGET steps; the message says so."""
 
 
-def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
+def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture, run_rows=None):
     """LIGGGHTS' sticking speed at the deck's ``dt``, by bisection on its bit-identical replica: in each round
     REPLICA_TRIALS + 2 geometric trial speeds across the bracket run together, from the first of REPLICA_BRACKETS
     that holds the threshold until the bracket is REPLICA_SPEED_RTOL wide in log; each run lasts RUN_MARGIN times
@@ -394,9 +394,14 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
     left all the same, as the reference's exit says); a pair left if it is apart beyond the bridge's reach and
     separating at the end.  At a
     coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
-    contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that."""
+    contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that.
+
+    ``run_rows`` (the contact's run at the deck's speed, :func:`_rows`): run in the search's first replica call
+    (the replicas are elementwise per row: the doubles of a call of its own, one call fewer); then the result is
+    ``(v, state)``, ``state`` that run's final state (:func:`_replica_state`; None if no replica ran)."""
+    with_run = (lambda v, state=None: (v, state)) if run_rows is not None else (lambda v, state=None: v)
     if not (0.0 < v_ref < math.inf):
-        return v_ref
+        return with_run(v_ref)
     r_i = rep.radius_m[0]
     r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
     g = 0.0 if rep.kind != WALL else float(rep.gravity_normal_m_per_s2 or 0.0)
@@ -406,30 +411,38 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture):
                               f"{n} steps near the sticking speed (> {REPLICA_STEP_BUDGET} steps; the reference's "
                               "is given)")
 
+    run_state = []  # the state of run_rows, from the first call
+
     def first_leaving(trial):
         rows = _rows(rep, keys, trial, dt, n, gap0)
+        if run_rows is not None and not run_state:
+            rows = pd.concat([rows, run_rows], ignore_index=True)
         if rep.kind == WALL:  # the first contact ended, as the reference's exit: a hop that lands again still left
-            left = wall_replica(rows, track_separation=True)["left_wall"].to_numpy(dtype=bool)
+            out = wall_replica(rows, track_separation=True)
+            left, state = out["left_wall"].to_numpy(dtype=bool)[:trial.size], out[["z", "vz"]].to_numpy()
         else:
             state = _replica_state(rows, rep.kind)
             left = np.array([rebound(rep.kind, s, v, r_i, r_j, g, rupture)[0] > 0.0 for s, v in zip(state, trial)])
+        if len(rows) > trial.size:
+            run_state.append(state[trial.size])
         return None if left.all() or not left.any() else int(np.argmax(left))
 
+    first = lambda: run_state[0] if run_state else None
     for low, high in REPLICA_BRACKETS:
         trial = np.geomspace(low * v_ref, high * v_ref, REPLICA_TRIALS + 2)
         k = first_leaving(trial)
         if k is not None and k > 0:
             break
     else:
-        return math.nan  # no bracket holds the replica's threshold
+        return with_run(math.nan, first())  # no bracket holds the replica's threshold
     lo, hi = trial[k - 1], trial[k]
     while math.log(hi / lo) > REPLICA_SPEED_RTOL:
         trial = np.geomspace(lo, hi, REPLICA_TRIALS + 2)
         k = first_leaving(trial)
         if k is None or k == 0:
-            return math.nan
+            return with_run(math.nan, first())
         lo, hi = trial[k - 1], trial[k]
-    return float(math.sqrt(lo * hi))
+    return with_run(float(math.sqrt(lo * hi)), first())
 
 
 def _warnings(table, rep, rows, deck, imp, rupture_rule, v_stick_ref):
@@ -564,17 +577,19 @@ def _prepare(table, item, deck, clock, ref):
                     rupture_distance_m=float(ref.rupture) if ref.rupture is not None else math.nan, n_steps=n_steps)
     warnings = _warnings(table, rep, rows, deck, ref.imp,
                          ref.rupture_rule if ref.rupture_rule is not None else math.nan, ref.sticking_speed)
+    state = None  # the replica's run at the deck's speed, if the search ran it with its first trials
     with timed(clock, "replicas_s"):
         try:
-            v_dt = sticking_speed_at_dt(rep, keys, dt, ref.sticking_speed, ref.outcome_near_stick, ref.gap0,
-                                        ref.rupture or 0.0)
+            v_dt, state = sticking_speed_at_dt(rep, keys, dt, ref.sticking_speed, ref.outcome_near_stick, ref.gap0,
+                                               ref.rupture or 0.0, run_rows=rows)
         except LawInputError as err:  # no replica for this normal law on this contact
             v_dt = math.nan
             warnings.append(f"no replica: {err}")
         except SearchTooCostly as err:
             v_dt = math.nan
             warnings.append(str(err))
-    return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows, ref.rupture or 0.0
+    return (replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows,
+            ref.rupture or 0.0, state)
 
 
 def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True):
@@ -585,14 +600,18 @@ def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None
     measurable = [k for k, item in enumerate(inputs) if item is not None]
     with timed(clock, "references_s"):
         refs = _references([(tables[k], inputs[k]) for k in measurable], deck) if measurable else []
+    states = []
     for k, ref in zip(measurable, refs):
         rep = inputs[k][0]
-        table, rows, rupture = _prepare(tables[k], inputs[k], deck, clock, ref)
+        table, rows, rupture, state = _prepare(tables[k], inputs[k], deck, clock, ref)
         out[k] = table
         parts.append(("wall" if rep.kind == WALL else "pair", rows))
         done.append((k, rep, None, rupture, float(rows["gravity"].iat[0])))
-    with timed(clock, "replicas_s"):
-        states = _replica_states([rep.kind for _, rep, *_ in done], [rows for _, rows in parts])
+        states.append(state)
+    with timed(clock, "replicas_s"):  # the runs that no search ran, grouped
+        rest = [i for i, state in enumerate(states) if state is None]
+        for i, state in zip(rest, _replica_states([done[i][1].kind for i in rest], [parts[i][1] for i in rest])):
+            states[i] = state
     for i, ((k, rep, _, rupture, g), replica) in enumerate(zip(done, states)):
         r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
         e_rep = (math.nan if replica is None else

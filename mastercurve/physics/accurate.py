@@ -38,7 +38,9 @@ from .linear import STANDARD_GRAVITY_M_PER_S2
 
 _EVENT_ITERATIONS = 12  # secant/bisection steps to locate the contact end within a step
 _MAX_CONTACT_TIMES = 40  # give up (stuck, e = 0) after this many time scales t_c
-LANES_MAX_CASES = 16  # up to this many Hertz cases: one at a time in Python floats (_hertz_lanes)
+# up to this many Hertz cases: one at a time in Python floats (_hertz_lanes); scripts/lanes_threshold.py on the
+# test decks: 1.3 times faster than the NumPy lanes at 38 cases, 4.0 at 11 (a case costs ~11 ms, the batch ~0.5 s)
+LANES_MAX_CASES = 40
 _CACHE_ROWS = 4096  # rows kept by rebound_cache (about 0.5 MB)
 _SHARED = None  # {row's parameters: (e, t_end, overlap_max, leaves)} inside rebound_cache, else None
 

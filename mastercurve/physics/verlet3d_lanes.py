@@ -26,7 +26,9 @@ from .hertz import SQRT_FIVE_OVER_SIX, hertz_coefficients_3d
 from .rolling import (EPSD_STIFFNESS_FACTOR, ROLLING_INERTIA_FACTOR, cdt_torque, epsd2_torque, epsd3_torque,
                       epsd_torque)
 
-LANES_MAX_CASES = 16  # more cases than this: one NumPy step costs less than the Python steps of all cases
+# more cases than this: one NumPy step costs less than the Python steps of all cases (scripts/lanes_threshold.py
+# on the test decks: the lanes 2.3 times faster at 42 cases, 4.4-7.2 at 14-21, the same at 168)
+LANES_MAX_CASES = 128
 
 
 def hertz_coefficients_scalar(youngs_eff, shear_eff, beta, tangential_damping, reff, meff, deltan):
