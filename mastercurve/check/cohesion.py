@@ -262,7 +262,7 @@ def _sticking_references(imps, v0s):
     replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
     ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
     (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
-    bracket.  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
+    bracket; the rungs it will not read stop early (:class:`_LadderPruning`).  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
     (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed and the impacts at ``v0`` at
     REFERENCE_RTOL (a round of their own would cost as much as a round of all trials; in round 1, where the other
     lanes take 35-80 DP5 steps, an impact at 1e-9 took up to 190 and set the round's cost)."""
@@ -302,9 +302,10 @@ def _sticking_references(imps, v0s):
                  [(imp, v0, REFERENCE_RTOL) for imp, v0 in zip(imps, v0s)]) if last else []
         new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
                                                   [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
-        for k, o in zip(open_, extra_out):
-            near[k] = o
-        at_v0 = extra_out[len(open_):]
+        if last:
+            near_out, at_v0 = extra_out[:len(open_)], extra_out[len(open_):]
+            for k, o in zip(open_, near_out):
+                near[k] = o
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
     for k in open_:
