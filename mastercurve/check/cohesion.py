@@ -40,7 +40,7 @@ from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import pair_replica, prepared, wall_replica
 from ..physics import cohesion as C
-from ..physics.cohesion_reference import (CohesiveImpact, bracket_round, impacts, resting_overlap_m,
+from ..physics.cohesion_reference import (CohesiveImpact, Outcome, bracket_round, impacts, resting_overlap_m,
                                           rupture_gap_m)
 from .contacts import WALL, deck_lookup
 from .report import timed
@@ -263,9 +263,12 @@ def _sticking_references(imps, v0s):
     ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
     (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
     bracket; the rungs it will not read stop early (:class:`_LadderPruning`).  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
-    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed and the impacts at ``v0`` at
-    REFERENCE_RTOL (a round of their own would cost as much as a round of all trials; in round 1, where the other
-    lanes take 35-80 DP5 steps, an impact at 1e-9 took up to 190 and set the round's cost)."""
+    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed (a round of their own would
+    cost as much as a round of all trials).  The impacts at ``v0`` at REFERENCE_RTOL ride in the background of
+    rounds 1 and 2, beside the lanes of their normal law and cohesion model, paused where those end (the same
+    doubles as one run: :class:`~mastercurve.physics.cohesion_reference.Paused`), and end in round 3: they take
+    no round's time of their own (in round 1, where the other lanes take 35-80 DP5 steps, one at 1e-9 took up to
+    190 and set the round's cost)."""
     ladders = []
     for v0 in v0s:
         lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
@@ -280,8 +283,10 @@ def _sticking_references(imps, v0s):
         ladders.append((down, up))
     n = len(imps)
     lanes = [(k, v) for k, ladder in enumerate(ladders) for v in [v0s[k], *ladder[0], *ladder[1]]]
-    rest = iter(impacts([imps[k] for k, _ in lanes], [v for _, v in lanes], rtol=STICK_REFERENCE_RTOL,
-                        prune=_LadderPruning(ladders)))
+    outs = impacts([imps[k] for k, _ in lanes] + list(imps), [v for _, v in lanes] + list(v0s),
+                   rtol=[STICK_REFERENCE_RTOL] * len(lanes) + [REFERENCE_RTOL] * n, prune=_LadderPruning(ladders),
+                   background=range(len(lanes), len(lanes) + n))
+    rest, at_v0 = iter(outs[:len(lanes)]), outs[len(lanes):]  # at v0: an Outcome, or Paused to go on
     v_stick, near, lo, hi = [math.nan] * n, [None] * n, {}, {}
     for k, (down, up) in enumerate(ladders):
         out_v0 = next(rest)
@@ -298,14 +303,16 @@ def _sticking_references(imps, v0s):
     open_ = sorted(lo)
     for last in (False, True):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        extra = ([(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] +
-                 [(imp, v0, REFERENCE_RTOL) for imp, v0 in zip(imps, v0s)]) if last else []
+        running = [k for k in range(n) if not isinstance(at_v0[k], Outcome)]
+        extra = ([(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] if last else []) + [
+            (imps[k], v0s[k], REFERENCE_RTOL, at_v0[k], not last) for k in running]
         new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
                                                   [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
         if last:
-            near_out, at_v0 = extra_out[:len(open_)], extra_out[len(open_):]
-            for k, o in zip(open_, near_out):
+            for k, o in zip(open_, extra_out):
                 near[k] = o
+        for k, o in zip(running, extra_out[len(extra) - len(running):]):
+            at_v0[k] = o
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
     for k in open_:
@@ -333,6 +340,8 @@ class _LadderPruning:
             start = first_up + len(up)
 
     def __call__(self, lane, outcome):
+        if lane >= len(self.problem):  # not a rung (an impact that rides along)
+            return []
         self.known[lane] = outcome
         v0_lane, down, up = self.sides[self.problem[lane]]
         at_v0 = self.known.get(v0_lane)

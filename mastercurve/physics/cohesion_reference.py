@@ -150,6 +150,24 @@ class Outcome(NamedTuple):
     turn_overlap_m: float = np.nan
 
 
+class Paused(NamedTuple):
+    """An impact stopped before its end (:func:`impacts`' ``background``): its integration's whole state, from
+    which a later call continues it (``resume``) with the same doubles as if it had not stopped."""
+
+    t: float
+    y: np.ndarray
+    f: np.ndarray
+    g_old: np.ndarray
+    h: float
+    phase: int
+    steps: int
+    phase_steps: int
+    peak: float
+
+
+PAUSED_FIELDS = ("t", "y", "f", "g_old", "h", "phase", "steps", "phase_steps", "peak")  # of the state dict, as Paused
+
+
 def _contact(imp, delta, vn):
     one = np.ones(1)
     if imp.radius_j is None:
@@ -338,7 +356,8 @@ def _locate(g0, q, direction):
     return hi
 
 
-def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None, prune=None):
+def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None, prune=None, background=(),
+            resume=None):
     """The :class:`Outcome` of each impact ``imps[k]`` at ``speeds_m_per_s[k]`` (``rtol`` a number or one per
     impact), all integrated together: one DP5(4) step of every lane at a time, each lane with its own step size,
     phase and events (the impacts of one :func:`_group_key` share the force evaluations; the groups' lanes step
@@ -347,7 +366,11 @@ def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None,
     inside its rupture gap.
 
     ``prune(k, outcome)``, if given, is called as each impact ``k`` ends and returns the impacts whose outcomes are
-    no longer needed (indices into ``imps``): those still running stop, and their outcome is None."""
+    no longer needed (indices into ``imps``): those still running stop, and their outcome is None.
+    ``background``: impacts (indices) that run only while an impact of their :func:`_group_key` that is not in
+    the background runs (so they cost no force call of their own) and stop, unfinished, when none does; the
+    outcome of one stopped is its :class:`Paused` state (at its start if it never ran).  ``resume``: None, or one entry per impact, None or the
+    :class:`Paused` state of the same impact at the same speed and rtol, which it continues from."""
     if not len(imps):  # e.g. a search round with no bracket open (no contact traps)
         return []
     speeds = np.broadcast_to(np.asarray(speeds_m_per_s, dtype=float), (len(imps),))
@@ -359,10 +382,14 @@ def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None,
     inner = np.empty(len(imps), dtype=np.int64)
     inner[order] = np.arange(len(imps))
     inner_prune = None if prune is None else lambda j, o: inner[np.asarray(list(prune(order[j], o)), dtype=np.int64)]
+    in_background = np.zeros(len(imps), dtype=bool)
+    in_background[list(background)] = True
+    starts = None if resume is None else [resume[k] for k in order]
     out = [None] * len(imps)
     with numpy_ufuncs():
         lanes = _Groups([_Lanes([imps[k] for k in members]) for members in groups.values()])
-        for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s, inner_prune)):
+        for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s, inner_prune,
+                                           in_background[order], starts)):
             out[k] = o
     return out
 
@@ -372,9 +399,11 @@ def impact(imp, speed_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None):
     return impacts([imp], [speed_m_per_s], rtol=rtol, atol_scale=atol_scale, t_max_s=t_max_s)[0]
 
 
-def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None):
+def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None, background=None, starts=None):
     """:func:`impacts` of the lanes ``lanes`` (:class:`_Groups`); the state of the running lanes is kept compacted
-    (``s["idx"]``, increasing: the lanes' indices); ``prune(i, outcome)``: the lanes to stop when lane ``i`` ends."""
+    (``s["idx"]``, increasing: the lanes' indices); ``prune(i, outcome)``: the lanes to stop when lane ``i`` ends;
+    ``background`` (one bool per lane): the lanes that pause once no other lane of their block runs; ``starts`` (one
+    :class:`Paused` or None per lane): the states the lanes continue from."""
     n = speed.size
     a = lanes.a
     ri = a["ri"]
@@ -405,7 +434,27 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None):
 
     s["f"] = rhs(sub, s["phase"], s["m"], s["m"] * s["grav"])(s["t"], s["y"])
     s["g_old"] = _event_values(s["y"], s["rupture"])
+    for j, start in enumerate(starts or ()):
+        if start is not None:  # the whole state of the step loop where the lane paused
+            for key in PAUSED_FIELDS:
+                if key == "g_old":
+                    s[key][:, j] = start.g_old
+                else:
+                    s[key][j] = getattr(start, key)
+    s["bg"] = np.zeros(n, dtype=bool) if background is None else np.asarray(background, dtype=bool)
     while s["idx"].size:
+        if s["bg"].any():  # a background lane rides only with a running lane of its group (no force call of its own)
+            idle = np.zeros(s["idx"].size, dtype=bool)
+            for cut in sub.slices:
+                idle[cut] = s["bg"][cut].all()
+            if idle.any():
+                for j in np.flatnonzero(idle):
+                    results[s["idx"][j]] = _paused(s, j)
+                keep = np.flatnonzero(~idle)
+                s = {key: (v[:, keep] if key == "g_old" else v[keep]) for key, v in s.items()}
+                if not keep.size:
+                    break
+                sub = sub.take(keep)
         t, y, f, ph = s["t"], s["y"], s["f"], s["phase"]
         hl = np.minimum(s["h"], s["t_max"] - t)
         y_new, f_new, err, k = dopri_step(rhs(sub, ph, s["m"], s["m"] * s["grav"]), t, y, f, hl[:, None])
@@ -452,6 +501,12 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None):
             if keep.size:
                 sub = sub.take(keep)
     return results
+
+
+def _paused(s, j):
+    """The :class:`Paused` state of the running lane at position ``j`` of the step loop's state ``s``."""
+    return Paused(*(s[key][:, j].copy() if key == "g_old" else s[key][j].copy() if key in ("y", "f")
+                    else s[key][j].item() for key in PAUSED_FIELDS))
 
 
 def _prune(idx, ended, results, done, restart, prune):
@@ -509,11 +564,16 @@ def bracket_round(imps, lo, hi, *, rtol, trials=STICK_TRIALS, extra=()):
     """One round of the sticking-speed search: ``trials`` geometric trial speeds inside each bracket
     ``[lo[k], hi[k]]`` of ``imps[k]`` (``lo`` trapped, ``hi`` leaving), all problems' trials integrated together
     (:func:`impacts`); returns the new brackets (the two trials around the first that leaves; the log width falls
-    by ``trials + 1``) and the outcomes of the ``extra`` impacts ``(imp, speed, rtol)`` run in the same call."""
+    by ``trials + 1``) and the outcomes of the ``extra`` impacts ``(imp, speed, rtol)`` run in the same call, or
+    ``(imp, speed, rtol, resume, background)``: continued from a :class:`Paused` state (None: from the start), and
+    paused once the trials have ended if ``background`` (:func:`impacts`)."""
     grid = np.array([np.geomspace(a, b, trials + 2)[1:-1] for a, b in zip(lo, hi)]).reshape(len(imps), trials)
     speeds = np.concatenate([grid.ravel(), [x[1] for x in extra]])
     rtols = np.concatenate([np.full(grid.size, float(rtol)), [x[2] for x in extra]])
-    outs = impacts([imp for imp in imps for _ in range(trials)] + [x[0] for x in extra], speeds, rtol=rtols)
+    more = [tuple(x[3:]) + (None, False)[len(x) - 3:] for x in extra]  # (resume, background) of each extra
+    outs = impacts([imp for imp in imps for _ in range(trials)] + [x[0] for x in extra], speeds, rtol=rtols,
+                   background=[grid.size + j for j, (_, bg) in enumerate(more) if bg],
+                   resume=[None] * grid.size + [r for r, _ in more])
     leaves = ~np.array([o.trapped for o in outs[:grid.size]], dtype=bool).reshape(grid.shape)
     new_lo, new_hi = np.array(lo, dtype=float), np.array(hi, dtype=float)
     for k in range(len(imps)):

@@ -172,6 +172,29 @@ def test_impacts_integrated_together_are_the_impacts_integrated_alone():
         assert _same_outcome(out, together[lanes.index((p, v))])
 
 
+def test_a_paused_impact_continued_is_the_impact_run_alone():
+    # a background lane stops, unfinished, once the other lanes have ended, with its whole state (Paused); a later
+    # call continues it from there: the outcome is bit for bit that of one uninterrupted run (tolerance 0), its
+    # steps counted across the calls
+    from mastercurve.physics.cohesion_reference import Paused
+    problems = [_hertz_impact("sjkr2")[1], _capillary_impact("easo/capillary/viscous", True),
+                _capillary_impact("washino/capillary/viscous", True)]
+    pauses = 0
+    for imp in problems:
+        for v in (0.01, 0.2):
+            state = impacts([imp, imp], [v, 5 * v], rtol=[1e-9, 1e-7], background=[0])[0]
+            for call in range(3):  # twice more in the background, then to its end
+                if not isinstance(state, Paused):
+                    break
+                pauses += 1
+                state = impacts([imp, imp], [v, 3 * v], rtol=[1e-9, 1e-7], background=[0] if call < 2 else [],
+                                resume=[state, None])[0]
+            assert _same_outcome(state, impact(imp, v, rtol=1e-9)), (imp.kernel, v)
+    assert pauses >= 6  # every impact paused at least once (measured: 9 pauses in all)
+    only_background = impacts([problems[0]], [0.05], rtol=1e-9, background=[0])[0]
+    assert isinstance(only_background, Paused) and only_background.steps == 0  # nothing else ran: not started
+
+
 def test_pruned_lanes_stop_and_the_others_are_unchanged():
     _, imp = _hertz_impact("sjkr2")
     speeds = [0.01, 0.02, 0.05, 0.1, 0.2]
