@@ -262,9 +262,10 @@ def _sticking_references(imps, v0s):
     replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
     ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
     (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
-    bracket; the rungs it will not read stop early (:class:`_LadderPruning`).  Rounds 2 and 3: :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL
-    (DP5 at STICK_REFERENCE_RTOL), round 3 with the impacts near the sticking speed (a round of their own would
-    cost as much as a round of all trials).  The impacts at ``v0`` at REFERENCE_RTOL ride in the background of
+    bracket; the rungs it will not read stop early (:class:`_LadderPruning`).  Rounds 2 and 3:
+    :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL (DP5 at STICK_REFERENCE_RTOL),
+    round 3 with the impacts near the sticking speed (a round of their own would cost as much as a round of all
+    trials).  The impacts at ``v0`` at REFERENCE_RTOL ride in the background of
     rounds 1 and 2, beside the lanes of their normal law and cohesion model, paused where those end (the same
     doubles as one run: :class:`~mastercurve.physics.cohesion_reference.Paused`), and end in round 3: they take
     no round's time of their own (in round 1, where the other lanes take 35-80 DP5 steps, one at 1e-9 took up to

@@ -369,8 +369,9 @@ def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None,
     no longer needed (indices into ``imps``): those still running stop, and their outcome is None.
     ``background``: impacts (indices) that run only while an impact of their :func:`_group_key` that is not in
     the background runs (so they cost no force call of their own) and stop, unfinished, when none does; the
-    outcome of one stopped is its :class:`Paused` state (at its start if it never ran).  ``resume``: None, or one entry per impact, None or the
-    :class:`Paused` state of the same impact at the same speed and rtol, which it continues from."""
+    outcome of one stopped is its :class:`Paused` state (at its start if it never ran).  ``resume``: None, or one
+    entry per impact, None or the :class:`Paused` state of the same impact at the same speed and rtol, which it
+    continues from."""
     if not len(imps):  # e.g. a search round with no bracket open (no contact traps)
         return []
     speeds = np.broadcast_to(np.asarray(speeds_m_per_s, dtype=float), (len(imps),))
@@ -566,7 +567,7 @@ def bracket_round(imps, lo, hi, *, rtol, trials=STICK_TRIALS, extra=()):
     (:func:`impacts`); returns the new brackets (the two trials around the first that leaves; the log width falls
     by ``trials + 1``) and the outcomes of the ``extra`` impacts ``(imp, speed, rtol)`` run in the same call, or
     ``(imp, speed, rtol, resume, background)``: continued from a :class:`Paused` state (None: from the start), and
-    paused once the trials have ended if ``background`` (:func:`impacts`)."""
+    with ``background`` paused where no trial of its normal law and cohesion model runs (:func:`impacts`)."""
     grid = np.array([np.geomspace(a, b, trials + 2)[1:-1] for a, b in zip(lo, hi)]).reshape(len(imps), trials)
     speeds = np.concatenate([grid.ravel(), [x[1] for x in extra]])
     rtols = np.concatenate([np.full(grid.size, float(rtol)), [x[2] for x in extra]])

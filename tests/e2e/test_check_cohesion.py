@@ -125,7 +125,7 @@ def test_capillary_rows_and_their_warnings(tmp_path):
     assert abs(pair.e_liggghts - pair.e_reference) < 0.6 / 114
 
 
-NEVER_STICKS = """# A pair with hooke and a weak sjkr: the net spring stays repulsive, so no impact speed traps the pair.
+NEVER_STICKS = """# A pair with hooke and a weak sjkr: the net spring stays repulsive, no impact speed traps the pair.
 units si
 atom_style granular
 atom_modify map array
