@@ -104,7 +104,7 @@ def test_the_ladder_pruning_gives_what_the_whole_ladder_gives(monkeypatch):
     for a, b in zip(pruned[0] + [o for o in pruned[2] if o is not None], whole[0] + [o for o in whole[2] if o]):
         assert all(x == y or (x != x and y != y) for x, y in zip(a, b))
     assert [o is None for o in pruned[2]] == [o is None for o in whole[2]] == [False, False, True]
-    # the impacts at v0 ran in the background of rounds 2 and 3 (paused, then continued): the outcome of one run
+    # the impacts at v0 rode in the background of rounds 1 and 2 and ended in round 3: the outcome of one run
     from mastercurve.physics.cohesion_reference import impact
     for imp, v0, out in zip(imps, v0s, pruned[0]):
         assert all(x == y or (x != x and y != y) for x, y in zip(out, impact(imp, v0, rtol=CC.REFERENCE_RTOL)))

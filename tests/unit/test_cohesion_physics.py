@@ -173,9 +173,9 @@ def test_impacts_integrated_together_are_the_impacts_integrated_alone():
 
 
 def test_a_paused_impact_continued_is_the_impact_run_alone():
-    # a background lane stops, unfinished, once the other lanes have ended, with its whole state (Paused); a later
-    # call continues it from there: the outcome is bit for bit that of one uninterrupted run (tolerance 0), its
-    # steps counted across the calls
+    # a background lane stops, unfinished, once no other lane of its normal law and cohesion model runs, with its
+    # whole state (Paused); a later call continues it from there: the outcome is bit for bit that of one
+    # uninterrupted run (tolerance 0), its steps counted across the calls
     from mastercurve.physics.cohesion_reference import Paused
     problems = [_hertz_impact("sjkr2")[1], _capillary_impact("easo/capillary/viscous", True),
                 _capillary_impact("washino/capillary/viscous", True)]
