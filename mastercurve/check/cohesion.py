@@ -407,12 +407,13 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture, run_rows=
     coarse dt the discrete outcome is not monotone in the speed at the 1e-4 level (in.cohesion, 33 steps per
     contact: brackets from two reference values 2e-5 apart end 7e-5 apart), so the value holds to about that.
 
-    ``run_rows`` (the contact's run at the deck's speed, :func:`_rows`): run in the search's first replica call
-    (the replicas are elementwise per row: the doubles of a call of its own, one call fewer); then the result is
-    ``(v, state)``, ``state`` that run's final state (:func:`_replica_state`; None if no replica ran)."""
-    with_run = (lambda v, state=None: (v, state)) if run_rows is not None else (lambda v, state=None: v)
+    ``run_rows`` (the contact's run at the deck's speed, :func:`_rows`, or None): run in the search's first replica
+    call (the replicas are elementwise per row: the doubles of a call of its own, one call fewer).  Returns
+    ``(v, state)``: ``state`` that run's final state (:func:`_replica_state`; None if no replica ran it)."""
+    run_state = []  # the state of run_rows, from the first call
+    result = lambda v: (v, run_state[0] if run_state else None)
     if not (0.0 < v_ref < math.inf):
-        return with_run(v_ref)
+        return result(v_ref)
     r_i = rep.radius_m[0]
     r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
     g = 0.0 if rep.kind != WALL else float(rep.gravity_normal_m_per_s2 or 0.0)
@@ -421,8 +422,6 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture, run_rows=
         raise SearchTooCostly(f"LIGGGHTS' sticking speed at the deck's dt not searched: {REPLICA_ROUNDS} rounds of "
                               f"{n} steps near the sticking speed (> {REPLICA_STEP_BUDGET} steps; the reference's "
                               "is given)")
-
-    run_state = []  # the state of run_rows, from the first call
 
     def first_leaving(trial):
         rows = _rows(rep, keys, trial, dt, n, gap0)
@@ -438,22 +437,21 @@ def sticking_speed_at_dt(rep, keys, dt, v_ref, outcome, gap0, rupture, run_rows=
             run_state.append(state[trial.size])
         return None if left.all() or not left.any() else int(np.argmax(left))
 
-    first = lambda: run_state[0] if run_state else None
     for low, high in REPLICA_BRACKETS:
         trial = np.geomspace(low * v_ref, high * v_ref, REPLICA_TRIALS + 2)
         k = first_leaving(trial)
         if k is not None and k > 0:
             break
     else:
-        return with_run(math.nan, first())  # no bracket holds the replica's threshold
+        return result(math.nan)  # no bracket holds the replica's threshold
     lo, hi = trial[k - 1], trial[k]
     while math.log(hi / lo) > REPLICA_SPEED_RTOL:
         trial = np.geomspace(lo, hi, REPLICA_TRIALS + 2)
         k = first_leaving(trial)
         if k is None or k == 0:
-            return with_run(math.nan, first())
+            return result(math.nan)
         lo, hi = trial[k - 1], trial[k]
-    return with_run(float(math.sqrt(lo * hi)), first())
+    return result(float(math.sqrt(lo * hi)))
 
 
 def _warnings(table, rep, rows, deck, imp, rupture_rule, v_stick_ref):

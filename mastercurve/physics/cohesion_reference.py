@@ -571,7 +571,7 @@ def bracket_round(imps, lo, hi, *, rtol, trials=STICK_TRIALS, extra=()):
     grid = np.array([np.geomspace(a, b, trials + 2)[1:-1] for a, b in zip(lo, hi)]).reshape(len(imps), trials)
     speeds = np.concatenate([grid.ravel(), [x[1] for x in extra]])
     rtols = np.concatenate([np.full(grid.size, float(rtol)), [x[2] for x in extra]])
-    more = [tuple(x[3:]) + (None, False)[len(x) - 3:] for x in extra]  # (resume, background) of each extra
+    more = [(x[3], x[4]) if len(x) > 3 else (None, False) for x in extra]  # (resume, background) of each extra
     outs = impacts([imp for imp in imps for _ in range(trials)] + [x[0] for x in extra], speeds, rtol=rtols,
                    background=[grid.size + j for j, (_, bg) in enumerate(more) if bg],
                    resume=[None] * grid.size + [r for r, _ in more])

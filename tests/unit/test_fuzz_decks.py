@@ -163,7 +163,7 @@ def _sticking_dt_stand_in(rep, keys, dt, v_ref, outcome, gap0, rupture, run_rows
     """What the replica's sticking-speed search needs, asserted; the reference's value returned."""
     if not (np.isfinite(dt) and dt > 0 and np.isfinite(gap0) and gap0 >= 0 and np.isfinite(rupture) and rupture >= 0):
         raise _BadReferenceInput(f"replica search given dt {dt!r}, gap0 {gap0!r}, rupture {rupture!r}")
-    return v_ref if run_rows is None else (v_ref, None)  # None: the run at the deck's speed is left to the caller
+    return v_ref, None  # None: the run at the deck's speed is left to the caller
 
 
 def _with_stand_ins(monkeypatch, real):
