@@ -236,22 +236,32 @@ def rebound_cache():
 
 
 def accurate_rebound_rows(mass_kg, law, impact_speed_m_per_s, contact_time_s, steps_per_contact, gravity_m_per_s2,
-                          limit_force):
+                          limit_force, converged=None):
     """:func:`accurate_rebound` of every row at ``dt = contact_time_s / steps_per_contact`` (all arrays of
     shape ``(n,)`` but ``steps_per_contact``, which may be one number), rows met before inside
-    :func:`rebound_cache` taken from it.  ``steps`` and ``force_evaluations`` of the result are None."""
+    :func:`rebound_cache` taken from it.  ``converged``: instead of RK4 (``steps_per_contact`` then None), the
+    rebound ``converged(mass, law, impact_speed, contact_time, gravity, limit_force)`` of the rows (e.g.
+    :func:`mastercurve.physics.hertz_reference.hertz_rebound_converged`), cached under its name.
+    ``steps`` and ``force_evaluations`` of the result are None."""
+    if (converged is None) == (steps_per_contact is None):
+        raise ValueError("give steps_per_contact (RK4) or converged (a rebound function), not both or neither")
     m, v0, tc, steps, g = (np.broadcast_to(np.asarray(a, dtype=float), np.shape(mass_kg)) for a in (
-        mass_kg, impact_speed_m_per_s, contact_time_s, steps_per_contact, gravity_m_per_s2))
+        mass_kg, impact_speed_m_per_s, contact_time_s, -1.0 if converged is not None else steps_per_contact,
+        gravity_m_per_s2))  # -1: a converged rebound's steps in the key (a NaN key would never be found)
     lf = np.broadcast_to(np.asarray(limit_force, dtype=bool), m.shape)
     cache = {} if _SHARED is None else _SHARED
+    method = type(law).__name__ if converged is None else f"{type(law).__name__} {converged.__qualname__}"
     keys = list(zip(*(np.asarray(a, dtype=float).tolist() for a in (m, v0, tc, steps, g, *law)), lf.tolist(),
-                    [type(law).__name__] * m.size))
+                    [method] * m.size))
     values = {key: cache[key] for key in keys if key in cache}
     todo = list({key: k for k, key in enumerate(keys) if key not in values}.values())
     if todo:
         sel = np.asarray(todo, dtype=np.int64)
-        rb = accurate_rebound(m[sel], law.take(sel), v0[sel], tc[sel] / steps[sel], contact_time_s=tc[sel],
-                              gravity_m_per_s2=g[sel], limit_force=lf[sel])
+        if converged is not None:
+            rb = converged(m[sel], law.take(sel), v0[sel], tc[sel], g[sel], lf[sel])
+        else:
+            rb = accurate_rebound(m[sel], law.take(sel), v0[sel], tc[sel] / steps[sel], contact_time_s=tc[sel],
+                                  gravity_m_per_s2=g[sel], limit_force=lf[sel])
         new = {keys[k]: (rb.e[j], rb.t_end_s[j], rb.overlap_max_m[j], rb.leaves[j]) for j, k in enumerate(todo)}
         if len(cache) + len(new) > _CACHE_ROWS:
             cache.clear()

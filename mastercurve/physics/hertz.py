@@ -55,6 +55,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .accurate import accurate_rebound
+from .hertz_reference import hertz_rebound_converged
 from .effective import beta_of_log_restitution, effective_youngs_modulus_Pa, log_restitution
 from .linear import SQRT_PI_OVER_6
 from .laws import HertzDamped
@@ -68,9 +69,10 @@ VISCOELASTIC_EXPONENT = 0.5  # model hertz/stiffness: gamman ~ delta^(1/2)
 # int_0^1 (1 - u^(5/2))^(-1/2) du = (2/5) B(2/5, 1/2): half the undamped contact in units of x_max / v0
 _HALF_CONTACT_INTEGRAL = 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)
 HERTZ_CONTACT_CONSTANT = 2.0 * _HALF_CONTACT_INTEGRAL * (15.0 / 16.0) ** 0.4  # 2.8683..., eq (t_c) below
-# RK4 steps per Hertz contact time for the reference e: the x^(1/4) dashpot makes RK4 first order here,
+# The reference e is converged (hertz_reference: RK4 in variables in which the contact is smooth, error < 5e-9).
+# It falls back on RK4 in t at hertz_reference.REFERENCE_STEPS_PER_CONTACT (8000) per contact time where 4a is
+# not an integer or a sphere turns back inside the contact: the x^(1/4) dashpot makes RK4 in t first order here,
 # |e - e_exact| ~ 0.018 / N (tests/unit/test_hertz_physics.py, test_laws.py), so 8000 steps give < 3e-6
-REFERENCE_STEPS_PER_CONTACT = 8000
 
 
 class HertzParameters(NamedTuple):
@@ -228,9 +230,9 @@ def pi_hertz(c, density_kg_per_m3, diameter_m, k_N_per_m1_5, a, impact_speed_m_p
     return damping_group(m, k_N_per_m1_5, c, a, impact_speed_m_per_s) * SQRT_PI_OVER_6
 
 
-def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
-                      steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
-    """Rebound e of eq (1) in scaled form, ``s'' = g' - s^(3/2) - alpha s^a s'``, by accurate RK4.
+def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False, steps_per_contact=None):
+    """Rebound e of eq (1) in scaled form, ``s'' = g' - s^(3/2) - alpha s^a s'``: converged
+    (:mod:`mastercurve.physics.hertz_reference`), or by RK4 at ``steps_per_contact``.
 
     Parameters
     ----------
@@ -240,8 +242,8 @@ def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
         ``g X / v0^2`` (0: no gravity during contact).
     limit_force : bool
         Contact ends where the force vanishes (``limitForce on``) instead of the overlap.
-    steps_per_contact : float
-        RK4 steps per undamped contact time (the default: error < 3e-6 in e).
+    steps_per_contact : float or None
+        RK4 steps per undamped contact time; None (default): the converged rebound (error < 5e-9 in e).
 
     Returns
     -------
@@ -252,6 +254,9 @@ def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
     n = alpha.size
     tc = float(hertz_contact_time_s(1.0, 1.0, 1.0))
     law = HertzDamped.of(1.0, alpha.ravel(), a.ravel(), n)
+    if steps_per_contact is None:
+        r = hertz_rebound_converged(np.ones(n), law, 1.0, tc, gg.ravel(), limit_force)
+        return r.e.reshape(alpha.shape)
     out = np.empty(n)
     for g in np.unique(gg):  # accurate_rebound takes one gravity
         sel = gg.ravel() == g
@@ -261,7 +266,7 @@ def restitution_hertz(alpha, a, *, gravity_group=0.0, limit_force=False,
     return out.reshape(alpha.shape)
 
 
-def restitution_model_hertz(e_requested, *, limit_force=False, steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+def restitution_model_hertz(e_requested, *, limit_force=False, steps_per_contact=None):
     """The e that LIGGGHTS' ``model hertz`` really gives (no gravity, dt -> 0) for a requested e.
 
     ``alpha = sqrt(5) |beta(e_requested)|`` in :func:`restitution_hertz`; no other
@@ -290,24 +295,27 @@ def hertz_stiffness_wall_force(overlap, vn, kn_Pa, gamman_per_m_s, radius, mass)
 
 _INVERSE_POINTS = 33  # candidates per k-section round of :func:`coefficient_restitution_for`
 _INVERSE_ROUNDS = 3  # coarse bracket shrinks by 32^3 = 3e4
-_INVERSE_COARSE_STEPS = 1000  # RK4 steps per contact of the coarse rounds (error ~0.018 / N = 2e-5)
+_INVERSE_COARSE_STEPS = 1000  # RK4 steps per contact of the coarse rounds when the reference is RK4 too (error
+# ~0.018 / N = 2e-5); with the converged reference (the default) they take it as well: cheaper than RK4 at 1000
 _INVERSE_REFINE_WIDTH = 2e-4  # half width in e_set of the final bracket at the reference steps (10x the coarse error)
 
 
 
 def hertz_rebound(mass_kg, k_N_per_m1_5, c, a, impact_speed_m_per_s, gravity_m_per_s2=0.0, limit_force=False,
-                  steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
-    """Reference rebound of eq (1) in SI units (accurate RK4, gravity towards the wall during contact).
+                  steps_per_contact=None):
+    """Reference rebound of eq (1) in SI units (gravity towards the wall during contact): converged (None, the
+    default: :mod:`mastercurve.physics.hertz_reference`, error in e < 5e-9), or by RK4 at ``steps_per_contact``.
 
     Returns the :class:`~mastercurve.physics.accurate.AccurateRebound` (``e``,
-    ``overlap_max_m``, ``leaves``, ...) of every case; error in e < 3e-6 at the
-    default steps per contact.
+    ``overlap_max_m``, ``leaves``, ...) of every case.
     """
     m, k, c, a, v0 = (np.atleast_1d(np.asarray(x, dtype=float)) for x in (mass_kg, k_N_per_m1_5, c, a,
                                                                            impact_speed_m_per_s))
     m, k, c, a, v0 = np.broadcast_arrays(m, k, c, a, v0)
     tc = hertz_contact_time_s(m, k, v0)
     law = HertzDamped.of(k, c, a, m.size)
+    if steps_per_contact is None:
+        return hertz_rebound_converged(m, law, v0, tc, gravity_m_per_s2, limit_force)
     return accurate_rebound(m, law, v0, tc / steps_per_contact, contact_time_s=tc, gravity_m_per_s2=gravity_m_per_s2,
                             limit_force=limit_force)
 
@@ -318,17 +326,18 @@ def gravity_group(mass_kg, k_N_per_m1_5, impact_speed_m_per_s, gravity_m_per_s2)
     return gravity_m_per_s2 * overlap_scale_m(mass_kg, k_N_per_m1_5, v0) / (v0 * v0)
 
 
-def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=False,
-                                steps_per_contact=REFERENCE_STEPS_PER_CONTACT):
+def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=False, steps_per_contact=None):
     """The ``coefficientRestitution`` a ``model hertz`` deck must state so that the rebound is ``e_target``.
 
     Inverts the reference e of :func:`restitution_hertz` (``alpha = sqrt(5) |beta(e_set)|``,
     with gravity group ``g X / v0^2`` and the contact end of ``limitForce``) in
     ``e_set`` over LIGGGHTS' range ``(0.05, 1]``, by k-section (bisection with
     ``_INVERSE_POINTS - 1`` sub-intervals per round, the reference being increasing
-    in ``e_set``) at coarse steps, then three reference points around the result and
-    linear interpolation: the round trip holds to ~1e-7 (measured; the reference is
-    rough at that level as its parameters move), below the reference's own 3e-6.
+    in ``e_set``), then three reference points around the result and linear
+    interpolation: with the converged reference (``steps_per_contact`` None, the default)
+    the round trip holds to 5.4e-10 (measured over e 0.1-0.97, gravity groups 0-1e-2, both
+    criteria); with RK4 at ``steps_per_contact`` (coarse rounds at 1000 steps) to ~5e-7,
+    below that reference's own 3e-6.
 
     Returns
     -------
@@ -346,7 +355,7 @@ def coefficient_restitution_for(e_target, gravity_group=0.0, *, limit_force=Fals
         return math.nan, False
     for _ in range(_INVERSE_ROUNDS):  # coarse k-section
         grid = np.linspace(lo, hi, _INVERSE_POINTS)
-        values = e_of(grid, _INVERSE_COARSE_STEPS)
+        values = e_of(grid, None if steps_per_contact is None else _INVERSE_COARSE_STEPS)
         k = int(np.clip(np.searchsorted(values, e_target), 1, _INVERSE_POINTS - 1))
         lo, hi = grid[k - 1], grid[k]
     guess, width = 0.5 * (lo + hi), _INVERSE_REFINE_WIDTH

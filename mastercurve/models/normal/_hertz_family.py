@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from ...physics.accurate import accurate_rebound_rows
-from ...physics.hertz import REFERENCE_STEPS_PER_CONTACT, hertz_contact_time_s, linearised_at_peak, pi_hertz
+from ...physics.hertz import hertz_contact_time_s, linearised_at_peak, pi_hertz
+from ...physics.hertz_reference import hertz_rebound_converged
 from ...physics.laws import HertzDamped
 from ...physics.linear import Rebound
 from ...physics.stability import is_stable, largest_stable_dt_s
@@ -28,7 +29,8 @@ def finish(cases):
 
 
 def reference(cases, gravity_m_per_s2, steps_per_contact=None):
-    """Accurate RK4 rebound at ``steps_per_contact`` per Hertz contact time (default: converged to < 3e-6).
+    """The rebound: converged (default; :mod:`mastercurve.physics.hertz_reference`, error in e < 5e-9), or by RK4
+    at ``steps_per_contact`` per Hertz contact time (:mod:`mastercurve.physics.accurate`).
 
     ``t_separation_s`` adds, with ``limitForce on``, a bound on the flight out of
     the overlap after the force vanishes: at most the peak overlap at ``e v0``.
@@ -36,12 +38,12 @@ def reference(cases, gravity_m_per_s2, steps_per_contact=None):
     ``(n,)``): the RK4 costs per step of the slowest row, not per row, so the
     rows of several gravities and both contact-end criteria go in one call.
     """
-    steps = REFERENCE_STEPS_PER_CONTACT if steps_per_contact is None else steps_per_contact
     gravity = np.broadcast_to(np.asarray(gravity_m_per_s2, dtype=float), (len(cases),))
     limit_force = cases["limit_force"].to_numpy(dtype=bool)  # each row's contact-end criterion, in one call
     law = HertzDamped.of(cases["k_hertz"], cases["damping_hertz"], cases["damping_exponent"], len(cases))
     tc, v0 = column(cases, "t_contact"), column(cases, "impact_speed")
-    rb = accurate_rebound_rows(column(cases, "mass"), law, v0, tc, steps, gravity, limit_force)
+    rb = accurate_rebound_rows(column(cases, "mass"), law, v0, tc, steps_per_contact, gravity, limit_force,
+                              converged=hertz_rebound_converged if steps_per_contact is None else None)
     with np.errstate(divide="ignore", invalid="ignore"):
         flight = rb.overlap_max_m / (np.maximum(rb.e, MIN_COEFFICIENT_RESTITUTION) * v0)
     t_sep = np.where(limit_force, rb.t_end_s + flight, rb.t_end_s)
