@@ -264,7 +264,7 @@ def print_check(report, out):
         for name in dict.fromkeys(c.model for c in report.contacts):
             law = LAWS[name]
             print(f"note: {law.name} rows: stiffness is {law.stiffness_label}, damping {law.damping_label}, Pi is "
-                  f"{law.pi_column}; e ref is the {'exact solution' if law.closed_form else 'RK4 reference'}",
+                  f"{law.pi_column}; e ref is the {'exact solution' if law.closed_form else 'converged reference'}",
                   file=out)
         rows = []
         for k, c in enumerate(report.contacts, start=1):
@@ -312,8 +312,11 @@ def format_tangential(tables):
                      f"({t.steps_per_contact:.3g} steps per contact); sliding throughout above "
                      f"{t.threshold_rigid_deg:.2f} deg (rigid) / {t.threshold_liggghts_deg:.2f} deg (LIGGGHTS' spring)"
                      f"; LIGGGHTS {t.status}, replica {_replica_verdict(t)}")
-        lines.append(f"  {'angle':>6}  {'e_n':>8}  {'e_t':>8}  {'e_t limit':>9}  {'spin [rad/s]':>12}  "
-                     f"{'limit':>10}  {'rebound [deg]':>13}  {'limit':>7}  regime")
+        if not t.rows:  # a header over nothing would read as an empty result
+            lines.append("  no rows: each row is LIGGGHTS' run of one impact angle, against its replica")
+        else:
+            lines.append(f"  {'angle':>6}  {'e_n':>8}  {'e_t':>8}  {'e_t limit':>9}  {'spin [rad/s]':>12}  "
+                         f"{'limit':>10}  {'rebound [deg]':>13}  {'limit':>7}  regime")
         for r in t.rows:
             lines.append(f"  {r.incidence_deg:6.1f}  {r.e_n:8.5f}  {r.e_t:8.5f}  {r.e_t_theory:9.5f}  "
                          f"{r.spin_rad_per_s:12.5g}  {r.spin_theory_rad_per_s:10.5g}  {r.rebound_angle_deg:13.3f}  "

@@ -95,3 +95,13 @@ def test_cli_one_deck_output_unchanged(capsys):
     assert main(["check", "--no-liggghts", "--json", str(DECKS / "hooke.in")]) == EXIT_OK
     record = json.loads(capsys.readouterr().out)
     assert record["deck"] == str(DECKS / "hooke.in") and "summary" not in record
+
+
+def test_cli_without_liggghts_says_a_tangential_table_has_no_rows(capsys):
+    """Without LIGGGHTS a tangential table has no rows (each is LIGGGHTS' run of one angle): the text says so
+    instead of printing the table's header over nothing."""
+    assert main(["check", "--no-liggghts", str(DECKS / "hertz_walls.in")]) == EXIT_OK
+    out = capsys.readouterr().out
+    block = out[out.index("tangential: "):]
+    assert "no rows: each row is LIGGGHTS' run of one impact angle" in block
+    assert "e_t limit" not in block
