@@ -1,6 +1,6 @@
 """The converged Hertz reference (mastercurve.physics.hertz_reference): order 4 in every phase, LIGGGHTS'
-model hertz giving back its requested e without gravity, agreement with the RK4 in t within that one's stated
-error, each row's doubles its own, and the rows it hands to the RK4 in t."""
+model hertz giving back its requested e without gravity, the RK4 in t converging to it at its own order, each
+row's doubles its own, and the rows it hands to the RK4 in t."""
 
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def _at(scale, monkeypatch, *args):
 def test_the_error_falls_sixteenfold_per_doubling_and_is_below_its_stated_bound(monkeypatch):
     """Order 4: the differences to the run at 8 times the steps fall by >= 12 per doubling (16 in theory) in e,
     t_end and the deepest overlap, over the grid; at the defaults |e - e(8x)| <= DEFAULT_E_ERROR (measured
-    3.4e-9).  Tolerances: the ratio 12 (the measured ratios are 14-17); the bound as stated in the module."""
+    3.4e-9).  Tolerances: the ratio 12 (measured 15.8-17.0); the bound as stated in the module."""
     args = _grid()
     runs = [_at(s, monkeypatch, *args) for s in (1, 2, 4, 8)]
     fine = runs[-1]
