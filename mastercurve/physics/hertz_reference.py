@@ -114,24 +114,28 @@ def _rk4_w(km, cm, a, g, w, t, v, h):
 
 
 def _root_in_step(value_at, f_lo, h):
-    """The sub-step ``s`` in ``[0, h]`` where ``value_at(s)`` (> 0 at ``s = 0``: ``f_lo``) falls through zero,
-    by secant iteration kept in the bracket (bisection every third iteration) until no secant point moves by
-    more than LOCATE_RTOL of its step (or LOCATE_ITERATIONS): the end of the bracket nearer to zero."""
+    """The sub-step ``s`` in ``[0, h]`` where ``value_at(s)`` (> 0 at ``s = 0``: ``f_lo``; elementwise) falls
+    through zero, by secant iteration kept in the bracket (bisection every third iteration), each row until its
+    secant point moves by no more than LOCATE_RTOL of its step (or LOCATE_ITERATIONS): the end of its bracket
+    nearer to zero.  A row's bracket is frozen once it has converged, so its doubles are those of the row located
+    alone, whatever the other rows of the call need."""
     lo, hi = np.zeros_like(h), np.array(h, dtype=float)
     f_hi = value_at(hi)
     s_old = np.full_like(hi, np.inf)
+    done = np.zeros(hi.shape, dtype=bool)
     for it in range(LOCATE_ITERATIONS):
         with np.errstate(invalid="ignore", divide="ignore"):
             guess = lo - f_lo * (hi - lo) / (f_hi - f_lo)
         bad = ~np.isfinite(guess) | (guess <= lo) | (guess >= hi) | (it % 3 == 2)
-        if not bad.any() and np.all(np.abs(guess - s_old) <= LOCATE_RTOL * np.abs(h)):
+        done = done | (~bad & (np.abs(guess - s_old) <= LOCATE_RTOL * np.abs(h)))
+        if done.all():
             break
         s = np.where(bad, 0.5 * (lo + hi), guess)
-        s_old = np.where(bad, s_old, s)
+        s_old = np.where(bad | done, s_old, s)
         f_s = value_at(s)
-        above = f_s > 0.0
-        lo, f_lo = np.where(above, s, lo), np.where(above, f_s, f_lo)
-        hi, f_hi = np.where(above, hi, s), np.where(above, f_hi, f_s)
+        to_lo, to_hi = (f_s > 0.0) & ~done, ~(f_s > 0.0) & ~done
+        lo, f_lo = np.where(to_lo, s, lo), np.where(to_lo, f_s, f_lo)
+        hi, f_hi = np.where(to_hi, s, hi), np.where(to_hi, f_s, f_hi)
     return np.where(np.abs(f_lo) < np.abs(f_hi), lo, hi)
 
 

@@ -95,11 +95,12 @@ def test_the_rk4_in_time_converges_to_it_at_its_own_order():
 
 
 def test_each_rows_doubles_are_its_own():
-    """A row integrated alone and among the grid's other rows gives the same doubles (tolerance 0), rows
-    handed to the RK4 in t included: the arithmetic is elementwise."""
+    """Each row of the grid integrated alone and among the grid's other rows gives the same doubles (tolerance
+    0), the rows handed to the RK4 in t included: the arithmetic is elementwise, and an event located in a step
+    stops iterating row by row (test_an_event_is_located_row_by_row)."""
     m, law, v0, tc, g, lf = _grid()
     both = H.hertz_rebound_converged(m, law, v0, tc, g, lf)
-    for i in (0, 7, 20, 41, len(GRID) - 1):
+    for i in range(len(GRID)):
         one = H.hertz_rebound_converged(m[[i]], law.take([i]), v0[[i]], tc[[i]], g[[i]], lf[[i]])
         for field in ("e", "t_end_s", "leaves", "steps", "overlap_max_m"):
             assert getattr(one, field)[0] == getattr(both, field)[i], (i, field)
@@ -135,3 +136,15 @@ def test_the_rows_function_caches_the_converged_rebound_under_its_own_key():
         accurate_rebound_rows(m, law, v0, tc, 400, g, lf, converged=H.hertz_rebound_converged)
     with pytest.raises(ValueError, match="not both or neither"):
         accurate_rebound_rows(m, law, v0, tc, None, g, lf)
+
+
+def test_an_event_is_located_row_by_row():
+    """Two roots located together get the doubles they get alone (tolerance 0): a row's bracket is frozen once
+    it has converged.  With one stop for all rows the cubic's root moved in its last bit while the other row
+    still iterated."""
+    together = H._root_in_step(lambda s: np.array([0.3 - s[0] ** 3, np.exp(-3.0 * s[1]) - 0.2]),
+                               np.array([0.3, 0.8]), np.array([1.0, 1.0]))
+    cubic = H._root_in_step(lambda s: 0.3 - s ** 3, np.array([0.3]), np.array([1.0]))
+    decay = H._root_in_step(lambda s: np.exp(-3.0 * s) - 0.2, np.array([0.8]), np.array([1.0]))
+    assert together[0] == cubic[0] and together[1] == decay[0]
+    assert abs(cubic[0] - 0.3 ** (1.0 / 3.0)) <= 1e-12 and abs(decay[0] - np.log(5.0) / 3.0) <= 1e-12
