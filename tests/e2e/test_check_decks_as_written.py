@@ -3,8 +3,8 @@ styles, /omp variants, ``set atom`` sizes, ``fix pour``, a fork model, multisphe
 init/run pair whose restart the Debian LIGGGHTS writes here (no binary restart is stored in the repository).
 
 Asserted per deck: the contacts found (their number follows from the deck: particle sizes x walls + the pairs of
-sizes), each measured by LIGGGHTS (status ok) within its law's error law C / N of the reference (plus 3e-6, the
-RK4 reference's own error, for Hertz), and the one line naming each new construct.
+sizes), each measured by LIGGGHTS (status ok) within its law's error law C / N of the reference (plus the
+converged Hertz reference's own error, DEFAULT_E_ERROR), and the one line naming each new construct.
 """
 
 import json
@@ -18,6 +18,7 @@ import pytest
 
 from mastercurve.io.runner import run_liggghts
 from mastercurve.models import LAWS
+from mastercurve.physics.hertz_reference import DEFAULT_E_ERROR
 
 from conftest import DECKS
 
@@ -52,7 +53,7 @@ def assert_measured(report, n_contacts):
     for c in contacts:
         assert c["liggghts_status"] == "ok", (c["contact"], c.get("liggghts_status"))
         law = LAWS[c["model"]]
-        reference_error = 0.0 if law.closed_form else 3e-6  # the RK4 reference's own error (Hertz)
+        reference_error = 0.0 if law.closed_form else DEFAULT_E_ERROR  # the Hertz reference's own error
         assert abs(c["e_liggghts"] - c["e_exact"]) <= law.expected_error(c["steps_per_contact"]) + reference_error, \
             c["contact"]
 

@@ -18,6 +18,7 @@ import pytest
 
 from mastercurve.io.dump import read_last_frame
 from mastercurve.models import LAWS
+from mastercurve.physics.hertz_reference import DEFAULT_E_ERROR
 from mastercurve.physics.integrator import restitution_from_frame
 
 from conftest import DECKS
@@ -191,10 +192,11 @@ def test_strict_exit_codes_and_bad_input(tmp_path):
 
 
 # ---- Hertz ----------------------------------------------------------------------------------------------
-# LIGGGHTS' scheme has max |e - e_ref| = 0.24 / N for model hertz (docs/hertz.md); the RK4 reference errs by
-# < 3e-6.  So LIGGGHTS (the deck itself or our scene) and the reference agree within 0.3 / N + 3e-6.
+# LIGGGHTS' scheme has max |e - e_ref| = 0.24 / N for model hertz (docs/hertz.md); the converged reference errs
+# by < DEFAULT_E_ERROR (5e-9).  So LIGGGHTS (the deck itself or our scene) and the reference agree within
+# 0.3 / N + DEFAULT_E_ERROR.
 def hertz_tolerance(steps_per_contact):
-    return 0.3 / steps_per_contact + 3e-6
+    return 0.3 / steps_per_contact + DEFAULT_E_ERROR
 
 
 def test_check_hertz_deck_requested_and_real_e(tmp_path):
@@ -211,7 +213,7 @@ def test_check_hertz_deck_requested_and_real_e(tmp_path):
     assert abs(wall["e_liggghts"] - e_deck) <= hertz_tolerance(n)
     assert wall["e_exact"] < wall["e_requested"]  # gravity during the contact lowers e
     pair = [c for c in report["contacts"] if c["kind"] == "pair"][0]
-    assert pair["e_requested"] == 0.5 and abs(pair["e_exact"] - 0.5) <= 3e-6  # exact without gravity (reference)
+    assert pair["e_requested"] == 0.5 and abs(pair["e_exact"] - 0.5) <= DEFAULT_E_ERROR  # exact without gravity
     proc = mastercurve("check", DECKS / "hertz_walls.in", "--impact-velocity", 1.0, "--no-liggghts")
     assert proc.returncode == 0 and "hertz" in proc.stdout and "not interpreted" not in proc.stdout
 
@@ -276,8 +278,8 @@ def test_calibrate_snippet_check_round_trip_for_every_law(model, tmp_path):
     n = 512
     (res,) = run_json("calibrate", "--model", model, *EXAMPLES[model], "--rho", 2500, "--diameter", 2e-3, "--e", 0.6,
                       "--impact-velocity", 2.0, "--steps-per-contact", n)
-    # the law's reference round trip: closed forms to 1e-10, RK4 references to 1e-5 (their error < 3e-6 plus the
-    # inversion's interpolation)
+    # the law's reference round trip: closed forms to 1e-10, the Hertz laws' to 1e-5 (hertz/stiffness: its
+    # coarse rounds on RK4 at 1000 steps leave 1.8e-6)
     round_trip = 1e-10 if law.closed_form else 1e-5
     assert res["reachable"] and abs(res["routes"][0]["e"] - 0.6) <= round_trip
     # LIGGGHTS on our scene: within the law's error law C / N (+ the reference's own error)
@@ -312,7 +314,7 @@ def test_check_measures_every_contact_of_a_production_deck():
 def test_every_contact_of_the_test_decks_is_measured_within_its_error_law():
     """Issue 13's bar over every test deck: >= 95 % of the distinct contacts measured by LIGGGHTS (measured:
     72 of 72), each within its law's error law C / N of the reference (measured: 0.93 C / N at most), plus
-    the reference's own error for an RK4 reference (3e-6)."""
+    the converged Hertz reference's own error (DEFAULT_E_ERROR)."""
     from mastercurve.check.deck import check_deck
 
     total, measured = 0, 0
@@ -326,7 +328,7 @@ def test_every_contact_of_the_test_decks_is_measured_within_its_error_law():
                 continue
             measured += 1
             law = LAWS[c.model]
-            reference_error = 0.0 if law.closed_form else 3e-6
+            reference_error = 0.0 if law.closed_form else DEFAULT_E_ERROR
             assert abs(c.e_liggghts - c.e_exact) <= law.expected_error(c.steps_per_contact) + reference_error, \
                 (deck.name, c.contact)
     assert total >= 70 and measured >= 0.95 * total

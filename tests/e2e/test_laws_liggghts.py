@@ -1,7 +1,7 @@
 """End to end: every law of the registry through `snakemake` with the real LIGGGHTS, against its reference.
 
 Tolerances come from the law (``scheme_error_coefficient`` C: LIGGGHTS' error is
-about C / N) and its reference (closed form: 0; accurate RK4: < 3e-6).
+about C / N) and its reference (closed form: 0; the converged Hertz reference: < 5e-9).
 """
 
 import re
@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from mastercurve.models import LAWS
+from mastercurve.physics.hertz_reference import DEFAULT_E_ERROR
 from mastercurve.pipeline.cases import CASE_COLUMNS, read_cases
 from mastercurve.studies.collapse import collapse_summary, collapse_table, own_group_laws, summary_key, table_columns
 
@@ -21,9 +22,9 @@ from conftest import REPO
 CONFIG = Path(__file__).with_name("laws_tiny.yaml")
 STEPS_PER_CONTACT = 1024  # as in laws_tiny.yaml, per the law's contact time
 # C is the largest N |e - e_ref| over each law's representative cases, rounded up; 25 % more for cases
-# outside them.  The RK4 reference of a law without closed form adds < 3e-6.
+# outside them.  The converged reference of a law without closed form adds < DEFAULT_E_ERROR.
 C_MARGIN = 1.25
-REFERENCE_ERROR = 3e-6
+REFERENCE_ERROR = DEFAULT_E_ERROR
 LAW_IDS = list(LAWS)
 
 pytestmark = pytest.mark.liggghts
@@ -65,7 +66,7 @@ def test_liggghts_equals_replica_bitwise(cases):
 
 @pytest.mark.parametrize("name", LAW_IDS)
 def test_liggghts_against_the_law_reference(cases, name):
-    """|e_liggghts - e_ref| <= 1.25 C / N (+ 3e-6 for an RK4 reference), gravity in both."""
+    """|e_liggghts - e_ref| <= 1.25 C / N (+ DEFAULT_E_ERROR for a converged reference), gravity in both."""
     law = LAWS[name]
     rows = cases[cases["model"] == name]
     err = np.abs(rows["e_liggghts"] - rows["e_exact"])
@@ -73,7 +74,7 @@ def test_liggghts_against_the_law_reference(cases, name):
 
 
 def test_laws_that_request_e_give_it_back_without_gravity(cases):
-    """A law that states e (coefficientRestitution) gives it without gravity (reference < 3e-6 off);
+    """A law that states e (coefficientRestitution) gives it without gravity (reference < 5e-9 off);
     LIGGGHTS is off only by its time step and gravity; gravity lowers e more at the slower impact."""
     rows = cases[cases["e_requested"].notna() & ~cases["limit_force"].astype(bool)]
     assert set(rows["model"]) == {law.name for law in LAWS.values() if "e_requested" in law.columns}
@@ -104,7 +105,8 @@ def test_collapse_study_of_the_run(cases):
         law, entry = LAWS[name], summary[summary_key(name, lf)]
         assert entry["n_cases"] == len(rows) and entry["liggghts_equals_replica_bitwise"]
         if law.collapse_constant is not None:
-            # without gravity and time step the fitted constant is the law's (RK4 error 3e-6 in e: 1e-4 in lambda)
+            # without gravity and time step the fitted constant is the law's (the reference's error 5e-9 in e is
+            # far below the 1e-4 in lambda asked here)
             assert entry["collapse_no_gravity"]["lambda_fitted"] == pytest.approx(law.collapse_constant, abs=1e-4)
             assert entry["collapse"]["lambda_theory"] == law.collapse_constant
 

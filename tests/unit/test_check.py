@@ -3,9 +3,9 @@
 Tolerances: values parsed from deck text are compared exactly (the same text
 gives the same double, as in LIGGGHTS); the law k_H, c is computed by the same
 pure functions, so it is compared to round-off (1e-12 relative); reference e
-values carry the RK4 error < 3e-6 (mastercurve/physics/hertz.py); inversions of
-the reference round-trip to 1e-6 (measured 1.4e-7: the reference is rough at
-that level as its parameters move).
+values carry the converged reference's error < 5e-9 (mastercurve/physics/
+hertz_reference.py, DEFAULT_E_ERROR); inversions of the reference round-trip to
+1e-9 (measured 5.4e-10 over e 0.1-0.97, gravity groups 0-1e-2, both criteria).
 """
 
 import math
@@ -31,8 +31,8 @@ from mastercurve.physics.linear import sphere_mass_kg
 
 from conftest import DECKS
 
-REFERENCE_ERROR = 3e-6
-ROUND_TRIP = 1e-6
+REFERENCE_ERROR = 5e-9  # hertz_reference.DEFAULT_E_ERROR
+ROUND_TRIP = 1e-9
 
 
 def issues_at(deck, line):
@@ -106,7 +106,8 @@ def test_check_hertz_limit_force_and_stiffness_walls():
 
 
 @pytest.mark.parametrize("e_target, g_group, limit_force", [(0.5, 0.0, False), (0.3, 0.01, False),
-                                                            (0.8, 0.002, True)])
+                                                            (0.8, 0.002, True), (0.1, 0.01, False),
+                                                            (0.97, 0.0, True), (0.7, 1e-4, True)])
 def test_coefficient_restitution_for_round_trip(e_target, g_group, limit_force):
     e_set, ok = coefficient_restitution_for(e_target, g_group, limit_force=limit_force)
     assert ok

@@ -60,7 +60,7 @@ def test_summary_follows_each_law(cases):
         assert ("liggghts_vs_requested" in entry) == bool(rows["e_requested"].notna().all())
         assert ("lambda_theory" in entry["collapse"]) == (law.collapse_constant is not None)
         if law.collapse_constant is not None:
-            # the RK4 reference without gravity is within 3e-6 in e: 1e-4 in lambda
+            # the converged reference without gravity is within 5e-9 in e: far inside 1e-4 in lambda
             assert entry["collapse_no_gravity"]["lambda_fitted"] == pytest.approx(law.collapse_constant, abs=1e-4)
         elif rows["impact_speed"].nunique() > 1:  # no constant puts several speeds on the curve
             assert entry["collapse_no_gravity"]["residual_max"] > 1e-2

@@ -102,14 +102,14 @@ def test_reference_converges(law, limit_force):
     err_mid = np.abs(law.reference(rows, GRAVITY, 4000).e - fine).max()
     assert err_coarse <= RK4_CONSTANT / 1000
     assert err_mid < err_coarse / 2.0  # it converges, at least at first order
-    # the default (the planner's and cases.csv's) is within its stated 3e-6, less the fine run's own error
+    # the default (converged: cases.csv's) and the fine RK4 differ by the fine run's own error (< 3e-6)
     assert np.abs(default - fine).max() <= 3e-6
 
 
 def test_collapse_constant(law):
     """``collapse_constant`` lambda: e without gravity is the linear curve at lambda Pi; None: no lambda does it.
 
-    Tolerance: 1e-12 for a closed form, 5e-6 for the RK4 reference (its error < 3e-6).
+    Tolerance: 1e-12 for a closed form, 5e-6 for the converged reference (its error < 5e-9).
     """
     rows = representative(law)
     e = np.asarray(law.e_no_gravity(rows), dtype=float)
