@@ -55,53 +55,30 @@ LOCATE_RTOL = 1e-13  # ... stopping once no secant point moves by more than this
 DEFAULT_E_ERROR = 5e-9  # |e - e_converged| at the default steps: 3.4e-9 measured on the tests' grid
 
 
-def _accel(km, cm, a, g, x, v):
-    """``g - F/m`` with ``F/m = (k/m) x^(3/2) + (c/m) x^a v`` at ``x >= 0`` (:class:`HertzDamped`'s force)."""
-    return g - km * x * np.sqrt(x) - cm * x ** a * v
-
-
-def _force_w(km, cm, a, w, v):
-    """``F/m`` at ``x = w^4``: ``(k/m) w^6 + (c/m) w^(4a) v``."""
-    return km * w ** 6 + cm * w ** (4.0 * a) * v
-
-
-def _rk4_tau(km, cm, a, g, jac, x, v, h):
-    """One RK4 step in ``tau`` (phase 1) of ``dx/dtau = 4 tau^3 v``, ``dv/dtau = 4 tau^3 (g - F/m)``; ``jac``:
-    ``4 tau^3`` at the step's start, middle and end."""
+def _rk4_tau(law, g, jac, x, v, h):
+    """One RK4 step in ``tau`` (phase 1) of ``dx/dtau = 4 tau^3 v``, ``dv/dtau = 4 tau^3 (g - F/m)``; ``law``:
+    the :class:`HertzDamped` of ``F/m`` (``k/m``, ``c/m``, ``a``); ``jac``: ``4 tau^3`` at the step's start, middle
+    and end."""
     j0, j1, j2 = jac
     half = 0.5 * h
-    dx1, dv1 = j0 * v, j0 * _accel(km, cm, a, g, x, v)
+    dx1, dv1 = j0 * v, j0 * (g - law.force(x, v))
     x2, v2 = x + half * dx1, v + half * dv1
-    dx2, dv2 = j1 * v2, j1 * _accel(km, cm, a, g, x2, v2)
+    dx2, dv2 = j1 * v2, j1 * (g - law.force(x2, v2))
     x3, v3 = x + half * dx2, v + half * dv2
-    dx3, dv3 = j1 * v3, j1 * _accel(km, cm, a, g, x3, v3)
+    dx3, dv3 = j1 * v3, j1 * (g - law.force(x3, v3))
     x4, v4 = x + h * dx3, v + h * dv3
-    dx4, dv4 = j2 * v4, j2 * _accel(km, cm, a, g, x4, v4)
+    dx4, dv4 = j2 * v4, j2 * (g - law.force(x4, v4))
     sixth = h / 6.0
     return x + sixth * (dx1 + 2.0 * (dx2 + dx3) + dx4), v + sixth * (dv1 + 2.0 * (dv2 + dv3) + dv4)
 
 
-def _rk4_t(km, cm, a, g, x, v, h):
-    """One RK4 step in ``t`` (phase 2) of ``x' = v``, ``v' = g - F/m`` (overlaps below 0, past an exit, give no
-    force)."""
-    half = 0.5 * h
-    a1 = _accel(km, cm, a, g, np.maximum(x, 0.0), v)
-    x2, v2 = x + half * v, v + half * a1
-    a2 = _accel(km, cm, a, g, np.maximum(x2, 0.0), v2)
-    x3, v3 = x + half * v2, v + half * a2
-    a3 = _accel(km, cm, a, g, np.maximum(x3, 0.0), v3)
-    x4, v4 = x + h * v3, v + h * a3
-    a4 = _accel(km, cm, a, g, np.maximum(x4, 0.0), v4)
-    sixth = h / 6.0
-    return x + sixth * (v + 2.0 * (v2 + v3) + v4), v + sixth * (a1 + 2.0 * (a2 + a3) + a4)
-
-
-def _rk4_w(km, cm, a, g, w, t, v, h):
-    """One RK4 step in ``w = x^(1/4)`` (phase 3) of ``dt/dw = 4 w^3 / v``, ``dv/dw = 4 w^3 (g - F/m) / v``."""
+def _rk4_w(law, g, w, t, v, h):
+    """One RK4 step in ``w = x^(1/4)`` (phase 3) of ``dt/dw = 4 w^3 / v``, ``dv/dw = 4 w^3 (g - F/m) / v``
+    (``law`` as in :func:`_rk4_tau`)."""
     def rhs(s, vv):
         s2 = s * s
         jac = 4.0 * s2 * s / vv
-        return jac, jac * _accel(km, cm, a, g, s2 * s2, vv)
+        return jac, jac * (g - law.force(s2 * s2, vv))
 
     half = 0.5 * h
     mid = w + half
@@ -152,15 +129,15 @@ def hertz_rebound_converged(mass_kg, law, impact_speed_m_per_s, contact_time_s, 
     g = np.broadcast_to(np.asarray(gravity_m_per_s2, dtype=float), (n,)).copy()
     lf = np.broadcast_to(np.asarray(limit_force, dtype=bool), (n,)).copy()
     k, c, a = (np.broadcast_to(np.asarray(p, dtype=float), (n,)).copy() for p in law)
-    km, cm = k / m, c / m
+    per_mass = HertzDamped(k / m, c / m, a)  # F/m by the law's own formula
     e, t_end, leaves = np.zeros(n), np.full(n, np.inf), np.zeros(n, dtype=bool)
     steps, overlap_max = np.zeros(n, dtype=np.int64), np.zeros(n)
     fallback = 4.0 * a != np.round(4.0 * a)  # x^a is not a power series in tau, nor in w
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        x, v, t = _phase_tau(km, cm, a, g, v0, tc)
+        x, v, t = _phase_tau(per_mass, g, v0, tc)
         steps += TAU_STEPS
         fallback |= ~(x > 0.0) | ~(v > 0.0) | ~np.isfinite(x) | ~np.isfinite(v)  # it left, or turned, already
-        par, out = (km, cm, a, g, lf), (e, leaves, t_end)
+        par, out = (per_mass, g, lf), (e, leaves, t_end)
         switch = _phase_t(np.flatnonzero(~fallback), (x, v, t), par, tc, steps, overlap_max, out, (law, m, v0))
         if switch is not None:
             fallback[_phase_w(*switch, par, v0, steps, out)] = True  # the rows that turned back in phase 3
@@ -174,49 +151,48 @@ def hertz_rebound_converged(mass_kg, law, impact_speed_m_per_s, contact_time_s, 
                            overlap_max_m=overlap_max)
 
 
-def _phase_tau(km, cm, a, g, v0, tc):
+def _phase_tau(law, g, v0, tc):
     """Phase 1 of every row: ``(x, v, t)`` at ``t_1 = T1_FRACTION t_c``, TAU_STEPS steps of ``tau`` from the touch."""
     t1 = T1_FRACTION * tc
     h = t1 ** 0.25 / TAU_STEPS
     x, v = np.zeros_like(v0), v0.copy()
     for i in range(TAU_STEPS):
         jac = [4.0 * s * s * s for s in (i * h, (i + 0.5) * h, (i + 1) * h)]
-        x, v = _rk4_tau(km, cm, a, g, jac, x, v, h)
+        x, v = _rk4_tau(law, g, jac, x, v, h)
     return x, v, t1
 
 
 def _phase_t(rows, start, par, tc, steps, overlap_max, out, problem):
-    """Phase 2 of ``rows`` from ``start = (x, v, t)`` (``par = (k/m, c/m, a, g, limitForce)``, ``problem = (law,
-    m, v0)``: of all rows): RK4 steps of ``t_c / TIME_STEPS_PER_CONTACT`` until each row has
+    """Phase 2 of ``rows`` from ``start = (x, v, t)`` (``par = (the law of F/m, g, limitForce)``, ``problem =
+    (law, m, v0)``: of all rows): RK4 steps (:func:`mastercurve.physics.accurate._rk4`) of ``t_c / TIME_STEPS_PER_CONTACT`` until each row has
     passed its deepest overlap and is back at SWITCH_FRACTION of it moving out (returned: ``(rows, x, v, t)``
     there, None if no row is), its contact ended (``F``, with limitForce, or ``x`` fell to 0: located and written
     into ``out = (e, leaves, t_end)``), or it is stuck (energy below 0, or MAX_CONTACT_TIMES).  ``steps`` and
     ``overlap_max`` are updated in place."""
-    (x, v, t), (km, cm, a, g, lf), (e, leaves, t_end), (law, m, v0) = start, par, out, problem
+    (x, v, t), (per_mass, g, lf), (e, leaves, t_end), (law, m, v0) = start, par, out, problem
     dt = tc / TIME_STEPS_PER_CONTACT
     max_steps = int(np.ceil(MAX_CONTACT_TIMES * TIME_STEPS_PER_CONTACT))
     alive, x, v, t = rows, x[rows], v[rows], t[rows]
     om = x.copy()
     ends, switch = [], []  # (rows, x, v, t) at the start of the step where the contact ended; where phase 3 starts
-    p = [q[alive] for q in (km, cm, a, g, lf, dt)]
+    p = [per_mass.take(alive)] + [q[alive] for q in (g, lf, dt)]
     for step in range(1, max_steps + 1):
         if not alive.size:
             break
-        kk, cc, aa, gg, ll, hh = p
-        x_new, v_new = _rk4_t(kk, cc, aa, gg, x, v, hh)
+        law_a, gg, ll, hh = p
+        x_new, v_new = _rk4(law_a, 1.0, gg, x, v, hh)
         om = np.maximum(om, x_new)
         turn = (v > 0.0) & ~(v_new > 0.0)  # the deepest overlap is inside this step
         if turn.any():
             j = np.flatnonzero(turn)
-            at = lambda s: _rk4_t(kk[j], cc[j], aa[j], gg[j], x[j], v[j], s)
+            at = lambda s: _rk4(law_a.take(j), 1.0, gg[j], x[j], v[j], s)
             om[j] = np.maximum(om[j], at(_root_in_step(lambda s: at(s)[1], v[j], hh[j]))[0])
-        xp = np.maximum(x_new, 0.0)
         ended = x_new <= 0.0
-        if ll.any():  # F/m <= 0
-            ended |= ll & (kk * xp * np.sqrt(xp) + cc * xp ** aa * v_new <= 0.0)
+        if ll.any():  # F <= 0
+            ended |= ll & (law_a.force(x_new, v_new) <= 0.0)
         stuck = np.zeros_like(ended) if step < max_steps else ~ended
         if (gg > 0.0).any():  # the energy per unit mass below 0 (without gravity it cannot be)
-            stuck |= ~ended & (0.5 * v_new * v_new + 0.4 * kk * xp * xp * np.sqrt(xp) - gg * x_new < 0.0)
+            stuck |= ~ended & (0.5 * v_new * v_new + law_a.elastic_potential(x_new) - gg * x_new < 0.0)
         moved_out = ~ended & ~stuck & (v_new < 0.0) & (x_new <= SWITCH_FRACTION * om)
         done = ended | stuck | moved_out
         t_new = t + hh
@@ -229,7 +205,7 @@ def _phase_t(rows, start, par, tc, steps, overlap_max, out, problem):
             steps[alive[done]] += step
             keep = ~done
             alive, x, v, t, om = alive[keep], x_new[keep], v_new[keep], t_new[keep], om[keep]
-            p = [q[keep] for q in p]
+            p = [p[0].take(keep)] + [q[keep] for q in p[1:]]
         else:
             x, v, t = x_new, v_new, t_new
     if ends:  # located in t as accurate.py does, and e from there (free flight after F = 0 with limitForce)
@@ -244,7 +220,8 @@ def _phase_w(rows, x, v, t, par, v0, steps, out):
     step, then free flight.  Writes ``out = (e, leaves, t_end)`` and ``steps``; returns the rows that turned back
     (``x' >= 0``: not taken here)."""
     e, leaves, t_end = out
-    kk, cc, aa, gg, ll = (q[rows] for q in par)
+    per_mass, g, lf = par
+    law, gg, ll = per_mass.take(rows), g[rows], lf[rows]
     w0 = x ** 0.25
     h = -w0 / W_STEPS
     vv, tt = v.copy(), t.copy()
@@ -255,18 +232,19 @@ def _phase_w(rows, x, v, t, par, v0, steps, out):
     for i in range(W_STEPS):
         if not live.size:
             break
-        k_, c_, a_, g_, w0_, h_ = (p[live] for p in (kk, cc, aa, gg, w0, h))
+        law_l, g_, w0_, h_ = law.take(live), gg[live], w0[live], h[live]
         w_i = w0_ + i * h_
         w_next = np.zeros_like(w_i) if i + 1 == W_STEPS else w0_ + (i + 1) * h_
-        t_new, v_new = _rk4_w(k_, c_, a_, g_, w_i, tt[live], vv[live], w_next - w_i)
+        t_new, v_new = _rk4_w(law_l, g_, w_i, tt[live], vv[live], w_next - w_i)
         steps[rows[live]] += 1
         bad = ~(v_new < 0.0)  # turned back, or not finite: phase 3 cannot go on
-        cross = ~bad & ll[live] & (_force_w(k_, c_, a_, w_next, v_new) <= 0.0)
+        cross = ~bad & ll[live] & (law_l.force(w_next ** 4, v_new) <= 0.0)
         if cross.any():  # limitForce: F fell to 0 in this step
             j, r = np.flatnonzero(cross), live[cross]
-            at = lambda s: _rk4_w(k_[j], c_[j], a_[j], g_[j], w_i[j], tt[r], vv[r], -s)
-            s = _root_in_step(lambda s: _force_w(k_[j], c_[j], a_[j], w_i[j] - s, at(s)[1]),
-                              _force_w(k_[j], c_[j], a_[j], w_i[j], vv[r]), w_i[j] - w_next[j])
+            law_j = law_l.take(j)
+            at = lambda s: _rk4_w(law_j, g_[j], w_i[j], tt[r], vv[r], -s)
+            s = _root_in_step(lambda s: law_j.force((w_i[j] - s) ** 4, at(s)[1]),
+                              law_j.force(w_i[j] ** 4, vv[r]), w_i[j] - w_next[j])
             t_f[r], v_f[r] = at(s)
             x_f[r] = (w_i[j] - s) ** 4
             ended[r] = True

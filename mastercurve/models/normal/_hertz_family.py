@@ -1,4 +1,4 @@
-"""What ``model hertz`` and ``model hertz/stiffness`` share: the RK4 reference, stability, Pi_H and columns.
+"""What ``model hertz`` and ``model hertz/stiffness`` share: the reference (converged), stability, Pi_H and columns.
 
 Both give ``F = k_H x^(3/2) + c x^a x'`` (:mod:`mastercurve.physics.hertz`, eq 1);
 each law module derives ``k_hertz``, ``damping_hertz`` and ``damping_exponent``
