@@ -405,23 +405,42 @@ def per_case(constants):
     model thousands of times on the same cases.  An entry serves a call whose parameters are the same object
     (kept alive by the entry, so its ``id`` is not reused), whose radii have the same bytes and whose ``libm``
     mode (:func:`~mastercurve.physics.libm.using_numpy_ufuncs`) is the same: the same operations on the same
-    doubles, so the same values.  Its arrays are read-only, so a caller that changed one in place would fail,
+    doubles, so the same values.  Radii that are the same arrays as an entry's, and cannot change
+    (:func:`_unchangeable`), are found by identity, without comparing their bytes (the reference's lanes,
+    thousands of calls a round).  Its arrays are read-only, so a caller that changed one in place would fail,
     not change the next call's force."""
-    cache = {}
+    cache, same_arrays = {}, {}
 
     def cached(p, c):
-        key = (using_numpy_ufuncs(), id(p), c.wall, *(_bytes_of(x) for x in (c.radius_i, c.radius_j, c.radsum)))
+        mode = using_numpy_ufuncs()
+        radii = (c.radius_i, c.radius_j, c.radsum)
+        ident = (mode, id(p), c.wall, *map(id, radii))
+        hit = same_arrays.get(ident)
+        if hit is not None and hit[0] is p and all(a is b for a, b in zip(hit[1], radii)):
+            return hit[2]
+        key = (mode, id(p), c.wall, *(_bytes_of(x) for x in radii))
         hit = cache.get(key)
         if hit is not None and hit[0] is p:
-            return hit[1]
-        if len(cache) >= PER_CASE_CACHE_SIZE:
-            cache.clear()
-        values = {k: np.asarray(v) for k, v in constants(p, c).items()}
-        for v in values.values():
-            v.flags.writeable = False
-        cache[key] = (p, values)
+            values = hit[1]
+        else:
+            if len(cache) >= PER_CASE_CACHE_SIZE:
+                cache.clear()
+            values = {k: np.asarray(v) for k, v in constants(p, c).items()}
+            for v in values.values():
+                v.flags.writeable = False
+            cache[key] = (p, values)
+        if all(map(_unchangeable, radii)):  # the entry keeps the arrays alive: their ids are not reused
+            if len(same_arrays) >= PER_CASE_CACHE_SIZE:
+                same_arrays.clear()
+            same_arrays[ident] = (p, radii, values)
         return values
     return cached
+
+
+def _unchangeable(x):
+    """Whether ``x`` is an array whose values cannot change: read-only and owning its data (not a view of
+    another array, which could be written through)."""
+    return isinstance(x, np.ndarray) and not x.flags.writeable and x.base is None
 
 
 def _bytes_of(x):

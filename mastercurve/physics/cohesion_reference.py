@@ -208,6 +208,8 @@ class _Lanes:
                           bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
             params = type(first.params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in distinct])
                                           for f in first.params._fields)).take(lane_of)
+        for v in arrays.values():  # read-only: the cohesion kernel's per-case memo finds them by identity
+            v.flags.writeable = False
         self.a, self.params = arrays, params
         self.one = np.ones(len(imps))
 
@@ -341,10 +343,11 @@ def _locate(g0, q, direction):
     x = np.where(np.isfinite(x), x, 0.5)
     done = np.zeros(np.shape(g0), dtype=bool)  # a lane's bracket is frozen once it has converged: its own
     for _ in range(EVENT_ITERATIONS):          # iterations, whatever the other lanes of the call need
-        before = s * poly(x) < 0.0
+        g = poly(x)
+        before = s * g < 0.0
         lo, hi = np.where(before & ~done, x, lo), np.where(before | done, hi, x)
         with np.errstate(invalid="ignore", divide="ignore"):
-            x_new = x - poly(x) / slope(x)
+            x_new = x - g / slope(x)
         # done: the bracket is narrow, or Newton puts the root within half the tolerance of its far end
         done = done | (hi - lo <= EVENT_TOLERANCE) | (np.abs(x_new - hi) <= 0.5 * EVENT_TOLERANCE)
         if np.all(done):

@@ -93,13 +93,6 @@ def rolling_torque(model, wr, en, kn, kt, fn, deltan, reff, mass, radius, dt, sh
     return (m0, m1, m2), history
 
 
-def _maximum(a, b):
-    """``np.maximum`` of two floats (NaN if either is NaN)."""
-    if a != a or b != b:
-        return math.nan
-    return a if a > b else b  # np.maximum: the second of two equal values (0.0, -0.0)
-
-
 def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, friction, limit_force, gravity,
               rolling=None, every=None):
     """One case of ``wall_impact`` (see :func:`mastercurve.physics.verlet3d.wall_impact` for the sources).
@@ -111,6 +104,10 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
     ``every``: record the series every that many steps (None: no series).  Returns ``(x, v, w, shear, contact,
     slip, over, ratio, attractive, series)``, ``series`` a list of ``(x, f, v, omega)`` of steps 0, every, ...
     (or None).
+
+    The force of a step (``_wall_forces`` + ``_contact``) is written out in the step loop, not called: the setup's
+    force (``shearupdate = 0``) is the loop's pass at step 0, which integrates nothing.  A call per step, its
+    arguments and results, cost a third of the step.
     """
     x0, x1, x2 = x
     v0, v1, v2 = v
@@ -139,109 +136,131 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
     mgx = mgy = mgz = None
     if gravity is not None:
         mgx, mgy, mgz = mass * gravity[0], mass * gravity[1], mass * gravity[2]  # fix_gravity.cpp:344-346
-
-    def forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, shearupdate):
-        """``_wall_forces`` + ``_contact`` of one case: ``(f, t, shear, history, diag increments)``."""
-        pz = x2
-        gap = pz - 0.0 - radius if pz > 0.0 else 0.0 - pz - radius  # primitive_wall_definitions.h:135-140
-        touch = gap <= 0.0
-        deltan = -gap
-        dz = -(0.0 - pz)
-        r = radius - deltan
-        rinv = 1.0 / r if r != 0.0 else (math.inf if not math.copysign(1.0, r) < 0 else -math.inf)
-        en0, en1, en2 = -0.0 * rinv, -0.0 * rinv, dz * rinv
-        cr = radius - 0.5 * deltan
-        diag = None
-        if touch:
-            deltan_n = radius - r
-            vr0, vr1, vr2 = v0 - 0.0, v1 - 0.0, v2 - 0.0
-            vn = vr0 * en0 + vr1 * en1 + vr2 * en2  # _dot
-            vt0, vt1, vt2 = vr0 - vn * en0, vr1 - vn * en1, vr2 - vn * en2
-            wr0, wr1, wr2 = (cr * w0) * rinv, (cr * w1) * rinv, (cr * w2) * rinv
-            vtr0 = vt0 - (dz * wr1 - -0.0 * wr2)  # _cross_sub with d = (-0.0, -0.0, dz)
-            vtr1 = vt1 - (-0.0 * wr2 - dz * wr0)
-            vtr2 = vt2 - (-0.0 * wr0 - -0.0 * wr1)
-            if hertz is not None:  # hertz_coefficients_scalar written out, its constant factors taken once
-                sqrtval = math.sqrt(reff * deltan_n)
-                kn_ = kn43 * sqrtval
-                gamman_ = gn_factor * math.sqrt((sn2 * sqrtval) * meff)
-                st = st8 * sqrtval
-                kt_ = st
-                gammat_ = gt_factor * math.sqrt(st * meff) if tangential_damping else 0.0
-            elif consts is None:
-                kn_, kt_, gamman_, gammat_ = at_overlap(*material, reff, meff, deltan_n)
-            else:
-                kn_, kt_, gamman_, gammat_ = kn, kt, gamman, gammat
-            fn = kn_ * deltan_n - gamman_ * vn  # normal_force.spring_dashpot_force
-            if limit_force and fn < 0.0:
-                fn = 0.0
-            fn_roll = fn
-            if shearupdate:
-                s0, s1, s2 = s0 + vtr0 * dt, s1 + vtr1 * dt, s2 + vtr2 * dt
-                rsht = s0 * en0 + s1 * en1 + s2 * en2
-                s0, s1, s2 = s0 - rsht * en0, s1 - rsht * en1, s2 - rsht * en2
-            shrmag = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
-            ft0, ft1, ft2 = -(kt_ * s0), -(kt_ * s1), -(kt_ * s2)
-            ft_shear = kt_ * shrmag
-            limit = friction * abs(fn)
-            slip = ft_shear > limit
-            if slip:  # then ft_shear > 0: shrmag != 0 and kt != 0
-                ratio = limit / ft_shear
-                ft0, ft1, ft2 = ft0 * ratio, ft1 * ratio, ft2 * ratio
-                if shearupdate:
-                    s0, s1, s2 = -ft0 / kt_, -ft1 / kt_, -ft2 / kt_
-            else:
-                ft0, ft1, ft2 = ft0 - gammat_ * vtr0, ft1 - gammat_ * vtr1, ft2 - gammat_ * vtr2
-            if shearupdate:
-                ftmag = math.sqrt(ft0 * ft0 + ft1 * ft1 + ft2 * ft2)
-                if limit > 0.0:
-                    rr = ftmag / limit
-                else:
-                    rr = math.inf if ftmag > 0.0 else 0.0
-                diag = (slip, (not slip) and ftmag > limit, rr, ftmag * dt if fn < 0.0 else 0.0)
-        else:
-            fn = 0.0
-            ft0 = ft1 = ft2 = 0.0
-        tor0 = en1 * ft2 - en2 * ft1
-        tor1 = en2 * ft0 - en0 * ft2
-        tor2 = en0 * ft1 - en1 * ft0
-        ncr = -cr
-        t0, t1, t2 = ncr * tor0, ncr * tor1, ncr * tor2
-        if epsd2 and touch:  # rolling_torque of epsd2 written out (the same operations in the same order)
-            if roll_torsion:
-                q0, q1, q2 = wr0, wr1, wr2
-            else:
-                d = wr0 * en0 + wr1 * en1 + wr2 * en2
-                q0, q1, q2 = wr0 - en0 * d, wr1 - en1 * d, wr2 - en2 * d
-            step_r = dt * (kt_ * reff_r * reff_r)
-            m0, m1, m2 = hist[0] + q0 * step_r, hist[1] + q1 * step_r, hist[2] + q2 * step_r
-            mag = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
-            cap = abs(fn_roll) * reff_r * roll_mu
-            if mag > cap:
-                scale = cap / mag
-                m0, m1, m2 = m0 * scale, m1 * scale, m2 * scale
-            if shearupdate:
-                hist = (m0, m1, m2)
-            t0, t1, t2 = t0 - m0, t1 - m1, t2 - m2
-        elif rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
-            m, hist = rolling_torque(rolling, (wr0, wr1, wr2), (en0, en1, en2), kn_, kt_, fn_roll, deltan_n, reff_r,
-                                     mass, radius, dt, shearupdate, hist)
-            t0, t1, t2 = t0 - m[0], t1 - m[1], t2 - m[2]
-        f0, f1, f2 = (0.0 + fn * en0) + ft0, (0.0 + fn * en1) + ft1, (0.0 + fn * en2) + ft2
-        if mgx is not None:
-            f0, f1, f2 = f0 + mgx, f1 + mgy, f2 + mgz
-        return f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag
-
     reff_r = radius  # the rolling models' reff on a wall
     epsd2 = rolling is not None and rolling[0] == "epsd2"
     if epsd2:
         roll_mu, roll_torsion = rolling[1], rolling[4]
-    f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, _ = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist, False)
+    sqrt, copysign, inf = math.sqrt, math.copysign, math.inf
     series = None
-    if every is not None:  # step 0: the setup's force at the start state
-        series = [((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2))]
     flying = above = False
-    for step in range(1, n_steps + 1):
+    shearupdate = False  # the setup's pass (step 0)
+    step = 0
+    while True:
+        if not flying:  # _wall_forces + _contact of the case
+            pz = x2
+            gap = pz - 0.0 - radius if pz > 0.0 else 0.0 - pz - radius  # primitive_wall_definitions.h:135-140
+            touch = gap <= 0.0
+            deltan = -gap
+            dz = -(0.0 - pz)
+            r = radius - deltan
+            rinv = 1.0 / r if r != 0.0 else (inf if not copysign(1.0, r) < 0 else -inf)
+            en0 = en1 = -0.0 * rinv
+            en2 = dz * rinv
+            cr = radius - 0.5 * deltan
+            if touch:
+                deltan_n = radius - r
+                vr0, vr1, vr2 = v0 - 0.0, v1 - 0.0, v2 - 0.0
+                vn = vr0 * en0 + vr1 * en1 + vr2 * en2  # _dot
+                vt0, vt1, vt2 = vr0 - vn * en0, vr1 - vn * en1, vr2 - vn * en2
+                wr0, wr1, wr2 = (cr * w0) * rinv, (cr * w1) * rinv, (cr * w2) * rinv
+                vtr0 = vt0 - (dz * wr1 - -0.0 * wr2)  # _cross_sub with d = (-0.0, -0.0, dz)
+                vtr1 = vt1 - (-0.0 * wr2 - dz * wr0)
+                vtr2 = vt2 - (-0.0 * wr0 - -0.0 * wr1)
+                if hertz is not None:  # hertz_coefficients_scalar written out, its constant factors taken once
+                    sqrtval = sqrt(reff * deltan_n)
+                    kn_ = kn43 * sqrtval
+                    gamman_ = gn_factor * sqrt((sn2 * sqrtval) * meff)
+                    st = st8 * sqrtval
+                    kt_ = st
+                    gammat_ = gt_factor * sqrt(st * meff) if tangential_damping else 0.0
+                elif consts is None:
+                    kn_, kt_, gamman_, gammat_ = at_overlap(*material, reff, meff, deltan_n)
+                else:
+                    kn_, kt_, gamman_, gammat_ = kn, kt, gamman, gammat
+                fn = kn_ * deltan_n - gamman_ * vn  # normal_force.spring_dashpot_force
+                if limit_force and fn < 0.0:
+                    fn = 0.0
+                fn_roll = fn
+                if shearupdate:
+                    s0, s1, s2 = s0 + vtr0 * dt, s1 + vtr1 * dt, s2 + vtr2 * dt
+                    rsht = s0 * en0 + s1 * en1 + s2 * en2
+                    s0, s1, s2 = s0 - rsht * en0, s1 - rsht * en1, s2 - rsht * en2
+                shrmag = sqrt(s0 * s0 + s1 * s1 + s2 * s2)
+                ft0, ft1, ft2 = -(kt_ * s0), -(kt_ * s1), -(kt_ * s2)
+                ft_shear = kt_ * shrmag
+                limit = friction * abs(fn)
+                slip = ft_shear > limit
+                if slip:  # then ft_shear > 0: shrmag != 0 and kt != 0
+                    ratio = limit / ft_shear
+                    ft0, ft1, ft2 = ft0 * ratio, ft1 * ratio, ft2 * ratio
+                    if shearupdate:
+                        s0, s1, s2 = -ft0 / kt_, -ft1 / kt_, -ft2 / kt_
+                else:
+                    ft0, ft1, ft2 = ft0 - gammat_ * vtr0, ft1 - gammat_ * vtr1, ft2 - gammat_ * vtr2
+                if shearupdate:  # the diagnostics of a step in contact
+                    ftmag = sqrt(ft0 * ft0 + ft1 * ft1 + ft2 * ft2)
+                    if limit > 0.0:
+                        rr = ftmag / limit
+                    else:
+                        rr = inf if ftmag > 0.0 else 0.0
+                    contact += 1
+                    slip_steps += slip
+                    over += (not slip) and ftmag > limit
+                    # np.maximum(ratio_max, rr): NaN if either is NaN, else the second of two equal values
+                    ratio_max = math.nan if (ratio_max != ratio_max or rr != rr) else (
+                        ratio_max if ratio_max > rr else rr)
+                    attractive += ftmag * dt if fn < 0.0 else 0.0
+            else:
+                fn = 0.0
+                ft0 = ft1 = ft2 = 0.0
+            tor0 = en1 * ft2 - en2 * ft1
+            tor1 = en2 * ft0 - en0 * ft2
+            tor2 = en0 * ft1 - en1 * ft0
+            ncr = -cr
+            t0, t1, t2 = ncr * tor0, ncr * tor1, ncr * tor2
+            if epsd2 and touch:  # rolling_torque of epsd2 written out (the same operations in the same order)
+                if roll_torsion:
+                    q0, q1, q2 = wr0, wr1, wr2
+                else:
+                    d = wr0 * en0 + wr1 * en1 + wr2 * en2
+                    q0, q1, q2 = wr0 - en0 * d, wr1 - en1 * d, wr2 - en2 * d
+                step_r = dt * (kt_ * reff_r * reff_r)
+                m0, m1, m2 = hist[0] + q0 * step_r, hist[1] + q1 * step_r, hist[2] + q2 * step_r
+                mag = sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+                cap = abs(fn_roll) * reff_r * roll_mu
+                if mag > cap:
+                    scale = cap / mag
+                    m0, m1, m2 = m0 * scale, m1 * scale, m2 * scale
+                if shearupdate:
+                    hist = (m0, m1, m2)
+                t0, t1, t2 = t0 - m0, t1 - m1, t2 - m2
+            elif rolling is not None and touch:  # after the tangential model; out of contact M = 0 (t - 0.0 = t)
+                m, hist = rolling_torque(rolling, (wr0, wr1, wr2), (en0, en1, en2), kn_, kt_, fn_roll, deltan_n,
+                                         reff_r, mass, radius, dt, shearupdate, hist)
+                t0, t1, t2 = t0 - m[0], t1 - m[1], t2 - m[2]
+            f0, f1, f2 = (0.0 + fn * en0) + ft0, (0.0 + fn * en1) + ft1, (0.0 + fn * en2) + ft2
+            if mgx is not None:
+                f0, f1, f2 = f0 + mgx, f1 + mgy, f2 + mgz
+            if shearupdate and not touch:
+                # out of contact the force is 0.0 (+ m g) and the torque zeros whose signs follow en, i.e. the
+                # side of the plane; spring, rolling history and diagnostics stay: nothing to recompute until the
+                # sphere touches or crosses z = 0
+                flying, above = True, x2 > 0.0
+        if shearupdate:
+            v0 += dtfm * f0  # final_integrate
+            v1 += dtfm * f1
+            v2 += dtfm * f2
+            w0 += dtirot * t0
+            w1 += dtirot * t1
+            w2 += dtirot * t2
+            if series is not None and step % every == 0:
+                series.append(((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2)))
+        elif every is not None:  # step 0: the setup's force at the start state
+            series = [((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2))]
+        if step >= n_steps:
+            break
+        step += 1
+        shearupdate = True
         v0 += dtfm * f0  # initial_integrate
         v1 += dtfm * f1
         v2 += dtfm * f2
@@ -251,30 +270,8 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
         w0 += dtirot * t0
         w1 += dtirot * t1
         w2 += dtirot * t2
-        if flying:  # still out of contact, on the same side of the plane: the same f and t (see below)
+        if flying:  # still out of contact, on the same side of the plane: the same f and t (see above)
             gap = x2 - 0.0 - radius if x2 > 0.0 else 0.0 - x2 - radius
             flying = gap > 0.0 and (x2 > 0.0) == above
-        if not flying:
-            f0, f1, f2, t0, t1, t2, s0, s1, s2, hist, diag = forces(x2, v0, v1, v2, w0, w1, w2, s0, s1, s2, hist,
-                                                                    True)
-            if diag is not None:
-                contact += 1
-                slip_steps += diag[0]
-                over += diag[1]
-                ratio_max = _maximum(ratio_max, diag[2])
-                attractive += diag[3]
-            else:
-                # out of contact the force is 0.0 (+ m g) and the torque zeros whose signs follow en, i.e. the
-                # side of the plane; spring, rolling history and diagnostics stay: nothing to recompute until the
-                # sphere touches or crosses z = 0
-                flying, above = True, x2 > 0.0
-        v0 += dtfm * f0  # final_integrate
-        v1 += dtfm * f1
-        v2 += dtfm * f2
-        w0 += dtirot * t0
-        w1 += dtirot * t1
-        w2 += dtirot * t2
-        if series is not None and step % every == 0:
-            series.append(((x0, x1, x2), (f0, f1, f2), (v0, v1, v2), (w0, w1, w2)))
     return ((x0, x1, x2), (v0, v1, v2), (w0, w1, w2), (s0, s1, s2), contact, slip_steps, over, ratio_max,
             attractive, series)
