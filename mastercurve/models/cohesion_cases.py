@@ -89,19 +89,14 @@ def pair_replica(rows):
     """Final ``(x_i, vx_i, x_j, vx_j)`` of each head-on pair from the 3-D replica.  Sphere i at ``x = 0``
     moves at ``impact_speed`` towards sphere j at rest at ``x = R_i + R_j + gap0``."""
     mat = material_3d(rows)
-    n = len(rows)
     ri, rj = 0.5 * column(rows, "diameter"), 0.5 * column(rows, "diameter_j")
     mi = sphere_mass_kg(column(rows, "rho"), column(rows, "diameter"))
     mj = sphere_mass_kg(column(rows, "rho_j"), column(rows, "diameter_j"))
-    zeros = np.zeros((n, 3))
-    xj = zeros.copy()
-    xj[:, 0] = ri + rj + column(rows, "gap0")
-    vi = zeros.copy()
-    vi[:, 0] = column(rows, "impact_speed")
-    si, sj = verlet3d.sphere_impact(mat, ri, mi, zeros, vi, zeros, rj, mj, xj, zeros, zeros, column(rows, "dt"),
-                                    rows["n_steps"].to_numpy(dtype=np.int64))
-    return pd.DataFrame({"x_i": si.x_m[:, 0], "vx_i": si.v_m_per_s[:, 0], "x_j": sj.x_m[:, 0],
-                         "vx_j": sj.v_m_per_s[:, 0]})
+    # sphere_impact's x components on the line of centres (the same doubles, a quarter of its cost)
+    xi, vxi, xj, vxj = verlet3d.head_on_impact(mat, ri, mi, 0.0, column(rows, "impact_speed"), rj, mj,
+                                               ri + rj + column(rows, "gap0"), 0.0, column(rows, "dt"),
+                                               rows["n_steps"].to_numpy(dtype=np.int64))
+    return pd.DataFrame({"x_i": xi, "vx_i": vxi, "x_j": xj, "vx_j": vxj})
 
 
 def wall_friction_replica(rows):

@@ -659,6 +659,121 @@ def _pair_forces(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbo
     return (force, force_j), (ti, tj)
 
 
+def head_on_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m, mass_j_kg, x0_j_m,
+                   v0_j_m_per_s, dt_s, n_steps):
+    """:func:`sphere_impact` of head-on pairs on the ``x`` axis, without spin, rolling model or textbook option:
+    the final ``(x_i, vx_i, x_j, vx_j)`` of each case (arrays of shape ``(n,)``; the start positions and
+    velocities are the ``x`` components, the others zero).
+
+    The same step loop (:func:`_run`, its flights and chunks) with the force of :func:`_pair_forces_on_line`:
+    the ``x`` components of :func:`_pair_forces` alone, the others and the torques left at zero.  On the line
+    of centres every ``y`` and ``z`` component of ``sphere_impact`` (the offsets, velocities, spins, shear and
+    forces) stays a zero, and what it adds to an ``x`` component is a zero too, so the ``x`` components are the
+    same doubles (``tests/unit/test_verlet3d_flight.py`` compares both on pairs with and without cohesion, the
+    e2e tests compare with LIGGGHTS).  A step costs a quarter of ``sphere_impact``'s on one case (it is the
+    cost of its NumPy calls, not of their arithmetic).
+    """
+    n = int(np.prod(np.broadcast_shapes(*(np.shape(a) for a in (
+        radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, dt_s, n_steps)))))
+    ri, rj, mi, mj, dt = (_arr(a, n).copy() for a in (radius_i_m, radius_j_m, mass_i_kg, mass_j_kg, dt_s))
+    xs, vs = [], []
+    for x0, v0 in ((x0_i_m, v0_i_m_per_s), (x0_j_m, v0_j_m_per_s)):
+        x, v = np.zeros((n, 3)), np.zeros((n, 3))
+        x[:, 0], v[:, 0] = _arr(x0, n), _arr(v0, n)
+        xs.append(x)
+        vs.append(v)
+    steps = _cases(n_steps, n)
+    lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
+    consts = _constants(lw, ri * rj / (ri + rj), mi * mj / (mi + mj))  # as sphere_impact
+    si, sj = _run(xs, vs, [np.zeros((n, 3)), np.zeros((n, 3))], [ri, rj], [mi, mj], dt, steps, lw, consts, None,
+                  frozenset(), pair=True, pair_forces=_pair_forces_on_line)
+    return si.x_m[:, 0], si.v_m_per_s[:, 0], sj.x_m[:, 0], sj.v_m_per_s[:, 0]
+
+
+def _on_line(x):
+    """The 3-vectors ``(x, 0.0, 0.0)`` of the components ``x`` (shape ``(n,)``)."""
+    out = np.zeros((x.shape[0], 3))
+    out[:, 0] = x
+    return out
+
+
+def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbook, diag, rolling=None):
+    """The ``x`` components of :func:`_pair_forces` (and :func:`_contact`) for pairs on the ``x`` axis without
+    spin (:func:`head_on_impact`), the same operations on them; the cohesion model's calls
+    (``Cohesion3D.touching``, ``close``) get the 3-vectors with zero ``y`` and ``z``.  Where ``_pair_forces``
+    adds a product with a ``y`` or ``z`` component (a zero) to an ``x`` term, the term is taken alone: ``a + 0``
+    is ``a``.  Returns the forces with zero ``y``, ``z`` and zero torques; the diagnostics are not kept."""
+    (xi, xj), (vi, vj), (ri, rj), (mi, mj) = xs, vs, rs, ms
+    dx = xi[:, 0] - xj[:, 0]
+    rsq = dx * dx
+    radsum = ri + rj
+    touch = rsq < radsum * radsum
+    r = np.sqrt(rsq)
+    rinv = 1.0 / r
+    en = dx * rinv
+    meff = mi * mj / (mi + mj)
+    reff = ri * rj / (ri + rj)
+    deltan = radsum - r  # surface_model_default.h:167
+    cri = ri - 0.5 * deltan
+    crj = rj - 0.5 * deltan
+    vr = vi[:, 0] - vj[:, 0]
+    geometry = _cohesion_geometry(law, False, ri, rj, radsum, r)
+    s = shear[:, 0]
+    line = _on_line  # an x component as a 3-vector
+    if APART_SHORTCUT and not touch.any():  # _contact_apart
+        force = (0.0 + 0.0 * en) + 0.0
+        shear[:, 0] = 0.0
+    else:  # _contact
+        deltan_n = np.where(touch, deltan, 0.0)
+        vn = vr * en
+        vtr = vr - vn * en  # vt, and vtr = vt - (d x wr) with d and wr zero but in x
+        if consts is not None:
+            kn, kt, gamman, gammat = consts
+        else:
+            kn, kt, gamman, gammat = law.kernel.at_overlap(law, reff, meff, deltan_n)
+        fn = spring_dashpot_force(kn, gamman, deltan_n, vn)
+        fn = np.where(law.limit_force & (fn < 0.0), 0.0, fn)
+        fn_cap, coh = fn, None
+        if law.cohesion is not None:
+            fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, line(en), line(vtr), touch, cri, crj)
+        mu = law.friction
+        if shearupdate:
+            s = s + vtr * dt
+            rsht = s * en
+            s = s - rsht * en
+        shrmag = np.sqrt(s * s)
+        ft = -(kt * s)
+        ft_shear = kt * shrmag
+        limit = mu * np.abs(fn_cap)
+        slip = (ft_shear > limit) & touch
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ratio = np.where(shrmag != 0.0, limit / ft_shear, 0.0)
+        ft_slip = np.where(shrmag != 0.0, ft * ratio, 0.0)
+        if shearupdate:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                reset = -ft_slip / kt
+            s = np.where(slip, reset, s)
+        ft_stick = ft - gammat * vtr
+        ft = np.where(slip, ft_slip, ft_stick)
+        ft = np.where(touch, ft, 0.0)
+        fn = np.where(touch, fn, 0.0)
+        force = (0.0 + fn * en) + ft
+        if coh is not None:
+            force = ((0.0 + fn * en) + np.where(touch, coh[0][:, 0], 0.0)) + ft
+        shear[:, 0] = np.where(touch, s, 0.0)
+    force_j = -force
+    if law.cohesion is not None:
+        cdf = law.cohesion.cdf
+        window = ~touch & (rsq < cdf * cdf * radsum * radsum) & (law.cohesion.kernel.close is not None)  # :224, 414
+        zero = np.zeros((dx.size, 3))
+        f_close, _, _ = law.cohesion.close(geometry, line(en), line(dx), rinv, line(vr), zero, zero, window, touch,
+                                           False)
+        force = np.where(window, 0.0 + f_close[:, 0], force)
+        force_j = np.where(window, 0.0 - f_close[:, 0], force_j)
+    zero = np.zeros((dx.size, 3))
+    return (line(force), line(force_j)), (zero, zero)
+
+
 def gravity_acceleration(magnitude_m_per_s2, direction=(0.0, 0.0, -1.0)):
     """``fix gravity g vector x y z``'s acceleration (``fix_gravity.cpp:377-397``: ``g * dir / |dir|``), or None.
 
@@ -778,7 +893,8 @@ def _fly(s, pair, budget=_FLIGHT_BUDGET):
     return advanced
 
 
-def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=False, rolling=None, every=1):
+def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=False, rolling=None, every=1,
+         pair_forces=None):
     n = steps.size
     k_spheres = len(xs)
     series = None
@@ -797,8 +913,8 @@ def _run(xs, vs, ws, rs, ms, dt, steps, law, consts, g, textbook, pair, record=F
 
     def forces(xs_, vs_, ws_, shear_, rs_, ms_, law_, consts_, dt_, shearupdate, diag_, rolling_, g_=None):
         if pair:
-            f, t = _pair_forces(law_, consts_, xs_, vs_, ws_, shear_, rs_, ms_, shearupdate, dt_, textbook, diag_,
-                                rolling_)
+            f, t = (pair_forces or _pair_forces)(law_, consts_, xs_, vs_, ws_, shear_, rs_, ms_, shearupdate, dt_,
+                                                 textbook, diag_, rolling_)
             return list(f), list(t)
         f, t = _wall_forces(law_, consts_, xs_[0], vs_[0], ws_[0], shear_, rs_[0], ms_[0], shearupdate, dt_,
                             textbook, diag_, rolling_)

@@ -168,3 +168,44 @@ def test_steps_with_no_case_touching_give_the_full_contact_call(monkeypatch, nam
     assert len(calls) > 100  # the shortcut was taken (recorded runs step every flight: many apart steps)
     for a, b in zip([shortcut] if wall else shortcut, [full] if wall else full):
         assert_same_states(a, b)
+
+
+def _head_on_cases(n_steps):
+    """Head-on pairs on the x axis, no spin: from inside the capillary window and from outside it, slow (trapped
+    by a bridge or by sjkr) and fast (rupture, then out of the window), unequal spheres and a pair that meets at
+    3 m/s; ``(n, args of head_on_impact, the same as 3-vectors for sphere_impact)``."""
+    speed = np.array([0.05, 0.2, 1.0, 2.0, 3.0, 0.5, 0.002])
+    gap0 = np.array([0.5e-4, 0.5e-4, 0.5e-4, 3.0e-4, 1.0e-6, 1.0e-6, 1.0e-6])
+    rj = np.array([R, R, 0.7 * R, R, 1.3 * R, R, R])
+    mj = sphere_mass_kg(RHO, 2.0 * rj)
+    n = speed.size
+    xj = R + rj + gap0
+    steps = n_steps + 100 * np.arange(n)
+    line = (lambda a: np.column_stack([a, np.zeros(n), np.zeros(n)]))
+    zero = np.zeros((n, 3))
+    return n, (R, M, 0.0, speed, rj, mj, xj, 0.0, 5.0e-7, steps), \
+        (R, M, zero, line(speed), zero, rj, mj, line(xj), zero, zero, 5.0e-7, steps)
+
+
+@pytest.mark.parametrize("limit_force,mu", [(False, 0.3), (True, 0.0)])
+@pytest.mark.parametrize("name", [None, *KERNELS])
+@pytest.mark.parametrize("model", ["hooke", "hertz"])
+def test_head_on_pairs_on_the_line_give_the_3d_replica(model, name, limit_force, mu):
+    """verlet3d.head_on_impact (the x components of _pair_forces alone) against sphere_impact on the same head-on
+    pairs, without and with every cohesion model, on hooke and hertz: the final x and vx of both spheres to the
+    last bit, signs of zeros included (tolerance 0).  The pairs meet, some leave, some are held together (by a
+    bridge, or by sjkr2 on hertz), bridges break and the spheres fly apart."""
+    n, line_args, args = _head_on_cases(4000)
+    plain = V.material_coefficients(replica_kernel(model), Y, NU, Y, NU, np.full(n, 0.5), mu,
+                                    char_vel_m_per_s=1.0, limit_force=limit_force)
+    law = plain if name is None else plain._replace(cohesion=C.Cohesion3D(KERNELS[name], _params(name, n)))
+    si, sj = V.sphere_impact(law, *args)
+    xi, vi, xj, vj = V.head_on_impact(law, *line_args)
+    for got, want in ((xi, si.x_m[:, 0]), (vi, si.v_m_per_s[:, 0]), (xj, sj.x_m[:, 0]), (vj, sj.v_m_per_s[:, 0])):
+        np.testing.assert_array_equal(np.signbit(got), np.signbit(want))
+        np.testing.assert_array_equal(got, want)
+    assert (si.contact_steps > 0).all() and (vj > vi).any()  # every pair met; some leave
+    if name is not None:  # the model acted: the outcome is not the one without it
+        assert not np.array_equal(vj, V.head_on_impact(plain, *line_args)[3])
+        if name in ("easo", "washino") or (name == "sjkr2" and model == "hertz"):
+            assert (np.abs(vj - vi) < 1e-3).any()  # held together
