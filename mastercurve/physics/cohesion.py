@@ -797,6 +797,21 @@ class Cohesion3D:
         return np.where(acting[:, None], force, 0.0), np.where(acting[:, None], ti, 0.0), \
             np.where(acting[:, None], tj, 0.0)
 
+    def close_on_line(self, contact, en, vr, window):
+        """The ``x`` component of :meth:`close`'s force on sphere i for pairs on the ``x`` axis without spin
+        (:func:`mastercurve.physics.verlet3d.head_on_impact`; ``en``, ``vr``: the ``x`` components): the same
+        operations on it, the ``y`` and ``z`` terms (zeros) left out and no torque; updates the bridge history."""
+        if self.kernel.close is None or (EMPTY_WINDOW_SHORTCUT and not window.any()):  # zeros, the history kept
+            return np.zeros_like(en)
+        vn = vr * en
+        vtr = vr - vn * en  # vt, and vtr = vt - (d x wr) with d and wr zero but in x
+        with np.errstate(invalid="ignore", divide="ignore"):
+            c = self.kernel.close(self.params, contact._replace(vn=vn), self.bridge)
+        acting = window & c.acting
+        force = np.where(acting, c.fn, 0.0) * en + np.where(acting, c.ft_per_vtr, 0.0) * vtr
+        self.bridge = np.where(window, c.bridge, self.bridge)
+        return np.where(acting, force, 0.0)
+
 
 def hertz_sjkr2_resting_overlap_m(youngs_eff_Pa, radius_eff_m, cohesion_stiffness_N_per_m):
     """The resting overlap of ``model hertz`` with ``sjkr2`` (no gravity): ``4/3 Y* sqrt(R) d^(3/2) = kc d``,

@@ -699,8 +699,9 @@ def _on_line(x):
 
 def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt, textbook, diag, rolling=None):
     """The ``x`` components of :func:`_pair_forces` (and :func:`_contact`) for pairs on the ``x`` axis without
-    spin (:func:`head_on_impact`), the same operations on them; the cohesion model's calls
-    (``Cohesion3D.touching``, ``close``) get the 3-vectors with zero ``y`` and ``z``.  Where ``_pair_forces``
+    spin (:func:`head_on_impact`), the same operations on them; the cohesion model's touching call
+    (``Cohesion3D.touching``) gets the 3-vectors with zero ``y`` and ``z``, its close path is
+    ``Cohesion3D.close_on_line``.  Where ``_pair_forces``
     adds a product with a ``y`` or ``z`` component (a zero) to an ``x`` term, the term is taken alone: ``a + 0``
     is ``a``.  Returns the forces with zero ``y``, ``z`` and zero torques; the diagnostics are not kept."""
     (xi, xj), (vi, vj), (ri, rj), (mi, mj) = xs, vs, rs, ms
@@ -765,11 +766,9 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
     if law.cohesion is not None:
         cdf = law.cohesion.cdf
         window = ~touch & (rsq < cdf * cdf * radsum * radsum) & (law.cohesion.kernel.close is not None)  # :224, 414
-        zero = np.zeros((dx.size, 3))
-        f_close, _, _ = law.cohesion.close(geometry, line(en), line(dx), rinv, line(vr), zero, zero, window, touch,
-                                           False)
-        force = np.where(window, 0.0 + f_close[:, 0], force)
-        force_j = np.where(window, 0.0 - f_close[:, 0], force_j)
+        f_close = law.cohesion.close_on_line(geometry, en, vr, window)
+        force = np.where(window, 0.0 + f_close, force)
+        force_j = np.where(window, 0.0 - f_close, force_j)
     zero = np.zeros((dx.size, 3))
     return (line(force), line(force_j)), (zero, zero)
 
