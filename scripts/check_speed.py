@@ -5,10 +5,16 @@
 For every deck (default: ``tests/fixtures/decks/*.in``) it runs
 :func:`mastercurve.check.deck.check_deck` in this process (the interpreter and
 its imports are not counted: one warm-up run first, then the minimum of
-``--repeats`` runs, each with LIGGGHTS) and prints: the total, LIGGGHTS' process
-time (``liggghts_s`` of the report's ``timing``), the time outside LIGGGHTS, its
-split (references, replicas, planning, rest) and whether it is within the goal
-of ``GOAL_OUTSIDE_S``.  ``--before CHECKOUT`` also times the same call of another
+``--repeats`` runs, each with LIGGGHTS), as ``check`` runs (``total``: the work
+that needs no LIGGGHTS result done while LIGGGHTS runs) and with that work done
+after LIGGGHTS (``seq``, ``mastercurve.io.runner.CONCURRENT`` off), the two
+alternating.  It prints both totals, LIGGGHTS' process time alone (``liggghts_s``
+of the sequential run: beside a busy Python LIGGGHTS may run slower on a shared
+machine, and that would be counted as LIGGGHTS' time), the time outside LIGGGHTS
+(``total`` minus that), the sequential run's split (references, replicas,
+planning, rest), the concurrent run's ``concurrent_s`` (the seconds of that work
+done while LIGGGHTS ran) and whether the time outside is within the goal of
+``GOAL_OUTSIDE_S``.  ``--before CHECKOUT`` also times the same call of another
 checkout (its ``.venv/bin/python``: e.g. ``/work/main`` before a change) in the
 same way; its LIGGGHTS work is the same (same plans), so its time outside
 LIGGGHTS is given as its total minus this run's ``liggghts_s``; a warning says so if
@@ -26,6 +32,7 @@ import time
 from pathlib import Path
 
 from mastercurve.check.deck import check_deck
+from mastercurve.io import runner
 from mastercurve.check.report import TIMING_PARTS
 
 REPO = Path(__file__).resolve().parents[1]
@@ -44,16 +51,24 @@ print(best)
 
 
 def measure(deck, repeats):
-    """``(total_s, timing)`` of the fastest of ``repeats`` checks of ``deck`` after one warm-up."""
+    """``(total_s, timing, sequential_total_s, sequential_timing)``: the fastest of ``repeats`` checks of
+    ``deck`` after one warm-up, with the work that needs no LIGGGHTS result done while LIGGGHTS runs (as
+    ``check`` does) and done after it (``runner.CONCURRENT`` off: LIGGGHTS' process time alone, the Python
+    parts without a LIGGGHTS beside them), the two runs alternating."""
     check_deck(deck)
-    best = None
+    best = {True: None, False: None}
     for _ in range(repeats):
-        start = time.perf_counter()
-        report = check_deck(deck)
-        total = time.perf_counter() - start
-        if best is None or total < best[0]:
-            best = (total, report.timing)
-    return best
+        for concurrent in (False, True):
+            runner.CONCURRENT = concurrent
+            try:
+                start = time.perf_counter()
+                report = check_deck(deck)
+                total = time.perf_counter() - start
+            finally:
+                runner.CONCURRENT = True
+            if best[concurrent] is None or total < best[concurrent][0]:
+                best[concurrent] = (total, report.timing)
+    return (*best[True], *best[False])
 
 
 def measure_before(checkout, deck, repeats):
@@ -81,9 +96,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
     decks = [Path(d) for d in args.decks] or sorted(DECKS.glob("*.in"))
     rows = []
-    head = (f"{'deck':<22} {'total':>7} {'LIGGGHTS':>8} {'outside':>7} " + " ".join(
-        f"{p[:-2]:>10}" for p in TIMING_PARTS[1:]) + f" {'rest':>6}  goal" + ("  before  outside  speed-up"
-                                                                              if args.before else ""))
+    head = (f"{'deck':<22} {'total':>7} {'seq':>6} {'LIGGGHTS':>8} {'outside':>7} " + " ".join(
+        f"{p[:-2]:>10}" for p in TIMING_PARTS[1:]) + f" {'rest':>6} {'overlap':>7}  goal"
+        + ("  before  outside  speed-up" if args.before else ""))
     if args.before:
         other = interpreter_of(args.before)
         if other != sys.version:  # here Debian's python3 ran these checks 10-25 % faster than a pyenv build
@@ -91,17 +106,19 @@ def main(argv=None):
                   "compare the interpreters too", flush=True)
     print(head)
     for deck in decks:
-        total, timing = measure(deck, args.repeats)
-        outside = total - timing["liggghts_s"]
-        row = {"deck": deck.name, "total_s": total, **timing, "outside_liggghts_s": outside,
+        total, timing, total_seq, timing_seq = measure(deck, args.repeats)
+        liggghts = timing_seq["liggghts_s"]  # LIGGGHTS' process alone (beside Python it may run slower)
+        outside = total - liggghts
+        row = {"deck": deck.name, "total_s": total, "sequential_total_s": total_seq, **timing_seq,
+               "concurrent_s": timing["concurrent_s"], "outside_liggghts_s": outside,
                "within_goal": outside <= GOAL_OUTSIDE_S}
-        line = (f"{deck.name:<22} {total:7.3f} {timing['liggghts_s']:8.3f} {outside:7.3f} " + " ".join(
-            f"{timing[p]:10.3f}" for p in TIMING_PARTS[1:]) + f" {timing['rest_s']:6.3f}  "
-            + ("ok  " if row["within_goal"] else "OVER"))
+        line = (f"{deck.name:<22} {total:7.3f} {total_seq:6.3f} {liggghts:8.3f} {outside:7.3f} " + " ".join(
+            f"{timing_seq[p]:10.3f}" for p in TIMING_PARTS[1:]) + f" {timing_seq['rest_s']:6.3f} "
+            f"{timing['concurrent_s']:7.3f}  " + ("ok  " if row["within_goal"] else "OVER"))
         if args.before:
             before = measure_before(args.before, deck.resolve(), args.repeats)
-            row |= {"before_total_s": before, "before_outside_liggghts_s": before - timing["liggghts_s"]}
-            line += f"  {before:6.3f}  {before - timing['liggghts_s']:7.3f}  {before / total:7.1f}x"
+            row |= {"before_total_s": before, "before_outside_liggghts_s": before - liggghts}
+            line += f"  {before:6.3f}  {before - liggghts:7.3f}  {before / total:7.1f}x"
         print(line, flush=True)
         rows.append(row)
     over = [r["deck"] for r in rows if not r["within_goal"]]

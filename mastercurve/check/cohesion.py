@@ -572,9 +572,9 @@ def _references(items, deck):
     return [_Reference(*p, at_v0[k], v_sticks[k], resting_overlap_m(p[0]), near[k]) for k, p in enumerate(problems)]
 
 
-def _prepare(table, item, deck, clock, ref):
-    """Everything but LIGGGHTS and the reference (``ref``, :func:`_references`): the run's rows, the replica's
-    sticking speed, the warnings."""
+def _prepare(table, item, deck, ref):
+    """Everything but LIGGGHTS, the reference (``ref``, :func:`_references`) and the replica: the run's rows,
+    the table with the reference's figures, the warnings."""
     rep, keys = item
     dt, v0 = deck.timestep_s, table.impact_speed_m_per_s
     n_steps = _run_steps(v0, dt, ref.gap0, ref.outcome)
@@ -586,52 +586,83 @@ def _prepare(table, item, deck, clock, ref):
                     rupture_distance_m=float(ref.rupture) if ref.rupture is not None else math.nan, n_steps=n_steps)
     warnings = _warnings(table, rep, rows, deck, ref.imp,
                          ref.rupture_rule if ref.rupture_rule is not None else math.nan, ref.sticking_speed)
-    state = None  # the replica's run at the deck's speed, if the search ran it with its first trials
-    with timed(clock, "replicas_s"):
-        try:
-            v_dt, state = sticking_speed_at_dt(rep, keys, dt, ref.sticking_speed, ref.outcome_near_stick, ref.gap0,
-                                               ref.rupture or 0.0, run_rows=rows)
-        except LawInputError as err:  # no replica for this normal law on this contact
-            v_dt = math.nan
-            warnings.append(f"no replica: {err}")
-        except SearchTooCostly as err:
-            v_dt = math.nan
-            warnings.append(str(err))
-    return (replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), rows,
-            ref.rupture or 0.0, state)
+    return replace(table, warnings=tuple(warnings)), rows
 
 
-def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True):
-    """``tables`` measured: each contact's reference and replica figures, and LIGGGHTS' run of its cohesion deck,
-    all contacts in one LIGGGHTS process (:func:`mastercurve.io.cohesion_run.run_batched`, in
-    ``workdir/cohesion``; if that process fails, each contact runs alone and a crash stays in its row)."""
-    out, parts, done = list(tables), [], []
+def _replica_search(table, item, deck, ref, rows):
+    """The replica's sticking speed at the deck's dt (:func:`sticking_speed_at_dt`) and its run at the deck's
+    speed if the search ran it (else None): ``(table, state)``."""
+    rep, keys = item
+    warnings = list(table.warnings)
+    state = None
+    try:
+        v_dt, state = sticking_speed_at_dt(rep, keys, deck.timestep_s, ref.sticking_speed, ref.outcome_near_stick,
+                                           ref.gap0, ref.rupture or 0.0, run_rows=rows)
+    except LawInputError as err:  # no replica for this normal law on this contact
+        v_dt = math.nan
+        warnings.append(f"no replica: {err}")
+    except SearchTooCostly as err:
+        v_dt = math.nan
+        warnings.append(str(err))
+    return replace(table, sticking_speed_dt_m_per_s=float(v_dt), warnings=tuple(warnings)), state
+
+
+def cohesion_references(tables, inputs, deck, clock=None):
+    """The reference of every measurable contact of ``cohesion_tables``' ``(tables, inputs)`` (:func:`_references`),
+    counted as ``references_s``; ``check`` computes them while LIGGGHTS runs the deck's other contacts."""
     measurable = [k for k, item in enumerate(inputs) if item is not None]
     with timed(clock, "references_s"):
-        refs = _references([(tables[k], inputs[k]) for k in measurable], deck) if measurable else []
-    states = []
+        return _references([(tables[k], inputs[k]) for k in measurable], deck) if measurable else []
+
+
+def measure_cohesion(tables, inputs, deck, binary=None, workdir=None, clock=None, run_liggghts=True, refs=None):
+    """``tables`` measured: each contact's reference and replica figures, and LIGGGHTS' run of its cohesion deck,
+    all contacts in one LIGGGHTS process (:func:`mastercurve.io.cohesion_run.run_batched`, in
+    ``workdir/cohesion``; if that process fails, each contact runs alone and a crash stays in its row).
+    ``refs``: :func:`cohesion_references` of the same tables if already computed.  The replicas need no
+    LIGGGHTS result: they run while LIGGGHTS runs, on another core (``Stopwatch.add_concurrent``)."""
+    out = list(tables)
+    measurable = [k for k, item in enumerate(inputs) if item is not None]
+    if refs is None:
+        refs = cohesion_references(tables, inputs, deck, clock)
+    parts, done, kept = [], [], []
     for k, ref in zip(measurable, refs):
         rep = inputs[k][0]
-        table, rows, rupture, state = _prepare(tables[k], inputs[k], deck, clock, ref)
-        out[k] = table
+        out[k], rows = _prepare(tables[k], inputs[k], deck, ref)
         parts.append(("wall" if rep.kind == WALL else "pair", rows))
-        done.append((k, rep, None, rupture, float(rows["gravity"].iat[0])))
-        states.append(state)
-    with timed(clock, "replicas_s"):  # the runs that no search ran, grouped
-        rest = [i for i, state in enumerate(states) if state is None]
-        for i, state in zip(rest, _replica_states([done[i][1].kind for i in rest], [parts[i][1] for i in rest])):
-            states[i] = state
-    for i, ((k, rep, _, rupture, g), replica) in enumerate(zip(done, states)):
-        r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
-        e_rep = (math.nan if replica is None else
-                 rebound(rep.kind, replica, out[k].impact_speed_m_per_s, rep.radius_m[0], r_j, g, rupture)[0])
-        out[k] = replace(out[k], e_replica=float(e_rep), status="ok")
-        done[i] = (k, rep, replica, rupture, g)
+        done.append((k, rep, None, ref.rupture or 0.0, float(rows["gravity"].iat[0])))
+        kept.append(ref)
+    replicated = {}
+
+    def replicas():  # the replica's sticking speed and its run at the deck's speed, of every contact
+        states = []
+        with timed(clock, "replicas_s"):
+            for i, ((k, rep, _, _, _), ref) in enumerate(zip(done, kept)):
+                out[k], state = _replica_search(out[k], inputs[k], deck, ref, parts[i][1])
+                states.append(state)
+            rest = [i for i, state in enumerate(states) if state is None]  # the runs that no search ran, grouped
+            for i, state in zip(rest, _replica_states([done[i][1].kind for i in rest], [parts[i][1] for i in rest])):
+                states[i] = state
+        for i, ((k, rep, _, rupture, g), replica) in enumerate(zip(done, states)):
+            r_j = rep.radius_m[1] if rep.kind != WALL else 0.0
+            e_rep = (math.nan if replica is None else
+                     rebound(rep.kind, replica, out[k].impact_speed_m_per_s, rep.radius_m[0], r_j, g, rupture)[0])
+            out[k] = replace(out[k], e_replica=float(e_rep), status="ok")
+            done[i] = (k, rep, replica, rupture, g)
+        replicated["done"] = True
+
     if not run_liggghts or not parts:
+        replicas()
         return out
+    timings = {}
     with tempfile.TemporaryDirectory(prefix="mastercurve-cohesion-") as tmp:
-        with timed(clock, "liggghts_s"):
-            results = run_batched(parts, Path(workdir or tmp) / "cohesion", binary=binary)
+        results = run_batched(parts, Path(workdir or tmp) / "cohesion", binary=binary, while_running=replicas,
+                              timings=timings)
+    if clock is not None:
+        clock.add("liggghts_s", timings["process"])
+        clock.add_concurrent(timings["overlap"])
+    if not replicated:  # LIGGGHTS' batch did not start (its parts ran alone)
+        replicas()
     for (k, rep, replica, rupture, g), lig in zip(done, results):
         out[k] = _with_liggghts(out[k], rep, replica, rupture, g, lig)
     return out

@@ -24,14 +24,14 @@ from ..io.deckread import read_deck
 from ..io.restart import read_restart_particles
 from ..physics.accurate import rebound_cache
 from ..pipeline.plan import MIN_STEPS_PER_CONTACT
-from .cohesion import cohesion_tables, measure_cohesion
+from .cohesion import cohesion_references, cohesion_tables, measure_cohesion
 from .contacts import WALL, contacts_of
 from .evaluate import DEFAULT_ERROR_TARGET, evaluate_contacts
 from .impact import deck_impact_speed
 from .measure import SceneCase, plan_restitution, restitution_results
 from .report import (MEASURED, CheckReport, Stopwatch, contact_report, not_measured, outcome_of, timed,
                      with_outcome)
-from .rolling import fill_rolling, rolling_plan, rolling_tables
+from .rolling import fill_rolling, rolling_plan, rolling_replicas, rolling_tables
 from .tangential import fill_tangential, tangential_plan, tangential_replicas, tangential_tables
 
 # LIGGGHTS' time step where a deck gives none: Update::set_units (src/update.cpp:241, units si: dt = 1.0e-8 s)
@@ -86,7 +86,7 @@ def scene_case(report, timestep_s):
 
 
 def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_target=DEFAULT_ERROR_TARGET,
-                 clock=None, rolling=((), ())):
+                 clock=None, rolling=((), ()), while_running=None):
     """``(reports, tables, rolling tables)`` with every LIGGGHTS measurement of the deck, in one LIGGGHTS process.
 
     The normal contacts (:func:`scene_case` of each measurable report) and the
@@ -99,7 +99,9 @@ def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_tar
     stability limit (``any_timestep``): what LIGGGHTS gives there is what the
     deck gives, and the row says so (:func:`timestep_warning`).  ``clock`` (a
     :class:`~mastercurve.check.report.Stopwatch`) counts planning, LIGGGHTS'
-    process and the replicas.
+    process and the replicas.  The replicas of the tables, which need no
+    LIGGGHTS result, and ``while_running`` (the caller's work of that kind)
+    run while LIGGGHTS runs, on another core (``Stopwatch.add_concurrent``).
     """
     reasons = [why_not_measured(rep, deck.timestep_s) for rep in reports]
     items = [(k, scene_case(rep, deck.timestep_s)) for k, (rep, why) in enumerate(zip(reports, reasons)) if not why]
@@ -110,21 +112,35 @@ def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_tar
     rows = tangential_plan(tangential_plans)
     roll_rows = rolling_plan(rolling_plans)
     plans = [p for p in (plan, rows, roll_rows) if p is not None]
+    done = {}
+
+    def alongside():  # what needs no LIGGGHTS result: while LIGGGHTS runs (on another core)
+        if rows is not None:
+            with timed(clock, "replicas_s"):
+                done["tangential"] = tangential_replicas(tangential_plans)
+        if roll_rows is not None:
+            with timed(clock, "replicas_s"):
+                done["rolling"] = rolling_replicas(rolling_plans)
+        if while_running is not None:
+            while_running()
+        done["all"] = True
+
     if plans:
         timings = {}
         with tempfile.TemporaryDirectory(prefix="mastercurve-check-") as tmp:
-            states = simulate_plans(plans, workdir or tmp, binary=binary, label="mastercurve check", timings=timings)
+            states = simulate_plans(plans, workdir or tmp, binary=binary, label="mastercurve check", timings=timings,
+                                    while_running=alongside)
         if clock is not None:
             clock.add("liggghts_s", timings["liggghts"])
+            clock.add_concurrent(timings["overlap"])
         if plan is not None:
             results = restitution_results(plan, states.pop(0), results, index_of_group)
         if rows is not None:
-            with timed(clock, "replicas_s"):
-                replicas = tangential_replicas(tangential_plans)
-            tables = fill_tangential(tables, tangential_plans, states.pop(0), error_target, replicas)
+            tables = fill_tangential(tables, tangential_plans, states.pop(0), error_target, done["tangential"])
         if roll_rows is not None:
-            with timed(clock, "replicas_s"):
-                rolling_tabs = fill_rolling(rolling_tabs, rolling_plans, states.pop(0))
+            rolling_tabs = fill_rolling(rolling_tabs, rolling_plans, states.pop(0), replicas=done["rolling"])
+    else:
+        alongside()
     outcomes = [not_measured(why) if why else None for why in reasons]
     for (k, case), meas in zip(items, results):
         outcomes[k] = outcome_of(meas, case.scene)
@@ -217,15 +233,21 @@ def check_deck(path, impact_speed_m_per_s=None, error_target=DEFAULT_ERROR_TARGE
         notes.append("cohesion: the contact table's e ref and e LIGGGHTS are without cohesion; each 'cohesion:' "
                      "table gives e with it (LIGGGHTS on a cohesion deck of the contact, its replica, the DP5 "
                      "reference), the sticking speed and the resting overlap")
+    coh_refs = {}  # the cohesion references need no LIGGGHTS result: computed while it runs the other contacts
+
+    def references():
+        if coh_tables:
+            coh_refs["refs"] = cohesion_references(coh_tables, coh_inputs, deck, clock)
+
     if run_liggghts:
         reports, tables, roll_tables = measure_deck(deck, reports, (tables, tangential_plans), binary=binary,
                                                     workdir=workdir, error_target=error_target, clock=clock,
-                                                    rolling=rolling)
+                                                    rolling=rolling, while_running=references)
     else:
         reports = [with_outcome(rep, not_measured("--no-liggghts", status="not run")) for rep in reports]
     if coh_tables:
         measured = measure_cohesion(coh_tables, coh_inputs, deck, binary=binary, workdir=workdir, clock=clock,
-                                    run_liggghts=run_liggghts)
+                                    run_liggghts=run_liggghts, refs=coh_refs.get("refs"))
         by_contact = {(t.kind, t.contact): t for t in measured}
         reports = [replace(rep, cohesion=by_contact.get((rep.kind, rep.contact))) for rep in reports]
     return CheckReport(deck=str(path), units=deck.units, timestep_s=deck.timestep_s,

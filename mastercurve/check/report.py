@@ -27,14 +27,20 @@ TIMING_PARTS = ("liggghts_s", "references_s", "replicas_s", "planning_s")  # and
 class Stopwatch:
     """Where a check's wall time goes: ``with clock("references_s"): ...`` adds to that part (parts never nest).
 
-    :meth:`timing` gives every part of :data:`TIMING_PARTS`, ``rest_s`` (the
-    remainder: reading the deck, rendering decks and parsing dumps, ...) and
-    ``total_s`` since the stopwatch was made.
+    :meth:`timing` gives every part of :data:`TIMING_PARTS`, ``concurrent_s`` (the seconds of the other parts
+    that ran while LIGGGHTS ran, on another core: :meth:`add_concurrent`), ``rest_s`` (the remainder: reading
+    the deck, rendering decks and parsing dumps, ...) and ``total_s`` since the stopwatch was made; the parts
+    and ``rest_s`` add up to ``total_s + concurrent_s``.
     """
 
     def __init__(self):
         self.start = time.perf_counter()
         self.spent = dict.fromkeys(TIMING_PARTS, 0.0)
+        self.concurrent = 0.0
+
+    def add_concurrent(self, seconds):
+        """Seconds of the parts (counted there too) that ran while LIGGGHTS' process ran."""
+        self.concurrent += float(seconds)
 
     @contextmanager
     def __call__(self, part):
@@ -49,7 +55,8 @@ class Stopwatch:
 
     def timing(self):
         total = time.perf_counter() - self.start
-        return {**self.spent, "rest_s": total - sum(self.spent.values()), "total_s": total}
+        return {**self.spent, "concurrent_s": self.concurrent,
+                "rest_s": total - (sum(self.spent.values()) - self.concurrent), "total_s": total}
 
 
 @contextmanager

@@ -193,23 +193,37 @@ def rolling_plan(plans):
     return pd.concat(parts, ignore_index=True).assign(batch=0)
 
 
-def fill_rolling(tables, plans, states, offsets=None):
-    """``tables`` measured from LIGGGHTS' ``states`` of the rows of :func:`rolling_plan` (in its order)."""
-    tables = list(tables)
-    rows_all = rolling_plan(plans)
-    states = states.set_index("case_id")
-    start = 0
+def _parts(plans):
+    """``(k, rows)`` of each table ``k`` of ``plans``: its rows of :func:`rolling_plan`."""
+    rows_all, start, out = rolling_plan(plans), 0, []
     for k, part in plans:
-        mine = rows_all.iloc[start:start + len(part)]
+        out.append((k, rows_all.iloc[start:start + len(part)]))
         start += len(part)
-        tables[k] = measured_table(tables[k], mine, states.loc[mine["case_id"]].reset_index())
+    return out
+
+
+def rolling_replicas(plans):
+    """The replica's final states of the rows of every table of ``plans`` (in its order): they need no
+    LIGGGHTS result, so ``check`` runs them while LIGGGHTS runs."""
+    return [SCENES[ROLLING_WALL.name].replica(mine) for _, mine in _parts(plans)]
+
+
+def fill_rolling(tables, plans, states, offsets=None, replicas=None):
+    """``tables`` measured from LIGGGHTS' ``states`` of the rows of :func:`rolling_plan` (in its order);
+    ``replicas``: :func:`rolling_replicas` of ``plans`` if already run."""
+    tables = list(tables)
+    states = states.set_index("case_id")
+    parts = _parts(plans)
+    for (k, mine), rep in zip(parts, replicas if replicas is not None else [None] * len(parts)):
+        tables[k] = measured_table(tables[k], mine, states.loc[mine["case_id"]].reset_index(), rep)
     return tables
 
 
-def measured_table(table, part, lig):
-    """``table`` with LIGGGHTS' states ``lig`` of its plan rows ``part``, the replica's verdict and warnings."""
+def measured_table(table, part, lig, rep=None):
+    """``table`` with LIGGGHTS' states ``lig`` of its plan rows ``part``, the replica's verdict and warnings
+    (``rep``: the replica's states of ``part``, run here if None)."""
     scene = SCENES[ROLLING_WALL.name]
-    rep = scene.replica(part)
+    rep = scene.replica(part) if rep is None else rep
     obs = scene.observables(part, lig)
     theo = scene.theory(part, obs)
     same = np.all([lig[c].to_numpy() == rep[c].to_numpy() for c in scene.state_columns], axis=0)

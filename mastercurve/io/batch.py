@@ -19,14 +19,17 @@ from .runner import run_liggghts
 STATE_COLUMNS = ["case_id", "z", "vz", "timestep"]  # of the wall scenes
 
 
-def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None):
+def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None,
+                   while_running=None):
     """Simulate the plan rows of one batch with LIGGGHTS; return the final state of each case.
 
     Returns a DataFrame with columns ``case_id``, the scenes' state columns
     (the dump columns but ``id`` and ``type``; for the wall scenes ``z, vz``,
     m and m/s) and ``timestep``, sorted by ``case_id``.  If ``timings`` is a dict it receives the wall
     seconds of ``render``, ``liggghts`` (the process) and ``parse``, and
-    ``stepping`` (LIGGGHTS' own loop time, summed over the segments).
+    ``stepping`` (LIGGGHTS' own loop time, summed over the segments), and ``overlap``: the seconds of
+    ``while_running`` (the caller's work done while LIGGGHTS runs, :func:`~mastercurve.io.runner.run_liggghts`)
+    before LIGGGHTS exited.
 
     Raises
     ------
@@ -43,7 +46,9 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     for _, dump in dumps:  # a dump left by an earlier (interrupted) run must not pass for this run's
         dump.unlink(missing_ok=True)
         dump.with_name(series_file_name(dump.name)).unlink(missing_ok=True)
-    log_path = run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label)
+    process = {}
+    log_path = run_liggghts(driver, workdir, workdir / "liggghts.log", binary=binary, label=label,
+                            while_running=while_running, timings=process)
     t_run = time.perf_counter()
     by_segment = dict(tuple(batch_cases.groupby("segment")))
     states = []
@@ -75,18 +80,20 @@ def simulate_batch(batch_cases, workdir, binary=None, template_dir=TEMPLATE_DIR,
     columns = ["case_id", *state_columns, "timestep"]  # the wall scenes: STATE_COLUMNS
     result = pd.concat(states, ignore_index=True).sort_values("case_id", ignore_index=True)[columns]
     if timings is not None:
-        timings.update(render=t_render - clock, liggghts=t_run - t_render, parse=time.perf_counter() - t_run,
-                       stepping=loop_seconds(log_path))
+        timings.update(render=t_render - clock, liggghts=process["process"], parse=time.perf_counter() - t_run,
+                       stepping=loop_seconds(log_path), overlap=process["overlap"])
     return result
 
 
-def simulate_plans(plans, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None):
+def simulate_plans(plans, workdir, binary=None, template_dir=TEMPLATE_DIR, label="batch", timings=None,
+                   while_running=None):
     """Several plans (of any scenes) in one LIGGGHTS process: one :func:`simulate_batch` of them all.
 
     Each plan keeps its own ``case_id`` and ``segment`` numbering: they are
     offset for the run and given back, so the states of plan k come back with
     plan k's case ids.  Returns the list of state tables, in the order of ``plans``.
-    ``timings``: a dict that gets :func:`simulate_batch`'s timings.
+    ``timings``: a dict that gets :func:`simulate_batch`'s timings; ``while_running``: the caller's work
+    while LIGGGHTS runs (:func:`simulate_batch`).
     """
     parts, case_offset, segment_offset = [], 0, 0
     for plan in plans:
@@ -97,7 +104,8 @@ def simulate_plans(plans, workdir, binary=None, template_dir=TEMPLATE_DIR, label
     rows = pd.concat(parts, ignore_index=True)
     if "series_every" in rows:  # a plan without time series: none (0) in its rows
         rows["series_every"] = rows["series_every"].fillna(0).astype(np.int64)
-    states = simulate_batch(rows, workdir, binary=binary, template_dir=template_dir, label=label, timings=timings)
+    states = simulate_batch(rows, workdir, binary=binary, template_dir=template_dir, label=label, timings=timings,
+                            while_running=while_running)
     out, start = [], 0
     for plan in plans:
         ids = plan["case_id"].to_numpy()

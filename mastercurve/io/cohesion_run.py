@@ -10,6 +10,7 @@ after the run (``liquid.dump``, 17 digits; :func:`liquid_of`).
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -147,7 +148,7 @@ _SCENE_IO = {"wall": (_wall_scene, _wall_final, ("z", "vz", "liquid_i")),
              "pair": (_pair_scene, _pair_final, ("x_i", "vx_i", "x_j", "vx_j", "liquid_i", "liquid_j"))}
 
 
-def run_batched(parts, workdir, binary=None, label="cohesion batch"):
+def run_batched(parts, workdir, binary=None, label="cohesion batch", while_running=None, timings=None):
     """LIGGGHTS' final states of several one-row cohesion decks in one LIGGGHTS process.
 
     ``parts``: ``[(scene, rows)]`` with ``scene`` ``"wall"`` or ``"pair"`` and one prepared row each.  Part k is
@@ -155,6 +156,9 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
     directory, ``include run.in``, ``clear``): each simulation is the one :func:`run_wall_rows` /
     :func:`run_pair_rows` would run alone (the same final bits).  If the batch fails, every part is run again
     in its own process, so a crash stays in its part.  Returns one DataFrame per part, as those functions.
+    ``while_running``: the caller's work while the batch's LIGGGHTS runs (once, also if the batch fails:
+    :func:`~mastercurve.io.runner.run_liggghts`); ``timings`` (a dict) gets ``process``, the wall seconds of
+    LIGGGHTS' processes (those of the parts run alone, with their decks and dumps), and ``overlap``.
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -166,8 +170,14 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
     deck = workdir / "batch.in"
     deck.write_text("# check's cohesion decks, one after the other (mastercurve.io.cohesion_run.run_batched)\n"
                     + "\n".join(lines) + "\n")
+    process = {"process": 0.0, "overlap": 0.0}
+    if timings is not None:
+        timings.update(process)
     try:
-        run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label)
+        run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label,
+                     while_running=while_running, timings=process)
+        if timings is not None:
+            timings.update(process)
         out = []
         for k, (scene, _) in enumerate(parts):
             rundir = workdir / str(k) / "row_0"
@@ -176,8 +186,14 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch"):
         return out
     except (LiggghtsError, DumpError):
         pass  # one part failed: each alone, so the others keep their measurement
-    return [(run_wall_rows if scene == "wall" else run_pair_rows)(rows, workdir / str(k), binary=binary)
-            for k, (scene, rows) in enumerate(parts)]
+    if timings is not None:
+        timings.update(process)
+    start = time.perf_counter()
+    out = [(run_wall_rows if scene == "wall" else run_pair_rows)(rows, workdir / str(k), binary=binary)
+           for k, (scene, rows) in enumerate(parts)]
+    if timings is not None:
+        timings["process"] += time.perf_counter() - start
+    return out
 
 
 def run_pair_rows(rows, workdir, binary=None, series_every=0):

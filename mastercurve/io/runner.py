@@ -7,6 +7,8 @@ import shutil
 import signal
 import subprocess
 import tempfile
+import threading
+import time
 from pathlib import Path
 
 DEFAULT_BINARY = "liggghts"
@@ -26,6 +28,9 @@ SINGLETON_MCA = {"OMPI_MCA_ess_singleton_isolated": "1", "OMPI_MCA_pml": "ob1", 
 # failed", then "Local abort before MPI_INIT".  Measured with 6 x 80 concurrent `liggghts -h`: 7 of 480
 # runs aborted with the shared directory, 0 of 480 with one each.  A value the user has set wins.
 SESSION_DIR_MCA = "OMPI_MCA_orte_tmpdir_base"
+# run_liggghts' while_running during LIGGGHTS' process (False: after it, e.g. to time LIGGGHTS alone, as
+# scripts/check_speed.py does; the results are the same)
+CONCURRENT = True
 
 
 class LiggghtsError(RuntimeError):
@@ -81,11 +86,44 @@ def liggghts_env(environ=None, session_dir=None):
     return env
 
 
-def _run(cmd, cwd):
-    """``subprocess.run`` of one LIGGGHTS process in an Open MPI session directory of its own (removed after)."""
+def _run(cmd, cwd, while_running=None, timings=None):
+    """One LIGGGHTS process in an Open MPI session directory of its own (removed after): its
+    ``CompletedProcess`` (stdout with stderr).
+
+    ``while_running``: a function called once the process has started, in this thread, while a waiter thread
+    collects the process's output (LIGGGHTS runs on another core meanwhile); the process is waited for after
+    it returns, and killed if it raises (with :data:`CONCURRENT` off: called once the process has exited).  ``timings`` (a dict) gets ``process`` (the wall seconds from the
+    start to the exit of the process) and ``overlap`` (the seconds of ``while_running`` before that exit).
+    """
     with tempfile.TemporaryDirectory(prefix="ompi") as session_dir:
-        return subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env=liggghts_env(session_dir=session_dir))
+        start = time.perf_counter()
+        proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                env=liggghts_env(session_dir=session_dir))
+        done = {}
+
+        def wait():
+            done["stdout"] = proc.communicate()[0]
+            done["exit"] = time.perf_counter()
+
+        waiter = threading.Thread(target=wait, daemon=True)
+        waiter.start()
+        overlap = 0.0
+        try:
+            if while_running is not None and not CONCURRENT:
+                waiter.join()
+            if while_running is not None:
+                begun = time.perf_counter()
+                while_running()
+                ended = time.perf_counter()
+                overlap = max(0.0, min(ended, done.get("exit", ended)) - begun)
+            waiter.join()
+        except BaseException:  # an error of while_running, or an interrupt: no LIGGGHTS left running
+            proc.kill()
+            waiter.join()
+            raise
+        if timings is not None:
+            timings.update(process=done["exit"] - start, overlap=overlap)
+        return subprocess.CompletedProcess(cmd, proc.returncode, done["stdout"])
 
 
 def screen_path(log_path):
@@ -93,8 +131,11 @@ def screen_path(log_path):
     return Path(log_path).with_suffix(".screen")
 
 
-def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
+def run_liggghts(deck, workdir, log_path, binary=None, label="run", while_running=None, timings=None):
     """Run ``liggghts -in deck`` in ``workdir``, writing its log to ``log_path``.
+
+    ``while_running``: work of the caller done while LIGGGHTS runs (on another core), before the run's errors
+    are looked at; ``timings``: a dict that gets the process's wall seconds and the overlap (:func:`_run`).
 
     The screen output goes to :func:`screen_path` (``-screen FILE``), never
     ``-screen none``: Debian's LIGGGHTS 3.8.0 then has a NULL ``screen`` and
@@ -117,7 +158,7 @@ def run_liggghts(deck, workdir, log_path, binary=None, label="run"):
     cmd = [exe, "-in", str(Path(deck).resolve()), "-log", str(log_path), "-screen", str(screen_path(log_path)),
            "-nocite"]
     try:
-        proc = _run(cmd, workdir)
+        proc = _run(cmd, workdir, while_running, timings)
     except OSError as err:  # found but not executable, not a program, ...
         raise LiggghtsError(f"{label}: cannot run LIGGGHTS {exe!r}: {err}; log: {log_path} (not written)") from None
     error = first_error_line(log_path)

@@ -62,8 +62,8 @@ def test_each_deck_json_is_check_json(run):
         target = json.loads((work / "results" / "check" / f"{name}.json").read_text())
         # the same deck, the same LIGGGHTS, the same code: every value equal (tolerance 0), but the timing
         assert without_timing(target) == without_timing(json.loads(cli.stdout)), name
-        assert set(target["timing"]) == {"liggghts_s", "references_s", "replicas_s", "planning_s", "rest_s",
-                                         "total_s"}
+        assert set(target["timing"]) == {"liggghts_s", "references_s", "replicas_s", "planning_s", "concurrent_s",
+                                         "rest_s", "total_s"}
 
 
 def test_summary_has_a_row_per_deck(run):

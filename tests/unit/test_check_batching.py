@@ -73,9 +73,10 @@ def test_evaluation_counts_its_reference_time():
     evaluate_contacts(deck, contacts_of(deck, 1.0), clock=clock)
     timing = clock.timing()
     assert timing["references_s"] > 0.0 and timing["liggghts_s"] == 0.0
-    # the parts and the rest add up to the total (rest is what no part counted)
+    # the parts and the rest add up to the total and the seconds they ran beside LIGGGHTS (none here)
+    assert timing["concurrent_s"] == 0.0
     assert sum(timing[k] for k in ("liggghts_s", "references_s", "replicas_s", "planning_s", "rest_s")) == \
-        pytest.approx(timing["total_s"], rel=1e-12)
+        pytest.approx(timing["total_s"] + timing["concurrent_s"], rel=1e-12)
 
 
 class _Row:

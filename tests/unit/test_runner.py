@@ -1,4 +1,6 @@
-"""Running LIGGGHTS: the environment it gets inside a Slurm job step."""
+"""Running LIGGGHTS: the environment it gets inside a Slurm job step, and the caller's work while it runs."""
+
+import pytest
 
 from mastercurve.io.runner import SINGLETON_MCA, liggghts_env, singleton_env
 
@@ -36,3 +38,53 @@ def test_each_run_gets_an_open_mpi_session_directory_of_its_own_unless_the_user_
     assert liggghts_env({"PATH": "/usr/bin"}, session_dir="/tmp/ompiX")[SESSION_DIR_MCA] == "/tmp/ompiX"
     assert liggghts_env({SESSION_DIR_MCA: "/scratch"}, session_dir="/tmp/ompiX")[SESSION_DIR_MCA] == "/scratch"
     assert SESSION_DIR_MCA not in liggghts_env({"PATH": "/usr/bin"})
+
+
+def _fake_liggghts(tmp_path, body):
+    """A stand-in for the binary (it takes run_liggghts' arguments and ignores them): ``body`` in sh."""
+    fake = tmp_path / "fake_liggghts"
+    fake.write_text("#!/bin/sh\n" + body)
+    fake.chmod(0o755)
+    deck = tmp_path / "any.in"
+    deck.write_text("units si\n")
+    return fake, deck
+
+
+@pytest.mark.parametrize("concurrent", [True, False])
+def test_while_running_runs_while_the_process_runs_unless_switched_off(tmp_path, monkeypatch, concurrent):
+    """The process waits (up to 2 s) for a file that while_running writes: it sees it only if while_running
+    runs while the process runs (runner.CONCURRENT); with the switch off while_running runs after its exit."""
+    from mastercurve.io import runner
+
+    monkeypatch.delenv("MASTERCURVE_LIGGGHTS", raising=False)
+    monkeypatch.setattr(runner, "CONCURRENT", concurrent)
+    fake, deck = _fake_liggghts(tmp_path, "i=0\nwhile [ ! -f go ] && [ $i -lt 200 ]; do sleep 0.01; i=$((i+1)); done\n"
+                                          "if [ -f go ]; then echo saw > seen; else echo timeout > seen; fi\n")
+    calls = []
+    timings = {}
+    runner.run_liggghts(deck, tmp_path, tmp_path / "log", binary=str(fake), label="fake",
+                        while_running=lambda: calls.append((tmp_path / "go").write_text("1")), timings=timings)
+    assert len(calls) == 1
+    assert (tmp_path / "seen").read_text().strip() == ("saw" if concurrent else "timeout")
+    assert timings["process"] > 0.0 and (timings["overlap"] > 0.0) == concurrent
+
+
+def test_an_error_while_running_kills_the_process(tmp_path, monkeypatch):
+    """while_running raises: the error comes out and no LIGGGHTS is left running (the process was killed and
+    reaped, not waited for: it would sleep 60 s)."""
+    import os
+
+    from mastercurve.io import runner
+
+    monkeypatch.delenv("MASTERCURVE_LIGGGHTS", raising=False)
+    fake, deck = _fake_liggghts(tmp_path, "echo $$ > pid\nexec sleep 60\n")
+
+    def fail():
+        while not (tmp_path / "pid").exists():  # the process has started its sleep
+            pass
+        raise ValueError("replica failed")
+
+    with pytest.raises(ValueError, match="replica failed"):
+        runner.run_liggghts(deck, tmp_path, tmp_path / "log", binary=str(fake), label="fake", while_running=fail)
+    with pytest.raises(ProcessLookupError):
+        os.kill(int((tmp_path / "pid").read_text()), 0)
