@@ -32,8 +32,8 @@ import time
 from pathlib import Path
 
 from mastercurve.check.deck import check_deck
-from mastercurve.io import runner
 from mastercurve.check.report import TIMING_PARTS
+from mastercurve.io import runner
 
 REPO = Path(__file__).resolve().parents[1]
 DECKS = REPO / "tests" / "fixtures" / "decks"

@@ -123,7 +123,6 @@ def measure_deck(deck, reports, tangential, binary=None, workdir=None, error_tar
                 done["rolling"] = rolling_replicas(rolling_plans)
         if while_running is not None:
             while_running()
-        done["all"] = True
 
     if plans:
         timings = {}

@@ -171,28 +171,21 @@ def run_batched(parts, workdir, binary=None, label="cohesion batch", while_runni
     deck.write_text("# check's cohesion decks, one after the other (mastercurve.io.cohesion_run.run_batched)\n"
                     + "\n".join(lines) + "\n")
     process = {"process": 0.0, "overlap": 0.0}
-    if timings is not None:
-        timings.update(process)
     try:
         run_liggghts(deck, workdir, workdir / "liggghts.log", binary=binary, label=label,
                      while_running=while_running, timings=process)
-        if timings is not None:
-            timings.update(process)
         out = []
         for k, (scene, _) in enumerate(parts):
             rundir = workdir / str(k) / "row_0"
             last = read_last_frame(rundir / "final.dump")
             out.append(pd.DataFrame([_SCENE_IO[scene][1](last, rundir)]))
-        return out
-    except (LiggghtsError, DumpError):
-        pass  # one part failed: each alone, so the others keep their measurement
+    except (LiggghtsError, DumpError):  # one part failed: each alone, so the others keep their measurement
+        start = time.perf_counter()
+        out = [(run_wall_rows if scene == "wall" else run_pair_rows)(rows, workdir / str(k), binary=binary)
+               for k, (scene, rows) in enumerate(parts)]
+        process["process"] += time.perf_counter() - start
     if timings is not None:
         timings.update(process)
-    start = time.perf_counter()
-    out = [(run_wall_rows if scene == "wall" else run_pair_rows)(rows, workdir / str(k), binary=binary)
-           for k, (scene, rows) in enumerate(parts)]
-    if timings is not None:
-        timings["process"] += time.perf_counter() - start
     return out
 
 

@@ -92,8 +92,9 @@ def _run(cmd, cwd, while_running=None, timings=None):
 
     ``while_running``: a function called once the process has started, in this thread, while a waiter thread
     collects the process's output (LIGGGHTS runs on another core meanwhile); the process is waited for after
-    it returns, and killed if it raises (with :data:`CONCURRENT` off: called once the process has exited).  ``timings`` (a dict) gets ``process`` (the wall seconds from the
-    start to the exit of the process) and ``overlap`` (the seconds of ``while_running`` before that exit).
+    it returns, and killed if it raises (with :data:`CONCURRENT` off it is called once the process has
+    exited).  ``timings`` (a dict) gets ``process`` (the wall seconds from the start to the exit of the
+    process) and ``overlap`` (the seconds of ``while_running`` before that exit).
     """
     with tempfile.TemporaryDirectory(prefix="ompi") as session_dir:
         start = time.perf_counter()

@@ -92,7 +92,7 @@ def pair_replica(rows):
     ri, rj = 0.5 * column(rows, "diameter"), 0.5 * column(rows, "diameter_j")
     mi = sphere_mass_kg(column(rows, "rho"), column(rows, "diameter"))
     mj = sphere_mass_kg(column(rows, "rho_j"), column(rows, "diameter_j"))
-    # sphere_impact's x components on the line of centres (the same doubles, a quarter of its cost)
+    # sphere_impact's x components on the line of centres (the same doubles, about two thirds of its cost)
     xi, vxi, xj, vxj = verlet3d.head_on_impact(mat, ri, mi, 0.0, column(rows, "impact_speed"), rj, mj,
                                                ri + rj + column(rows, "gap0"), 0.0, column(rows, "dt"),
                                                rows["n_steps"].to_numpy(dtype=np.int64))

@@ -316,6 +316,17 @@ def _constants(law, reff, meff):
     return None if law.kernel.constant is None else law.kernel.constant(law, reff, meff)
 
 
+def _normal_model(law, consts, reff, meff, deltan_n, vn):
+    """``(kn, kt, gammat, Fn)`` of the normal model at the overlap ``deltan_n`` (its constant coefficients
+    ``consts``, or those at the overlap), ``Fn`` with ``limitForce``."""
+    if consts is not None:
+        kn, kt, gamman, gammat = consts
+    else:
+        kn, kt, gamman, gammat = law.kernel.at_overlap(law, reff, meff, deltan_n)
+    fn = spring_dashpot_force(kn, gamman, deltan_n, vn)
+    return kn, kt, gammat, np.where(law.limit_force & (fn < 0.0), 0.0, fn)
+
+
 def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, shear, reff, meff, shearupdate,
              dt, textbook, diag, geometry=None, rolling=None):
     """Normal and tangential force of the touching cases (``surface_model_default.h``, normal model, the
@@ -333,12 +344,7 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     else:
         wr = (cri[:, None] * wi + crj[:, None] * wj) * rinv[:, None]
     vtr = _cross_sub(vt, d, wr)
-    if consts is not None:
-        kn, kt, gamman, gammat = consts
-    else:
-        kn, kt, gamman, gammat = law.kernel.at_overlap(law, reff, meff, deltan_n)
-    fn = spring_dashpot_force(kn, gamman, deltan_n, vn)
-    fn = np.where(law.limit_force & (fn < 0.0), 0.0, fn)
+    kn, kt, gammat, fn = _normal_model(law, consts, reff, meff, deltan_n, vn)
     fn_cap, coh = fn, None
     if law.cohesion is not None:  # cohesion after the normal model (contact_models.h:233): physics.cohesion
         fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, en, vtr, touch, cri, crj)
@@ -670,8 +676,9 @@ def head_on_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m,
     of centres every ``y`` and ``z`` component of ``sphere_impact`` (the offsets, velocities, spins, shear and
     forces) stays a zero, and what it adds to an ``x`` component is a zero too, so the ``x`` components are the
     same doubles (``tests/unit/test_verlet3d_flight.py`` compares both on pairs with and without cohesion, the
-    e2e tests compare with LIGGGHTS).  A step costs a quarter of ``sphere_impact``'s on one case (it is the
-    cost of its NumPy calls, not of their arithmetic).
+    e2e tests compare with LIGGGHTS).  A step costs about two thirds of ``sphere_impact``'s on the cohesion
+    table's pairs (the cost of its NumPy calls, not of their arithmetic; most of the rest is the cohesion
+    model's).
     """
     n = int(np.prod(np.broadcast_shapes(*(np.shape(a) for a in (
         radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, dt_s, n_steps)))))
@@ -701,9 +708,9 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
     """The ``x`` components of :func:`_pair_forces` (and :func:`_contact`) for pairs on the ``x`` axis without
     spin (:func:`head_on_impact`), the same operations on them; the cohesion model's touching call
     (``Cohesion3D.touching``) gets the 3-vectors with zero ``y`` and ``z``, its close path is
-    ``Cohesion3D.close_on_line``.  Where ``_pair_forces``
-    adds a product with a ``y`` or ``z`` component (a zero) to an ``x`` term, the term is taken alone: ``a + 0``
-    is ``a``.  Returns the forces with zero ``y``, ``z`` and zero torques; the diagnostics are not kept."""
+    ``Cohesion3D.close_on_line``.  Where ``_pair_forces`` adds a product with a ``y`` or ``z`` component (a
+    zero) to an ``x`` term, the term is taken alone: ``a + 0`` is ``a``.  Returns the forces with zero ``y``,
+    ``z`` and zero torques; the diagnostics are not kept."""
     (xi, xj), (vi, vj), (ri, rj), (mi, mj) = xs, vs, rs, ms
     dx = xi[:, 0] - xj[:, 0]
     rsq = dx * dx
@@ -728,12 +735,7 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
         deltan_n = np.where(touch, deltan, 0.0)
         vn = vr * en
         vtr = vr - vn * en  # vt, and vtr = vt - (d x wr) with d and wr zero but in x
-        if consts is not None:
-            kn, kt, gamman, gammat = consts
-        else:
-            kn, kt, gamman, gammat = law.kernel.at_overlap(law, reff, meff, deltan_n)
-        fn = spring_dashpot_force(kn, gamman, deltan_n, vn)
-        fn = np.where(law.limit_force & (fn < 0.0), 0.0, fn)
+        _, kt, gammat, fn = _normal_model(law, consts, reff, meff, deltan_n, vn)
         fn_cap, coh = fn, None
         if law.cohesion is not None:
             fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, line(en), line(vtr), touch, cri, crj)
