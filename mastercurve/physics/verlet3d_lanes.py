@@ -107,7 +107,7 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
 
     The force of a step (``_wall_forces`` + ``_contact``) is written out in the step loop, not called: the setup's
     force (``shearupdate = 0``) is the loop's pass at step 0, which integrates nothing.  A call per step, its
-    arguments and results, cost a third of the step.
+    arguments and results, cost a sixth of the lanes' time (``pour.in``'s tables: 0.34 s, now 0.29 s).
     """
     x0, x1, x2 = x
     v0, v1, v2 = v
