@@ -163,10 +163,34 @@ def _cohesion_keys(law, look, settings):
                    "max_separation_ratio": look.scalar("maxSeparationDistanceRatio")}
 
 
+_ROWS_MEMO = {}  # (id(report), keys, speed, dt) -> (report, rows): a check asks for a contact's row three times
+ROWS_MEMO_SIZE = 64
+
+
 def _rows(rep, cohesion_keys, speed, dt, n_steps=1, gap0=0.0):
-    """The prepared plan row(s) of one contact (``speed`` may be an array: one row per speed)."""
-    law = LAWS[rep.model]
+    """The prepared plan row(s) of one contact (``speed`` may be an array: one row per speed).  The row of one
+    speed is built once per report, keys, speed and dt (``prepared`` costs about 3 ms); the run's ``n_steps``
+    and ``gap0``, which nothing prepared reads, are set on a copy."""
     speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    key = None
+    if speeds.size == 1:
+        try:
+            key = (id(rep), tuple(sorted(cohesion_keys.items())), float(speeds[0]), dt)
+            hit = _ROWS_MEMO.get(key)
+        except TypeError:  # a key that is not hashable: built every time
+            key = hit = None
+        if hit is not None and hit[0] is rep:
+            return hit[1].assign(n_steps=int(n_steps), gap0=gap0)
+    rows = _rows_built(rep, cohesion_keys, speeds, dt, n_steps, gap0)
+    if key is not None:
+        if len(_ROWS_MEMO) >= ROWS_MEMO_SIZE:
+            _ROWS_MEMO.clear()
+        _ROWS_MEMO[key] = (rep, rows.copy())  # the report kept alive: its id is not reused
+    return rows
+
+
+def _rows_built(rep, cohesion_keys, speeds, dt, n_steps, gap0):
+    law = LAWS[rep.model]
     base = dict(model=rep.model, cohesion=cohesion_keys["cohesion"], rho=rep.density_kg_per_m3[0],
                 diameter=2.0 * rep.radius_m[0], gap0=gap0, dt=dt, n_steps=int(n_steps),
                 limit_force=bool(rep.limit_force),

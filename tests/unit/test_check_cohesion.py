@@ -108,3 +108,28 @@ def test_the_ladder_pruning_gives_what_the_whole_ladder_gives(monkeypatch):
     from mastercurve.physics.cohesion_reference import impact
     for imp, v0, out in zip(imps, v0s, pruned[0]):
         assert all(x == y or (x != x and y != y) for x, y in zip(out, impact(imp, v0, rtol=CC.REFERENCE_RTOL)))
+
+
+def test_a_contacts_rows_asked_for_again_are_the_rows_built_anew():
+    """check.cohesion._rows builds a contact's row once per report, keys, speed and dt and sets the run's
+    n_steps and gap0 on a copy: the frame equals one built anew (values, dtypes, column order; tolerance 0),
+    and a caller changing the frame it got does not change the next one."""
+    import pandas as pd
+
+    from mastercurve.check import cohesion as CC
+    from mastercurve.check.deck import analyse_contacts
+    from mastercurve.io.deckread import read_deck
+
+    from conftest import DECKS
+
+    deck = read_deck(DECKS / "box_cohesion.in")
+    reports = analyse_contacts(deck, 1.0)
+    tables, inputs = CC.cohesion_tables(deck, reports)
+    rep, keys = next(item for item in inputs if item is not None)
+    v0, dt = rep.impact_speed_m_per_s, deck.timestep_s
+    first = CC._rows(rep, keys, v0, dt)
+    first["mass"] = -1.0  # the caller's frame is its own
+    for n_steps, gap0 in ((1, 0.0), (1234, 0.0), (77, 2.5e-6)):
+        again = CC._rows(rep, keys, v0, dt, n_steps, gap0)
+        anew = CC._rows_built(rep, keys, np.atleast_1d(v0), dt, n_steps, gap0)
+        pd.testing.assert_frame_equal(again, anew, check_exact=True)
