@@ -3,14 +3,13 @@ replicas) while LIGGGHTS runs: the reports are those of the same work done after
 off), value for value (tolerance 0), on the real binary; and the timing says how much of it ran beside LIGGGHTS."""
 
 import json
-from pathlib import Path
 
 import pytest
 
 from mastercurve.check.deck import check_deck
 from mastercurve.io import runner
 
-DECKS = Path(__file__).resolve().parents[1] / "fixtures" / "decks"
+from conftest import DECKS
 
 
 @pytest.mark.parametrize("deck", ["box_cohesion.in", "rolling_epsd2.in", "hertz_walls.in"])
