@@ -169,7 +169,7 @@ ROWS_MEMO_SIZE = 64
 
 def _rows(rep, cohesion_keys, speed, dt, n_steps=1, gap0=0.0):
     """The prepared plan row(s) of one contact (``speed`` may be an array: one row per speed).  The row of one
-    speed is built once per report, keys, speed and dt (``prepared`` costs about 3 ms); the run's ``n_steps``
+    speed is built once per report, keys, speed and dt (``prepared`` costs about 2.5 ms); the run's ``n_steps``
     and ``gap0``, which nothing prepared reads, are set on a copy."""
     speeds = np.atleast_1d(np.asarray(speed, dtype=float))
     key = None
