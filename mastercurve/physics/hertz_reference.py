@@ -164,11 +164,11 @@ def _phase_tau(law, g, v0, tc):
 
 def _phase_t(rows, start, par, tc, steps, overlap_max, out, problem):
     """Phase 2 of ``rows`` from ``start = (x, v, t)`` (``par = (the law of F/m, g, limitForce)``, ``problem =
-    (law, m, v0)``: of all rows): RK4 steps (:func:`mastercurve.physics.accurate._rk4`) of ``t_c / TIME_STEPS_PER_CONTACT`` until each row has
-    passed its deepest overlap and is back at SWITCH_FRACTION of it moving out (returned: ``(rows, x, v, t)``
-    there, None if no row is), its contact ended (``F``, with limitForce, or ``x`` fell to 0: located and written
-    into ``out = (e, leaves, t_end)``), or it is stuck (energy below 0, or MAX_CONTACT_TIMES).  ``steps`` and
-    ``overlap_max`` are updated in place."""
+    (law, m, v0)``: of all rows): RK4 steps (:func:`mastercurve.physics.accurate._rk4`) of
+    ``t_c / TIME_STEPS_PER_CONTACT`` until each row has passed its deepest overlap and is back at
+    SWITCH_FRACTION of it moving out (returned: ``(rows, x, v, t)`` there, None if no row is), its contact ended
+    (``F``, with limitForce, or ``x`` fell to 0: located and written into ``out = (e, leaves, t_end)``), or it is
+    stuck (energy below 0, or MAX_CONTACT_TIMES).  ``steps`` and ``overlap_max`` are updated in place."""
     (x, v, t), (per_mass, g, lf), (e, leaves, t_end), (law, m, v0) = start, par, out, problem
     dt = tc / TIME_STEPS_PER_CONTACT
     max_steps = int(np.ceil(MAX_CONTACT_TIMES * TIME_STEPS_PER_CONTACT))

@@ -349,30 +349,17 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
     if law.cohesion is not None:  # cohesion after the normal model (contact_models.h:233): physics.cohesion
         fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, en, vtr, touch, cri, crj)
     mu = law.friction
-    if shearupdate:
-        if "incremental_stiffness" in textbook and diag is not None:
-            # textbook: dFt = -kt(deltan) ds, so the stored force kt_prev s is kept as kt s before the increment
-            with np.errstate(invalid="ignore", divide="ignore"):
-                scale = np.where((diag.kt_prev > 0.0) & (kt > 0.0), diag.kt_prev / kt, 1.0)
-            shear *= scale[:, None]
-            diag.kt_prev = np.where(touch, kt, 0.0)
-        shear += vtr * dt[:, None]
-        rsht = _dot(shear, en)
-        shear -= rsht[:, None] * en
-    shrmag = np.sqrt(_dot(shear, shear))
-    ft = -(kt[:, None] * shear)
-    ft_shear = kt * shrmag
+    if shearupdate and "incremental_stiffness" in textbook and diag is not None:
+        # textbook: dFt = -kt(deltan) ds, so the stored force kt_prev s is kept as kt s before the increment
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scale = np.where((diag.kt_prev > 0.0) & (kt > 0.0), diag.kt_prev / kt, 1.0)
+        shear *= scale[:, None]
+        diag.kt_prev = np.where(touch, kt, 0.0)
     limit = mu * np.abs(fn_cap)
     if "no_friction_when_attractive" in textbook:
         limit = mu * np.maximum(fn, 0.0)
-    slip = (ft_shear > limit) & touch
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ratio = np.where(shrmag != 0.0, limit / ft_shear, 0.0)
-    ft_slip = np.where((shrmag != 0.0)[:, None], ft * ratio[:, None], 0.0)
-    if shearupdate:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            reset = -ft_slip / kt[:, None]
-        shear[...] = np.where(slip[:, None], reset, shear)
+    spring, ft, ft_slip, slip = _history_spring(shear, vtr, en, kt, limit, touch, dt, shearupdate, _dot,
+                                                lambda a: a[:, None])
     ft_stick = ft - gammat[:, None] * vtr
     if "cap_after_damping" in textbook:
         mag = np.sqrt(_dot(ft_stick, ft_stick))
@@ -403,8 +390,31 @@ def _contact(law, consts, touch, deltan_n, cri, crj, en, d, rinv, vr, wi, wj, sh
         np.maximum(diag.ratio, r, out=diag.ratio)
         diag.attractive += np.where(touch & (fn < 0.0), ftmag * dt, 0.0)
     # out of contact: a wall's history is kept as it was, a pair's zeroed (LIGGGHTS keeps it until a rebuild)
-    shear[...] = np.where(touch[:, None], shear, 0.0 if shear_in is None else shear_in)
+    shear[...] = np.where(touch[:, None], spring, 0.0 if shear_in is None else shear_in)
     return force, torque_i, torque_j
+
+
+def _history_spring(shear, vtr, en, kt, limit, touch, dt, shearupdate, dot, col):
+    """``tangential_model_history.h`` on the history ``shear``: ``(shear after the step, the spring's force
+    -kt s, that force capped at the Coulomb ``limit``, slip)``.  The vectors are ``(n, 3)`` arrays (``dot`` the
+    row-wise dot product, ``col`` a per-case factor as a column: :func:`_contact`) or their ``x`` components
+    alone on a line (``dot`` a product, ``col`` the factor itself: :func:`_pair_forces_on_line`)."""
+    if shearupdate:
+        shear = shear + vtr * col(dt)
+        rsht = dot(shear, en)
+        shear = shear - col(rsht) * en
+    shrmag = np.sqrt(dot(shear, shear))
+    ft = -(col(kt) * shear)
+    ft_shear = kt * shrmag
+    slip = (ft_shear > limit) & touch
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(shrmag != 0.0, limit / ft_shear, 0.0)
+    ft_slip = np.where(col(shrmag != 0.0), ft * col(ratio), 0.0)
+    if shearupdate:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            reset = -ft_slip / col(kt)
+        shear = np.where(col(slip), reset, shear)
+    return shear, ft, ft_slip, slip
 
 
 APART_SHORTCUT = True  # _contact with no case touching: its outputs without its operations (_contact_apart)
@@ -727,7 +737,6 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
     vr = vi[:, 0] - vj[:, 0]
     geometry = _cohesion_geometry(law, False, ri, rj, radsum, r)
     s = shear[:, 0]
-    line = _on_line  # an x component as a 3-vector
     if APART_SHORTCUT and not touch.any():  # _contact_apart
         force = (0.0 + 0.0 * en) + 0.0
         shear[:, 0] = 0.0
@@ -738,24 +747,10 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
         _, kt, gammat, fn = _normal_model(law, consts, reff, meff, deltan_n, vn)
         fn_cap, coh = fn, None
         if law.cohesion is not None:
-            fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, line(en), line(vtr), touch, cri, crj)
-        mu = law.friction
-        if shearupdate:
-            s = s + vtr * dt
-            rsht = s * en
-            s = s - rsht * en
-        shrmag = np.sqrt(s * s)
-        ft = -(kt * s)
-        ft_shear = kt * shrmag
-        limit = mu * np.abs(fn_cap)
-        slip = (ft_shear > limit) & touch
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ratio = np.where(shrmag != 0.0, limit / ft_shear, 0.0)
-        ft_slip = np.where(shrmag != 0.0, ft * ratio, 0.0)
-        if shearupdate:
-            with np.errstate(invalid="ignore", divide="ignore"):
-                reset = -ft_slip / kt
-            s = np.where(slip, reset, s)
+            fn_cap, *coh = law.cohesion.touching(geometry._replace(vn=vn), fn, _on_line(en), _on_line(vtr), touch,
+                                                 cri, crj)
+        s, ft, ft_slip, slip = _history_spring(s, vtr, en, kt, law.friction * np.abs(fn_cap), touch, dt,
+                                               shearupdate, np.multiply, lambda a: a)
         ft_stick = ft - gammat * vtr
         ft = np.where(slip, ft_slip, ft_stick)
         ft = np.where(touch, ft, 0.0)
@@ -772,7 +767,7 @@ def _pair_forces_on_line(law, consts, xs, vs, ws, shear, rs, ms, shearupdate, dt
         force = np.where(window, 0.0 + f_close, force)
         force_j = np.where(window, 0.0 - f_close, force_j)
     zero = np.zeros((dx.size, 3))
-    return (line(force), line(force_j)), (zero, zero)
+    return (_on_line(force), _on_line(force_j)), (zero, zero)
 
 
 def gravity_acceleration(magnitude_m_per_s2, direction=(0.0, 0.0, -1.0)):
