@@ -54,9 +54,15 @@ REFERENCE_RTOL = 1e-9  # DP5 tolerance of the reference e (e moves by < 1e-8 fro
 STICK_REFERENCE_RTOL = 1e-7
 STICK_SPEED_RTOL = 1e-4  # relative bisection width of the reference's sticking speed (its rtol error: 2e-4)
 STICK_BRACKET = 1e-4, 1e3  # the sticking speed is sought in [1e-4, 1e3] times the impact speed
-STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (then two rounds of 144 trials)
+STICK_BRACKET_STEP = 8.0  # the bracket's search steps the speed by this factor (then two rounds of trials)
+# DP5 tolerance of rounds 1 and 2 of the search, which only place the threshold for round 3 (at
+# STICK_REFERENCE_RTOL): 18-45 DP5 steps an impact 1 % from the threshold instead of 39-95 on the test decks, and
+# the threshold within 2.4e-4 of rtol 1e-9's on their 15 contacts that stick, 1.6e-3 on 10 washino pairs (1e-4
+# gives up to 2.2e-2 there; docs/check.md, scripts/sticking_search_agreement.py --rtols)
+STICK_LOOSE_RTOL = 1e-5
+STICK_LOOSE_PAD = 5e-3  # round 3 searches round 2's bracket widened by this on each side (3.1 times that 1.6e-3)
 NEAR_STICK = 1.05  # the replica's search runs last RUN_MARGIN times the reference's time to exit at this times
-# the bracket's upper end after its second round (within 1.5 % of v_stick)
+# the bracket's upper end after its second round (within 1.5 % of v_stick, about 2 % at STICK_LOOSE_RTOL)
 REPLICA_TRIALS = 36  # trial speeds per round of the replica's vectorised bisection
 REPLICA_ROUNDS = 3  # the rounds the step budget counts: the bracket's log width shrinks by REPLICA_TRIALS + 1 each
 REPLICA_SPEED_RTOL = 1e-4  # rounds go on until the bracket's log width is this (2 from the first bracket, 3 else)
@@ -281,38 +287,81 @@ def _sticking_references(imps, v0s):
 
     Returns ``(at_v0, v_stick, near)``: the outcomes at ``v0`` (REFERENCE_RTOL), the sticking speeds (0 if nothing
     traps down to ``STICK_BRACKET[0] v0``, inf if everything does up to ``STICK_BRACKET[1] v0``) and the outcomes
-    at NEAR_STICK times the upper end of the bracket after round 2 (1 to 1.015 times ``v_stick``, at
+    at NEAR_STICK times the upper end of the bracket after round 2 (1 to about 1.02 times ``v_stick``, at
     STICK_REFERENCE_RTOL: their time to exit only sizes runs; None where the speed is 0 or inf), which size the
-    replica's search (:func:`sticking_speed_at_dt`).  Round 1: the impacts at
-    ``v0`` and at ``v0 8^(+-j)`` (clipped to STICK_BRACKET), the first of which that changes the outcome of ``v0``
-    (at STICK_REFERENCE_RTOL), in the direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP
-    bracket; the rungs it will not read stop early (:class:`_LadderPruning`).  Rounds 2 and 3:
-    :func:`~mastercurve.physics.cohesion_reference.bracket_round` to STICK_SPEED_RTOL (DP5 at STICK_REFERENCE_RTOL),
-    round 3 with the impacts near the sticking speed (a round of their own would cost as much as a round of all
-    trials).  The impacts at ``v0`` at REFERENCE_RTOL ride in the background of
-    rounds 1 and 2, beside the lanes of their normal law and cohesion model, paused where those end (the same
-    doubles as one run: :class:`~mastercurve.physics.cohesion_reference.Paused`), and end in round 3: they take
-    no round's time of their own (in round 1, where the other lanes take 35-80 DP5 steps, one at 1e-9 took up to
-    190 and set the round's cost)."""
-    ladders = []
-    for v0 in v0s:
-        lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
-        down, up, v = [], [], v0
-        while v > lowest:
-            v = max(v / STICK_BRACKET_STEP, lowest)
-            down.append(v)
-        v = v0
-        while v < highest:
-            v = min(v * STICK_BRACKET_STEP, highest)
-            up.append(v)
-        ladders.append((down, up))
+    replica's search (:func:`sticking_speed_at_dt`).
+
+    Rounds 1 and 2 place the threshold at STICK_LOOSE_RTOL (:func:`_ladder`, then 144 trial speeds in each
+    factor-8 bracket, :func:`~mastercurve.physics.cohesion_reference.bracket_round`), round 3 finds it at
+    STICK_REFERENCE_RTOL inside round 2's bracket widened by STICK_LOOSE_PAD on each side, with enough trial
+    speeds to bring it to STICK_SPEED_RTOL in one round, and runs the impacts near the sticking speed.  The
+    sticking speed is the middle of a bracket whose ends are round 3's impacts (the lower trapped, the upper
+    leaving, at STICK_REFERENCE_RTOL); a 0 or inf is confirmed by the ladder's last rung at STICK_REFERENCE_RTOL
+    in round 3.  A contact whose threshold round 3 does not hold (or whose last rung it contradicts) is searched
+    again at STICK_REFERENCE_RTOL in all three rounds (:func:`_tight_search`).  The impacts at ``v0`` at
+    REFERENCE_RTOL ride in the background of rounds 1 and 2, beside the lanes of their normal law and cohesion
+    model, paused where those end (the same doubles as one run:
+    :class:`~mastercurve.physics.cohesion_reference.Paused`), and end in round 3: they take no round's time of
+    their own (in round 1, where the other lanes take 35-80 DP5 steps, one at 1e-9 took up to 190 and set the
+    round's cost)."""
     n = len(imps)
+    riders = [(imps[k], v0s[k], REFERENCE_RTOL, None, True) for k in range(n)]
+    lo, hi, v_stick, ends, at_v0 = _ladder(imps, v0s, STICK_LOOSE_RTOL, riders)
+    open_ = sorted(lo)
+    running = [k for k in range(n) if not isinstance(at_v0[k], Outcome)]
+    new_lo, new_hi, extra_out = bracket_round([imps[k] for k in open_], [lo[k] for k in open_],
+                                              [hi[k] for k in open_], rtol=STICK_LOOSE_RTOL,
+                                              extra=[(imps[k], v0s[k], REFERENCE_RTOL, at_v0[k], True)
+                                                     for k in running])
+    for k, o in zip(running, extra_out):
+        at_v0[k] = o
+    low = {k: a / (1.0 + STICK_LOOSE_PAD) for k, a in zip(open_, new_lo)}
+    high = {k: b * (1.0 + STICK_LOOSE_PAD) for k, b in zip(open_, new_hi)}
+    widest = max((math.log(high[k] / low[k]) for k in open_), default=0.0)
+    trials = max(1, math.ceil(widest / -math.log1p(-STICK_SPEED_RTOL)) - 1)
+    running = [k for k in range(n) if not isinstance(at_v0[k], Outcome)]
+    confirm = sorted(ends)
+    extra = ([(imps[k], NEAR_STICK * b, STICK_REFERENCE_RTOL) for k, b in zip(open_, new_hi)]
+             + [(imps[k], ends[k][0], STICK_REFERENCE_RTOL) for k in confirm]
+             + [(imps[k], v0s[k], REFERENCE_RTOL, at_v0[k], False) for k in running])
+    lo3, hi3, extra_out = bracket_round([imps[k] for k in open_], [low[k] for k in open_], [high[k] for k in open_],
+                                        rtol=STICK_REFERENCE_RTOL, trials=trials, extra=extra)
+    near = [None] * n
+    for k, o in zip(open_, extra_out):
+        near[k] = o
+    for k, o in zip(running, extra_out[len(open_) + len(confirm):]):
+        at_v0[k] = o
+    again = [k for k, o in zip(confirm, extra_out[len(open_):]) if o.trapped != ends[k][1]]
+    for k, a, b in zip(open_, lo3, hi3):
+        if a == low[k] or b == high[k] or (b - a) > STICK_SPEED_RTOL * b:  # not held inside round 3's trials
+            again.append(k)
+        else:
+            v_stick[k] = 0.5 * (a + b)
+    if again:
+        again.sort()
+        v_again, near_again = _tight_search([imps[k] for k in again], [v0s[k] for k in again])
+        for k, v, o in zip(again, v_again, near_again):
+            v_stick[k], near[k] = v, o
+    return at_v0, v_stick, near
+
+
+def _ladder(imps, v0s, rtol, riders=()):
+    """Round 1 of the sticking-speed search (:func:`_sticking_references`): the impacts at ``v0`` and at ``v0
+    8^(+-j)`` (clipped to STICK_BRACKET) at ``rtol``, the first of which that changes the outcome of ``v0``, in the
+    direction that leads to the threshold, closes a factor-STICK_BRACKET_STEP bracket; the rungs it will not read
+    stop early (:class:`_LadderPruning`).  ``riders``: impacts run in the same call (``bracket_round``'s
+    ``extra``: ``(imp, speed, rtol, resume, background)``).  Returns ``(lo, hi, v_stick, ends, outcomes)``: the
+    brackets (dicts by problem), the sticking speeds (0 or inf where no rung flips, else NaN), ``ends[k] =
+    (speed, trapped)`` the last rung of a problem with no bracket, and the riders' outcomes."""
+    ladders = [_rungs(v0) for v0 in v0s]
     lanes = [(k, v) for k, ladder in enumerate(ladders) for v in [v0s[k], *ladder[0], *ladder[1]]]
-    outs = impacts([imps[k] for k, _ in lanes] + list(imps), [v for _, v in lanes] + list(v0s),
-                   rtol=[STICK_REFERENCE_RTOL] * len(lanes) + [REFERENCE_RTOL] * n, prune=_LadderPruning(ladders),
-                   background=range(len(lanes), len(lanes) + n))
-    rest, at_v0 = iter(outs[:len(lanes)]), outs[len(lanes):]  # at v0: an Outcome, or Paused to go on
-    v_stick, near, lo, hi = [math.nan] * n, [None] * n, {}, {}
+    riders = list(riders)
+    outs = impacts([imps[k] for k, _ in lanes] + [r[0] for r in riders], [v for _, v in lanes] + [r[1] for r in riders],
+                   rtol=[rtol] * len(lanes) + [r[2] for r in riders], prune=_LadderPruning(ladders),
+                   background=[len(lanes) + j for j, r in enumerate(riders) if r[4]],
+                   resume=[None] * len(lanes) + [r[3] for r in riders])
+    rest = iter(outs[:len(lanes)])
+    v_stick, lo, hi, ends = [math.nan] * len(imps), {}, {}, {}
     for k, (down, up) in enumerate(ladders):
         out_v0 = next(rest)
         steps = [(v, next(rest)) for v in down], [(v, next(rest)) for v in up]
@@ -325,24 +374,45 @@ def _sticking_references(imps, v0s):
             prev = w
         else:
             v_stick[k] = math.inf if trapped else 0.0
+            ends[k] = (prev, trapped)
+    return lo, hi, v_stick, ends, outs[len(lanes):]
+
+
+def _rungs(v0):
+    """The ladder's speeds below and above ``v0`` (:func:`_ladder`): ``(down, up)``, ``v0 8^(-+j)`` clipped to
+    STICK_BRACKET, nearest first."""
+    lowest, highest = STICK_BRACKET[0] * v0, STICK_BRACKET[1] * v0
+    down, up, v = [], [], v0
+    while v > lowest:
+        v = max(v / STICK_BRACKET_STEP, lowest)
+        down.append(v)
+    v = v0
+    while v < highest:
+        v = min(v * STICK_BRACKET_STEP, highest)
+        up.append(v)
+    return down, up
+
+
+def _tight_search(imps, v0s):
+    """The sticking speeds of ``imps`` with every round at STICK_REFERENCE_RTOL: :func:`_ladder`, then
+    :func:`~mastercurve.physics.cohesion_reference.bracket_round` of 144 trials until the brackets are
+    STICK_SPEED_RTOL wide, the last round with the impacts near the sticking speed.  Returns ``(v_stick, near)``
+    (:func:`_sticking_references`, for the contacts whose threshold its round 3 did not hold)."""
+    lo, hi, v_stick, _, _ = _ladder(imps, v0s, STICK_REFERENCE_RTOL)
     open_ = sorted(lo)
+    near = [None] * len(imps)
     for last in (False, True):
         keys = [k for k in open_ if (hi[k] - lo[k]) > STICK_SPEED_RTOL * hi[k]]
-        running = [k for k in range(n) if not isinstance(at_v0[k], Outcome)]
-        extra = ([(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] if last else []) + [
-            (imps[k], v0s[k], REFERENCE_RTOL, at_v0[k], not last) for k in running]
+        extra = [(imps[k], NEAR_STICK * hi[k], STICK_REFERENCE_RTOL) for k in open_] if last else []
         new_lo, new_hi, extra_out = bracket_round([imps[k] for k in keys], [lo[k] for k in keys],
                                                   [hi[k] for k in keys], rtol=STICK_REFERENCE_RTOL, extra=extra)
-        if last:
-            for k, o in zip(open_, extra_out):
-                near[k] = o
-        for k, o in zip(running, extra_out[len(extra) - len(running):]):
-            at_v0[k] = o
+        for k, o in zip(open_ if last else (), extra_out):
+            near[k] = o
         for k, a, b in zip(keys, new_lo, new_hi):
             lo[k], hi[k] = a, b
     for k in open_:
         v_stick[k] = 0.5 * (lo[k] + hi[k])
-    return at_v0, v_stick, near
+    return v_stick, near
 
 
 class _LadderPruning:

@@ -407,16 +407,22 @@ def per_case(constants):
     mode (:func:`~mastercurve.physics.libm.using_numpy_ufuncs`) is the same: the same operations on the same
     doubles, so the same values.  Radii that are the same arrays as an entry's, and cannot change
     (:func:`_unchangeable`), are found by identity, without comparing their bytes (the reference's lanes,
-    thousands of calls a round).  Its arrays are read-only, so a caller that changed one in place would fail,
-    not change the next call's force."""
+    thousands of calls a round); a call with the same objects as the last one found so takes its entry without a
+    lookup (a replica's steps, one call after another on the same case).  Its arrays are read-only, so a caller
+    that changed one in place would fail, not change the next call's force."""
     cache, same_arrays = {}, {}
+    last = [None, None, None, None, None, None, None]  # the last entry found by identity: mode, p, wall, radii, values
 
     def cached(p, c):
         mode = using_numpy_ufuncs()
+        if (last[1] is p and last[3] is c.radius_i and last[4] is c.radius_j and last[5] is c.radsum
+                and last[0] == mode and last[2] == c.wall):  # the same call as the last: its entry, without a lookup
+            return last[6]
         radii = (c.radius_i, c.radius_j, c.radsum)
         ident = (mode, id(p), c.wall, *map(id, radii))
         hit = same_arrays.get(ident)
         if hit is not None and hit[0] is p and all(a is b for a, b in zip(hit[1], radii)):
+            last[:] = [mode, p, c.wall, *radii, hit[2]]
             return hit[2]
         key = (mode, id(p), c.wall, *(_bytes_of(x) for x in radii))
         hit = cache.get(key)
@@ -433,6 +439,7 @@ def per_case(constants):
             if len(same_arrays) >= PER_CASE_CACHE_SIZE:
                 same_arrays.clear()
             same_arrays[ident] = (p, radii, values)
+            last[:] = [mode, p, c.wall, *radii, values]
         return values
     return cached
 

@@ -90,30 +90,54 @@ def dopri_step(fun, t, y, f, h):
     return y_new, k[6], h * _combination(E, k), k
 
 
-def _sum_in_order(terms):
-    """``terms[0] + terms[1] + ...`` from the left, elementwise (None terms skipped)."""
-    total = None
-    for term in terms:
-        if term is not None:
-            total = term if total is None else total + term
-    return total
+def _patterns(nonzero):
+    """The rows of a boolean matrix grouped by their pattern of True columns: ``[(rows, columns), ...]``."""
+    groups = {}
+    for row, mask in enumerate(nonzero):
+        groups.setdefault(tuple(np.flatnonzero(mask)), []).append(row)
+    return [(np.array(rows), np.array(cols)) for cols, rows in groups.items() if cols]
+
+
+# P's stages with a weight (all but the second), the groups of stages by the powers their weight has, and the
+# groups of powers by the stages that weigh in them: :func:`dense` and :func:`_dense_coefficients` compute each
+# weight and sum term by term in that order, the terms of one group at once
+_WEIGHTED = np.flatnonzero(P.any(axis=1))
+_STAGE_POWERS = _patterns(P != 0.0)
+_POWER_STAGES = _patterns((P != 0.0).T)
 
 
 def dense(y, h, k, theta):
     """The continuous extension at ``t + theta h`` of a step from ``y`` with stages ``k`` (``theta`` a number, or one
     per lane), elementwise: the weights ``P [theta, theta^2, theta^3, theta^4]`` and their sum over the stages
-    term by term (an ``einsum`` over lanes of per-lane weights rounds by the arrays' layout)."""
+    term by term (an ``einsum`` over lanes of per-lane weights rounds by the arrays' layout); each stage's weight
+    sums its nonzero terms in order of the power, and the stages' terms are summed in order of the stage."""
     theta = np.asarray(theta, dtype=float)
     powers = (theta, theta ** 2, theta ** 3, theta ** 4)
-    column = (lambda w: w) if theta.ndim == 0 else (lambda w: w.reshape((-1,) + (1,) * (k.ndim - 2)))
-    weights = [_sum_in_order([c * p for c, p in zip(row, powers) if c != 0.0]) for row in P]
-    return y + h * _sum_in_order([None if w is None else column(w) * ks for w, ks in zip(weights, k)])
+    weights = np.empty((P.shape[0],) + theta.shape)
+    shape = (-1,) + (1,) * theta.ndim  # a stage's coefficient against each theta
+    for stages, cols in _STAGE_POWERS:
+        w = P[stages, cols[0]].reshape(shape) * powers[cols[0]]
+        for j in cols[1:]:
+            w = w + P[stages, j].reshape(shape) * powers[j]
+        weights[stages] = w
+    column = weights[_WEIGHTED].reshape(weights[_WEIGHTED].shape + (1,) * (k.ndim - 1 - theta.ndim))
+    terms = column * k[_WEIGHTED]
+    total = terms[0]
+    for term in terms[1:]:
+        total = total + term
+    return y + h * total
 
 
 def _dense_coefficients(k):
     """The coefficients of ``theta^1 .. theta^4`` in :func:`dense` of one component, before the factor ``h``:
-    ``sum_s k[s] P[s, j]`` term by term (``k``: (7, lanes)); shape (4, lanes)."""
-    return np.array([_sum_in_order([c * ks for c, ks in zip(P[:, j], k) if c != 0.0]) for j in range(P.shape[1])])
+    ``sum_s k[s] P[s, j]`` term by term, in order of the stage (``k``: (7, lanes)); shape (4, lanes)."""
+    out = np.empty((P.shape[1],) + k.shape[1:])
+    for powers, stages in _POWER_STAGES:
+        total = P[stages[0], powers][:, None] * k[stages[0]][None, :]
+        for s in stages[1:]:
+            total = total + P[s, powers][:, None] * k[s][None, :]
+        out[powers] = total
+    return out
 
 
 class CohesiveImpact(NamedTuple):
@@ -180,6 +204,11 @@ def _contact(imp, delta, vn):
 CONTACT, BRIDGE, FREE = 0, 1, 2  # the phases of an impact (module docstring)
 
 
+def _quiet():
+    """The floating-point state around the lanes' force (:meth:`_Lanes.force`): no warning of 0/0 or x/0."""
+    return np.errstate(invalid="ignore", divide="ignore")
+
+
 def _group_key(imp):
     """What the lanes of one vectorised run share: the functions and the switches."""
     return (imp.normal_force, imp.kernel, bool(imp.limit_force), imp.radius_j is None, bool(imp.close_on_wall))
@@ -221,11 +250,13 @@ class _Lanes:
     def force(self, phase, delta, u):
         """The total force along the normal (repulsive > 0) of each lane in its ``phase``: the contact phase
         continued past ``delta = 0`` as at ``delta = 0`` (the exit step stays finite), the bridge continued past
-        contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0), nothing in free flight."""
+        contact as at a gap of 1e-12 R (washino is 0 * inf at gap 0), nothing in free flight.  A phase no lane is
+        in is not evaluated (each lane's force is its phase's alone, so the doubles are the same).  Called inside
+        ``np.errstate(invalid="ignore", divide="ignore")`` (:func:`_quiet`, once per integration, not per call)."""
         a, vn = self.a, -u
         r0 = a["radsum"]
         in_contact = phase == CONTACT
-        with np.errstate(invalid="ignore", divide="ignore"):
+        if in_contact.any():
             dc = np.maximum(delta, 0.0)
             fn = self.normal_force(dc, vn, a["p1"], a["p2"], a["radius"], a["mass"])
             if self.limit_force:
@@ -233,8 +264,11 @@ class _Lanes:
             touching = self.kernel.touching(self.params, Contact(self.wall, a["ri"], a["rj"], r0, r0 - dc, vn),
                                             self.one)
             total = np.where(in_contact, fn + touching.fn, 0.0)
+        else:
+            total = np.zeros(delta.shape)
+        if self.kernel.close is not None:
             in_bridge = phase == BRIDGE
-            if self.kernel.close is not None and np.any(in_bridge):
+            if in_bridge.any():
                 db = np.minimum(delta, a["bridge_min"])
                 close = self.kernel.close(self.params, Contact(self.wall, a["ri"], a["rj"], r0, r0 - db, vn),
                                           self.one)
@@ -256,10 +290,11 @@ class _Groups:
                                            zip(self.blocks, self.sizes)])
 
     def take(self, index):
-        """The lanes ``index`` (increasing; a new object)."""
+        """The lanes ``index`` (increasing; a new object; a block that keeps all its lanes is kept as it is, so
+        its cohesion model's per-case memo still finds its arrays by identity)."""
         picks = [(b, index[(index >= cut.start) & (index < cut.stop)] - cut.start)
                  for b, cut in zip(self.blocks, self.slices)]
-        return _Groups([b.take(i) for b, i in picks if i.size])
+        return _Groups([b if i.size == len(b.imps) else b.take(i) for b, i in picks if i.size])
 
     def force(self, phase, delta, u):
         """:meth:`_Lanes.force` of every lane."""
@@ -326,16 +361,18 @@ def _event_values(y, rupture):
 
 ACTS = np.array([[p in phases for p in (CONTACT, BRIDGE, FREE)] for *_, phases in EVENTS])  # (event, phase)
 DIRECTIONS = np.array([d for _, _, d, _ in EVENTS])[:, None]
+EVENT_COMPONENTS = np.array([c for _, c, _, _ in EVENTS])
+RUPTURE = [name for name, *_ in EVENTS].index("rupture")
 
 
 def _locate(g0, q, direction):
     """The ``theta`` in (0, 1] where the quartic ``g(theta) = g0 + q1 theta + ... + q4 theta^4`` (the event's ``g``
-    on the dense output; ``q``: (4, m)) crosses 0 in ``direction``: the end past the crossing of a bracket of
-    width <= EVENT_TOLERANCE, by Newton's method kept inside the bracket (bisection where it would leave it; a
-    step of half the tolerance across the root once it has converged on one side)."""
+    on the dense output; ``q``: (4, m)) crosses 0 in ``direction`` (+-1, or one per lane): the end past the
+    crossing of a bracket of width <= EVENT_TOLERANCE, by Newton's method kept inside the bracket (bisection
+    where it would leave it; a step of half the tolerance across the root once it has converged on one side)."""
     poly = lambda th: g0 + th * (q[0] + th * (q[1] + th * (q[2] + th * q[3])))
     slope = lambda th: q[0] + th * (2.0 * q[1] + th * (3.0 * q[2] + th * 4.0 * q[3]))
-    s = float(direction)  # s * g < 0 before the crossing
+    s = np.asarray(direction, dtype=float)  # s * g < 0 before the crossing
     lo, hi = np.zeros_like(g0), np.ones_like(g0)
     f_lo, f_hi = s * g0, s * poly(hi)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -390,7 +427,7 @@ def impacts(imps, speeds_m_per_s, *, rtol=1e-10, atol_scale=1e-12, t_max_s=None,
     in_background[list(background)] = True
     starts = None if resume is None else [resume[k] for k in order]
     out = [None] * len(imps)
-    with numpy_ufuncs():
+    with numpy_ufuncs(), _quiet():
         lanes = _Groups([_Lanes([imps[k] for k in members]) for members in groups.values()])
         for k, o in zip(order, _impacts_of(lanes, speeds[order], rtols[order], atol_scale, t_max_s, inner_prune,
                                            in_background[order], starts)):
@@ -529,36 +566,52 @@ def _events_hit(s, cross, hit, hl, k, y, results, done, restart):
     output and act on it (module docstring: the phase changes, the end of the impact)."""
     jh = np.flatnonzero(hit)
     theta = np.full((len(EVENTS), jh.size), np.inf)
-    for e_idx, (name, comp, direction, _) in enumerate(EVENTS):
-        rows = np.flatnonzero(cross[e_idx, jh])
-        if not rows.size:
-            continue
-        js = jh[rows]
-        # the coefficients of theta^1..theta^4 of the event's component on the dense output (see dense)
-        q = hl[js][None, :] * _dense_coefficients(k[:, js, comp])
-        g0 = y[js, comp] + (s["rupture"][js] if name == "rupture" else 0.0)
-        theta[e_idx, rows] = _locate(g0, q, direction)
+    events, rows = np.nonzero(cross[:, jh])  # every event crossed, of every lane, located in one call
+    js, comps = jh[rows], EVENT_COMPONENTS[events]
+    # the coefficients of theta^1..theta^4 of the event's component on the dense output (see dense)
+    q = hl[js][None, :] * _dense_coefficients(k[:, js, comps])
+    g0 = y[js, comps] + np.where(events == RUPTURE, s["rupture"][js], 0.0)
+    theta[events, rows] = _locate(g0, q, DIRECTIONS[events, 0])
     first = np.argmin(theta, axis=0)  # ties: the first event in EVENTS' order
     th = theta[first, np.arange(jh.size)]
     y_hit = dense(y[jh], hl[jh, None], k[:, jh], th)
-    for j, e_idx, yh, tj in zip(jh, first, y_hit, th):
-        name, i = EVENTS[e_idx][0], s["idx"][j]
-        t_hit = s["t"][j] + tj * hl[j]
-        out = lambda e, trapped, gap, turn=np.nan: Outcome(e, trapped, float(s["peak"][j]), float(t_hit),
-                                                           int(s["steps"][j]), gap, turn)
+    t_hit = s["t"][jh] + th * hl[jh]
+    ended = np.zeros(jh.size, dtype=bool)
+    rupture, grav = s["rupture"][jh], s["grav"][jh]
+    for e_idx, (name, *_) in enumerate(EVENTS):
+        at = first == e_idx
+        if not at.any():
+            continue
+        j = jh[at]
         if name == "peak":  # the largest overlap; the integration starts afresh from it
-            s["peak"][j] = max(s["peak"][j], float(yh[0]))
-            s["y"][j], s["t"][j], restart[j] = yh, t_hit, True
-        elif name == "turn_back":
-            results[i], done[j] = out(0.0, True, np.nan, float(yh[0])), True
-        elif name == "exit" and not s["rupture"][j]:
-            results[i], done[j] = out(float(-yh[1] / s["speed"][j]), False, 0.0), True
-        elif name == "rupture" and s["grav"][j] == 0.0:
-            results[i], done[j] = out(float(-yh[1] / s["speed"][j]), False, float(s["rupture"][j])), True
-        else:  # exit into the bridge, rupture into free flight under gravity, touch into contact
-            new_phase = {"exit": BRIDGE, "rupture": FREE, "touch": CONTACT}[name]
-            s["phase"][j], s["t"][j], restart[j] = new_phase, t_hit, True
-            s["y"][j] = yh if name == "rupture" else (0.0, yh[1])
+            s["peak"][j] = np.where(y_hit[at, 0] > s["peak"][j], y_hit[at, 0], s["peak"][j])
+            s["y"][j], s["t"][j], restart[j] = y_hit[at], t_hit[at], True
+            continue
+        # the end of the impact: trapped (turn back), or left (an exit with no bridge, a rupture without gravity)
+        if name == "turn_back":
+            ends = np.ones(j.size, dtype=bool)
+        elif name == "exit":
+            ends = rupture[at] == 0.0
+        elif name == "rupture":
+            ends = grav[at] == 0.0
+        else:  # a touch
+            ends = np.zeros(j.size, dtype=bool)
+        ended[np.flatnonzero(at)[ends]] = True
+        go = j[~ends]  # exit into the bridge, rupture into free flight under gravity, touch into contact
+        if go.size:
+            s["phase"][go] = {"exit": BRIDGE, "rupture": FREE, "touch": CONTACT}[name]
+            s["t"][go], restart[go] = t_hit[at][~ends], True
+            yh = y_hit[at][~ends]
+            if name != "rupture":
+                yh = np.stack([np.zeros(go.size), yh[:, 1]], axis=1)
+            s["y"][go] = yh
+    for pos in np.flatnonzero(ended):
+        j, name, yh = jh[pos], EVENTS[first[pos]][0], y_hit[pos]
+        e = 0.0 if name == "turn_back" else float(-yh[1] / s["speed"][j])
+        gap = np.nan if name == "turn_back" else 0.0 if name == "exit" else float(s["rupture"][j])
+        results[s["idx"][j]] = Outcome(e, name == "turn_back", float(s["peak"][j]), float(t_hit[pos]),
+                                       int(s["steps"][j]), gap, float(yh[0]) if name == "turn_back" else np.nan)
+        done[j] = True
 
 
 STICK_TRIALS = 144  # trial speeds per problem and round of the sticking-speed search: a factor-8 bracket to 1e-4 in 2
@@ -639,19 +692,20 @@ def resting_overlap_m(imp):
     net = lambda d: lanes.force(np.full(np.size(d), CONTACT), np.atleast_1d(d), np.zeros(np.size(d))) - \
         imp.mass * imp.gravity
     deltas = np.geomspace(1e-12 * r, r, RESTING_SCAN_POINTS)
-    values = net(deltas)  # the scan in one call
-    if values[-1] <= 0.0:
-        return np.nan
-    below = np.flatnonzero(values <= 0.0)
-    if below.size == 0:
-        return 0.0
-    lo, hi = deltas[below[-1]], deltas[below[-1] + 1]
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if net(mid)[0] <= 0.0:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo <= 1e-15 * hi:
-            break
+    with _quiet():
+        values = net(deltas)  # the scan in one call
+        if values[-1] <= 0.0:
+            return np.nan
+        below = np.flatnonzero(values <= 0.0)
+        if below.size == 0:
+            return 0.0
+        lo, hi = deltas[below[-1]], deltas[below[-1] + 1]
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            if net(mid)[0] <= 0.0:
+                lo = mid
+            else:
+                hi = mid
+            if hi - lo <= 1e-15 * hi:
+                break
     return 0.5 * (lo + hi)

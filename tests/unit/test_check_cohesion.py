@@ -96,9 +96,23 @@ def test_the_ladder_pruning_gives_what_the_whole_ladder_gives(monkeypatch):
     real = CC.impacts
     monkeypatch.setattr(CC, "impacts", lambda *a, **k: rounds.append(real(*a, **k)) or rounds[-1])
     pruned = CC._sticking_references(imps, v0s)
-    assert sum(o is None for o in rounds[0]) >= 10  # stopped: the other side's rungs of the first two problems
     monkeypatch.setattr(CC, "_LadderPruning", lambda ladders: (lambda lane, outcome: []))
+    rounds_whole = len(rounds)
     whole = CC._sticking_references(imps, v0s)
+    # the rungs that stopped (9 here: how many depends on when the lanes end) are rungs the bracket does not read:
+    # on the side of v0 away from the threshold, or past the first rung whose outcome is not v0's
+    stopped, full = rounds[0], rounds[rounds_whole]
+    assert sum(o is None for o in stopped) >= 1
+    start = 0
+    for v0 in v0s:
+        down, up = CC._rungs(v0)
+        at_v0 = full[start]
+        side = list(range(start + 1 + len(down), start + 1 + len(down) + len(up))) if at_v0.trapped else \
+            list(range(start + 1, start + 1 + len(down)))
+        flip = next((k for k in side if full[k].trapped != at_v0.trapped), side[-1])
+        for k in [start] + [k for k in side if k <= flip]:  # ran to their end: the whole ladder's outcomes
+            assert stopped[k] is not None and all(x == y or (x != x and y != y) for x, y in zip(stopped[k], full[k]))
+        start += 1 + len(down) + len(up)
     assert pruned[1] == whole[1]  # the sticking speeds
     assert 0.0 < pruned[1][0] < 0.5 and 1e-4 < pruned[1][1] < math.inf and pruned[1][2] == 0.0
     for a, b in zip(pruned[0] + [o for o in pruned[2] if o is not None], whole[0] + [o for o in whole[2] if o]):
@@ -108,6 +122,87 @@ def test_the_ladder_pruning_gives_what_the_whole_ladder_gives(monkeypatch):
     from mastercurve.physics.cohesion_reference import impact
     for imp, v0, out in zip(imps, v0s, pruned[0]):
         assert all(x == y or (x != x and y != y) for x, y in zip(out, impact(imp, v0, rtol=CC.REFERENCE_RTOL)))
+
+
+def _search_problems():
+    """A wall that leaves at v0 (the search goes down), one trapped at v0 (up), an easo wall, a washino pair, and a
+    pair that never sticks; their impact speeds."""
+    from mastercurve.studies.cohesion import COHESIONS, HERTZ, HOOKE, SJKR, SJKR2
+    imps = [_problem(HERTZ, SJKR2), _problem(HERTZ, SJKR2), _problem(HERTZ, COHESIONS["easo/capillary/viscous"]),
+            _problem(HERTZ, COHESIONS["washino/capillary/viscous"], pair=True),
+            _problem(HOOKE, dict(SJKR, cohesion_energy_density=1e3), pair=True)]
+    return imps, [0.5, 1e-4, 0.5, 1.0, 0.1]
+
+
+def _counting(monkeypatch, CC):
+    """Count the contacts that _sticking_references searches again at the tight rtol."""
+    again = []
+    real = CC._tight_search
+    monkeypatch.setattr(CC, "_tight_search", lambda imps, v0s: (again.extend(imps), real(imps, v0s))[1])
+    return again
+
+
+def test_the_sticking_speed_placed_at_the_loose_rtol_is_the_tight_searchs():
+    """Rounds 1 and 2 at STICK_LOOSE_RTOL only place the threshold; round 3 brackets it at STICK_REFERENCE_RTOL
+    to STICK_SPEED_RTOL.  Its sticking speed and that of the search with every round at STICK_REFERENCE_RTOL
+    (_tight_search) are the middles of two brackets, each at most STICK_SPEED_RTOL wide, around the same
+    threshold: they agree to STICK_SPEED_RTOL (relative), and 0 is 0.  No contact needs searching again."""
+    import mastercurve.check.cohesion as CC
+    imps, v0s = _search_problems()
+    mp = pytest.MonkeyPatch()
+    again = _counting(mp, CC)
+    try:
+        _, v_stick, near = CC._sticking_references(imps, v0s)
+    finally:
+        mp.undo()
+    tight, tight_near = CC._tight_search(imps, v0s)
+    assert again == []
+    assert v_stick[4] == tight[4] == 0.0 and near[4] is None and tight_near[4] is None
+    for v, w in zip(v_stick[:4], tight[:4]):
+        assert 0.0 < v < math.inf and abs(v - w) <= CC.STICK_SPEED_RTOL * max(v, w)
+    # the impact near the sticking speed: NEAR_STICK times round 2's upper end, 1 to 1.017 times v_stick
+    for v, o in zip(v_stick[:4], near[:4]):
+        assert not o.trapped and o.e > 0.0
+
+
+def test_a_threshold_round_3_does_not_hold_is_searched_again_at_the_tight_rtol(monkeypatch):
+    """A round 2 whose bracket misses the threshold (shifted 5 % up here, past STICK_LOOSE_PAD), and a ladder
+    whose last rung round 3 contradicts (a bracketed contact reported as trapped up to 1e3 v0): those contacts,
+    and only those, are searched again with every round at STICK_REFERENCE_RTOL; their sticking speeds and
+    impacts near it are that search's, bit for bit (tolerance 0); the other contacts' are as without the fault."""
+    import mastercurve.check.cohesion as CC
+    imps, v0s = _search_problems()
+    clean = CC._sticking_references(imps, v0s)
+    again = _counting(monkeypatch, CC)
+    real_round, real_ladder = CC.bracket_round, CC._ladder
+
+    def shifted_round(imps_, lo, hi, *, rtol, trials=144, extra=()):
+        new_lo, new_hi, outs = real_round(imps_, lo, hi, rtol=rtol, trials=trials, extra=extra)
+        if rtol == CC.STICK_LOOSE_RTOL and imps_ and imps_[0] is imps[0]:
+            new_lo[0], new_hi[0] = 1.05 * new_lo[0], 1.05 * new_hi[0]
+        return new_lo, new_hi, outs
+
+    def wrong_ladder(imps_, v0s_, rtol, riders=()):
+        lo, hi, v_stick, ends, outs = real_ladder(imps_, v0s_, rtol, riders)
+        if rtol == CC.STICK_LOOSE_RTOL:
+            k = imps_.index(imps[2])
+            del lo[k], hi[k]
+            v_stick[k], ends[k] = math.inf, (CC.STICK_BRACKET[1] * v0s_[k], True)
+        return lo, hi, v_stick, ends, outs
+
+    monkeypatch.setattr(CC, "bracket_round", shifted_round)
+    monkeypatch.setattr(CC, "_ladder", wrong_ladder)
+    at_v0, v_stick, near = CC._sticking_references(imps, v0s)
+    monkeypatch.undo()
+    assert again == [imps[0], imps[2]]
+    tight, tight_near = CC._tight_search([imps[0], imps[2]], [v0s[0], v0s[2]])
+    assert [v_stick[0], v_stick[2]] == tight
+    for o, t in zip([near[0], near[2]], tight_near):
+        assert all(x == y or (x != x and y != y) for x, y in zip(o, t))
+    for k in (1, 3, 4):
+        assert v_stick[k] == clean[1][k]
+    for o, c in zip(at_v0, clean[0]):
+        assert all(x == y or (x != x and y != y) for x, y in zip(o, c))
 
 
 def test_a_contacts_rows_asked_for_again_are_the_rows_built_anew():
