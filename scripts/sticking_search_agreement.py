@@ -19,8 +19,9 @@ higher), and both searches' seconds in this one process.
 
 ``--decks``: for each deck, the search that its ``check`` runs (the problems
 and impact speeds of its cohesion contacts), timed alone (one warm-up, the
-fastest of ``--repeats``) and with the DP5 step-loop iterations of each of its
-rounds.  It uses only what every checkout since issue 23's speed work has
+fastest of ``--repeats``), and each of its rounds: its DP5 step-loop
+iterations, its seconds, and the median and largest steps of its trial impacts
+(the lanes at the round's own rtol).  It uses only what every checkout since issue 23's speed work has
 (``_sticking_references``, ``impacts``, ``dopri_step``), so another
 checkout's interpreter gives its figures in the same way.
 
@@ -96,14 +97,27 @@ def deck_searches(decks, repeats):
         best = min((lambda t: (search(imps, v0s), time.perf_counter() - t)[1])(time.perf_counter())
                    for _ in range(repeats))
         steps, rounds = [0], []
+
+        def counted(imps_, speeds, **kw):  # one round: its iterations, seconds and its trials' own steps
+            before, start = steps[0], time.perf_counter()
+            outs = integrate(imps_, speeds, **kw)
+            rtols = np.broadcast_to(np.asarray(kw.get("rtol", 1e-10), dtype=float), (len(outs),))
+            trial_rtol = np.unique(rtols, return_counts=True)[0][np.argmax(np.unique(rtols, return_counts=True)[1])]
+            own = [o.steps for o, r in zip(outs, rtols) if r == trial_rtol and isinstance(o, R.Outcome)]
+            rounds.append((steps[0] - before, time.perf_counter() - start, trial_rtol, own))
+            return outs
+
         R.dopri_step = lambda *a: (steps.__setitem__(0, steps[0] + 1), step(*a))[1]
-        R.impacts = lambda *a, **k: (lambda before: (integrate(*a, **k), rounds.append(steps[0] - before))[0])(steps[0])
-        CC.impacts = R.impacts
+        R.impacts = CC.impacts = counted
         try:
             search(imps, v0s)
         finally:
             R.dopri_step, R.impacts, CC.impacts = step, integrate, integrate
-        print(f"{deck}: {len(imps)} contacts, {best:.3f} s, iterations per round {rounds} (sum {sum(rounds)})")
+        print(f"{deck}: {len(imps)} contacts, {best:.3f} s, iterations per round {[r[0] for r in rounds]} "
+              f"(sum {sum(r[0] for r in rounds)})")
+        for k, (its, seconds, rtol, own) in enumerate(rounds, 1):
+            print(f"  round {k}: {its} iterations, {seconds:.3f} s ({1e3 * seconds / max(its, 1):.2f} ms each); "
+                  f"{len(own)} lanes at rtol {rtol:g}, steps median {np.median(own):.0f}, largest {max(own)}")
 
 
 def deck_problems(decks):
