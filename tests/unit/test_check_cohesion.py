@@ -142,26 +142,24 @@ def _counting(monkeypatch, CC):
     return again
 
 
-def test_the_sticking_speed_placed_at_the_loose_rtol_is_the_tight_searchs():
+def test_the_sticking_speed_placed_at_the_loose_rtol_is_the_tight_searchs(monkeypatch):
     """Rounds 1 and 2 at STICK_LOOSE_RTOL only place the threshold; round 3 brackets it at STICK_REFERENCE_RTOL
     to STICK_SPEED_RTOL.  Its sticking speed and that of the search with every round at STICK_REFERENCE_RTOL
     (_tight_search) are the middles of two brackets, each at most STICK_SPEED_RTOL wide, around the same
     threshold: they agree to STICK_SPEED_RTOL (relative), and 0 is 0.  No contact needs searching again."""
     import mastercurve.check.cohesion as CC
     imps, v0s = _search_problems()
-    mp = pytest.MonkeyPatch()
-    again = _counting(mp, CC)
-    try:
-        _, v_stick, near = CC._sticking_references(imps, v0s)
-    finally:
-        mp.undo()
-    tight, tight_near = CC._tight_search(imps, v0s)
+    tight_search = CC._tight_search
+    again = _counting(monkeypatch, CC)
+    _, v_stick, near = CC._sticking_references(imps, v0s)
+    tight, tight_near = tight_search(imps, v0s)
     assert again == []
     assert v_stick[4] == tight[4] == 0.0 and near[4] is None and tight_near[4] is None
     for v, w in zip(v_stick[:4], tight[:4]):
         assert 0.0 < v < math.inf and abs(v - w) <= CC.STICK_SPEED_RTOL * max(v, w)
-    # the impact near the sticking speed: NEAR_STICK times round 2's upper end, 1 to 1.017 times v_stick
-    for v, o in zip(v_stick[:4], near[:4]):
+    # the impact near the sticking speed (NEAR_STICK times round 2's upper end, about 1 to 1.02 times v_stick)
+    # leaves
+    for o in near[:4]:
         assert not o.trapped and o.e > 0.0
 
 
