@@ -293,9 +293,9 @@ def _sticking_references(imps, v0s):
 
     Rounds 1 and 2 place the threshold at STICK_LOOSE_RTOL (:func:`_ladder`, then 144 trial speeds in each
     factor-8 bracket, :func:`~mastercurve.physics.cohesion_reference.bracket_round`), round 3 finds it at
-    STICK_REFERENCE_RTOL inside round 2's bracket widened by STICK_LOOSE_PAD on each side, with enough trial
-    speeds to bring it to STICK_SPEED_RTOL in one round, and runs the impacts near the sticking speed.  The
-    sticking speed is the middle of a bracket whose ends are round 3's impacts (the lower trapped, the upper
+    STICK_REFERENCE_RTOL inside round 2's bracket widened by STICK_LOOSE_PAD on each side (within
+    STICK_BRACKET), with enough trial speeds to bring it to STICK_SPEED_RTOL in one round, and runs the impacts
+    near the sticking speed.  The sticking speed is the middle of a bracket whose ends are round 3's impacts (the lower trapped, the upper
     leaving, at STICK_REFERENCE_RTOL); a 0 or inf is confirmed by the ladder's last rung at STICK_REFERENCE_RTOL
     in round 3.  A contact whose threshold round 3 does not hold (or whose last rung it contradicts) is searched
     again at STICK_REFERENCE_RTOL in all three rounds (:func:`_tight_search`).  The impacts at ``v0`` at
@@ -315,8 +315,9 @@ def _sticking_references(imps, v0s):
                                                      for k in running])
     for k, o in zip(running, extra_out):
         at_v0[k] = o
-    low = {k: a / (1.0 + STICK_LOOSE_PAD) for k, a in zip(open_, new_lo)}
-    high = {k: b * (1.0 + STICK_LOOSE_PAD) for k, b in zip(open_, new_hi)}
+    # widened, but not past the ladder's range: a threshold beyond it is searched again (0 or inf, as the ladder)
+    low = {k: max(a / (1.0 + STICK_LOOSE_PAD), STICK_BRACKET[0] * v0s[k]) for k, a in zip(open_, new_lo)}
+    high = {k: min(b * (1.0 + STICK_LOOSE_PAD), STICK_BRACKET[1] * v0s[k]) for k, b in zip(open_, new_hi)}
     widest = max((math.log(high[k] / low[k]) for k in open_), default=0.0)
     trials = max(1, math.ceil(widest / -math.log1p(-STICK_SPEED_RTOL)) - 1)
     running = [k for k in range(n) if not isinstance(at_v0[k], Outcome)]
