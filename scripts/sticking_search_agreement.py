@@ -75,20 +75,26 @@ def random_problems(n, seed):
     return imps, v0s
 
 
-def deck_searches(decks, repeats):
-    """Print, per deck, the seconds of its check's sticking-speed search and the iterations of each round."""
-    import mastercurve.physics.cohesion_reference as R
+def searches_of(deck):
+    """The ``(imps, v0s)`` of every sticking-speed search that ``deck``'s check runs (its cohesion contacts)."""
     from mastercurve.check.deck import check_deck
     from mastercurve.io import runner
     runner.CONCURRENT = False
+    search, asked = CC._sticking_references, []
+    CC._sticking_references = lambda imps, v0s: (asked.append((imps, v0s)), search(imps, v0s))[1]
+    try:
+        check_deck(deck)
+    finally:
+        CC._sticking_references = search
+    return asked
+
+
+def deck_searches(decks, repeats):
+    """Print, per deck, the seconds of its check's sticking-speed search and the iterations of each round."""
+    import mastercurve.physics.cohesion_reference as R
     search, step, integrate = CC._sticking_references, R.dopri_step, R.impacts
     for deck in decks:
-        asked = []
-        CC._sticking_references = lambda imps, v0s: (asked.append((imps, v0s)), search(imps, v0s))[1]
-        try:
-            check_deck(deck)
-        finally:
-            CC._sticking_references = search
+        asked = searches_of(deck)
         if not asked:
             print(f"{deck}: no cohesion contact measured")
             continue
@@ -102,7 +108,8 @@ def deck_searches(decks, repeats):
             before, start = steps[0], time.perf_counter()
             outs = integrate(imps_, speeds, **kw)
             rtols = np.broadcast_to(np.asarray(kw.get("rtol", 1e-10), dtype=float), (len(outs),))
-            trial_rtol = np.unique(rtols, return_counts=True)[0][np.argmax(np.unique(rtols, return_counts=True)[1])]
+            values, counts = np.unique(rtols, return_counts=True)
+            trial_rtol = values[np.argmax(counts)]  # the rtol of most lanes: the round's trials
             own = [o.steps for o, r in zip(outs, rtols) if r == trial_rtol and isinstance(o, R.Outcome)]
             rounds.append((steps[0] - before, time.perf_counter() - start, trial_rtol, own))
             return outs
@@ -122,16 +129,11 @@ def deck_searches(decks, repeats):
 
 def deck_problems(decks):
     """The reference problems and impact speeds of the cohesion contacts that each deck's check measures."""
-    from mastercurve.check.deck import check_deck
-    from mastercurve.io import runner
-    runner.CONCURRENT = False
-    search, imps, v0s = CC._sticking_references, [], []
+    imps, v0s = [], []
     for deck in decks:
-        CC._sticking_references = lambda i, v: (imps.extend(i), v0s.extend(v), search(i, v))[2]
-        try:
-            check_deck(deck)
-        finally:
-            CC._sticking_references = search
+        for i, v in searches_of(deck):
+            imps.extend(i)
+            v0s.extend(v)
     return imps, v0s
 
 
