@@ -1,14 +1,16 @@
 """Benchmark: where the Python-float lanes beat the NumPy loop (``LANES_MAX_CASES`` of ``physics.accurate`` and
-``physics.verlet3d_lanes``).
+``physics.verlet3d_lanes``, and its ``PAIR_LANES_MAX_CASES``).
 
     .venv/bin/python scripts/lanes_threshold.py [DECK ...]
 
 Captures every call of :func:`mastercurve.physics.verlet3d.wall_impact` (the 3-D wall replica of the tangential
-and rolling tables) and of :func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4
+and rolling tables), of :func:`mastercurve.physics.verlet3d.head_on_impact` (the cohesion table's pairs) and of :func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4
 reference) that ``mastercurve check`` makes on the decks (default: the test decks), then runs each
 again both ways, lanes forced on and off, in this one process, and prints the number of cases, the steps (the
 longest case and their sum), both times and their ratio.  Both ways give the same doubles
-(``tests/unit/test_verlet3d_lanes.py``, ``tests/unit/test_accurate_lanes.py``): only the time differs.  The
+(``tests/unit/test_verlet3d_lanes.py``, ``tests/unit/test_accurate_lanes.py``): only the time differs.  A
+``head_on_impact`` call is run again with the synthetic head-on pairs of ``tests/unit/test_verlet3d_flight.py``
+repeated to 7-420 cases (hertz + sjkr2, hooke + easo), where the test decks have only 1-39.  The
 machine is shared: compare the ratios of one run.
 """
 
@@ -29,8 +31,8 @@ FORCED = {True: 10 ** 9, False: 0}  # lanes on: any number of cases; off: none
 
 
 def _capture(decks):
-    calls = {"wall_impact": [], "accurate_rebound": []}
-    real = verlet3d.wall_impact, accurate.accurate_rebound
+    calls = {"wall_impact": [], "accurate_rebound": [], "head_on_impact": []}
+    real = verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact
 
     def wall(*a, **k):
         calls["wall_impact"].append((a, k))
@@ -40,24 +42,45 @@ def _capture(decks):
         if type(a[1]) is accurate.HertzDamped:
             calls["accurate_rebound"].append((a, k))
         return real[1](*a, **k)
-    verlet3d.wall_impact, accurate.accurate_rebound = wall, rk4
+
+    def pairs(*a, **k):
+        calls["head_on_impact"].append((a, k))
+        return real[2](*a, **k)
+    verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact = wall, rk4, pairs
     try:
         for deck in decks:
             check_deck(deck)
     finally:
-        verlet3d.wall_impact, accurate.accurate_rebound = real
+        verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact = real
     return calls
 
 
-def _timed(module, run, lanes):
-    saved = module.LANES_MAX_CASES
-    module.LANES_MAX_CASES = FORCED[lanes]
+def _timed(module, run, lanes, limit="LANES_MAX_CASES"):
+    saved = getattr(module, limit)
+    setattr(module, limit, FORCED[lanes])
     try:
         start = time.perf_counter()
         out = run()
         return time.perf_counter() - start, out
     finally:
-        module.LANES_MAX_CASES = saved
+        setattr(module, limit, saved)
+
+
+def _synthetic_pairs():
+    """``(label, args)`` of head_on_impact: the head-on pairs of tests/unit/test_verlet3d_flight.py (1000 steps and
+    more), repeated to 7-420 cases."""
+    sys.path[:0] = [str(DECKS.parents[1] / "unit"), str(DECKS.parents[1])]  # the test module and its conftest
+    import test_verlet3d_flight as T
+    from mastercurve.models import replica_kernel
+    from mastercurve.physics import cohesion as C
+    for model, name in (("hertz", "sjkr2"), ("hooke", "easo")):
+        for reps in (1, 6, 20, 60):
+            n0, line, _ = T._head_on_cases(1000)
+            n = n0 * reps
+            law = verlet3d.material_coefficients(replica_kernel(model), T.Y, T.NU, T.Y, T.NU, np.full(n, 0.5), 0.3,
+                                                 char_vel_m_per_s=1.0)
+            law = law._replace(cohesion=C.Cohesion3D(T.KERNELS[name], T._params(name, n)))
+            yield f"{model}+{name}", (law, *(np.tile(a, reps) if np.ndim(a) else a for a in line))
 
 
 def main(argv=None):
@@ -83,6 +106,14 @@ def main(argv=None):
             seen.add(key)
             print(f"{name:18s} {steps.size:5d} {key[2]:9d} {key[3]:10d} {t_lanes:8.3f} {t_numpy:8.3f} "
                   f"{t_numpy / t_lanes:11.2f}")
+    pair_calls = [("head_on_impact", a) for a, _ in calls["head_on_impact"]] + list(_synthetic_pairs())
+    for label, a in pair_calls:
+        run = (lambda a=a: verlet3d.head_on_impact(*a))
+        t_lanes, _ = _timed(verlet3d.lanes, run, True, "PAIR_LANES_MAX_CASES")
+        t_numpy, _ = _timed(verlet3d.lanes, run, False, "PAIR_LANES_MAX_CASES")
+        steps = np.broadcast_to(np.asarray(a[10]), np.broadcast_shapes(*(np.shape(x) for x in a[1:])) or (1,))
+        print(f"{label:18s} {steps.size:5d} {int(steps.max()):9d} {int(steps.sum()):10d} {t_lanes:8.3f} "
+              f"{t_numpy:8.3f} {t_numpy / t_lanes:11.2f}")
 
 
 if __name__ == "__main__":

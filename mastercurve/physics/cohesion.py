@@ -820,6 +820,110 @@ class Cohesion3D:
         return np.where(acting, force, 0.0)
 
 
+
+# ------------------------------------------------------ one case of the 3-D composition on a line, in Python floats
+
+
+class ScalarCohesion(NamedTuple):
+    """One head-on pair of a :class:`Cohesion3D` in Python floats, for
+    :func:`mastercurve.physics.verlet3d_lanes.pair_on_line_case` (:func:`scalar_pair_cohesion`).
+
+    ``touching(r, vn, bridge) -> (fn, ft_per_vtr, bridge)``: the kernel's :class:`CohesionForce` of a touching
+    contact at the centre distance ``r`` (``ft_per_vtr`` None for sjkr, sjkr2; ``bridge`` the history after the
+    step, the one given where the kernel keeps it).  ``close(r, vn, bridge) -> (fn, ft_per_vtr, acting,
+    bridge)``: its close path (None for the models with none).  ``cdf``: its contact distance factor;
+    ``tangential_reduce``; ``bridge``: the case's history at the start."""
+
+    touching: Callable
+    close: Callable | None
+    cdf: float
+    tangential_reduce: bool
+    bridge: float
+
+
+def _maximum(a, b):
+    """``np.maximum(a, b)`` of two floats: NaN if either is."""
+    if a != a or b != b:
+        return math.nan
+    return a if a >= b else b
+
+
+def scalar_pair_cohesion(cohesion, i, radius_i_m, radius_j_m):
+    """Case ``i`` of ``cohesion`` (a :class:`Cohesion3D` of sphere pairs, radii ``radius_i_m``, ``radius_j_m``)
+    as a :class:`ScalarCohesion`, or None for a kernel it has no twin of.
+
+    Its per-case values are the kernel's own (the memoized constants of ``_easo_touching_constants`` and the
+    others, on one-element arrays), its per-step formulas the same functions on floats (``libm`` calls the C
+    library on floats, as on each element of an array), composed as the kernels compose them
+    (:func:`_sjkr_touching`, :func:`_easo_touching`, :func:`_washino_touching`, :func:`_close_common` and
+    :func:`_bridge_state`): the same operations in the same order, the branch a ``np.where`` takes computed
+    alone.  An operation whose float form raises (a division by zero, the ``sqrt`` or ``log`` of a negative:
+    NumPy gives inf or NaN there) stops the caller, which then takes the NumPy path
+    (:func:`mastercurve.physics.verlet3d.head_on_impact`)."""
+    kernel = cohesion.kernel
+    p = cohesion.params.take(np.array([i]))
+    ri, rj = np.array([float(radius_i_m)]), np.array([float(radius_j_m)])
+    contact = Contact(False, ri, rj, ri + rj, ri + rj, np.zeros(1))
+    r_i, r_j = float(radius_i_m), float(radius_j_m)
+    item = lambda x: float(np.asarray(x).reshape(-1)[0])
+    minsep = item(p.min_separation_ratio)
+    if kernel is SJKR or kernel is SJKR2:
+        area = sjkr_area_pair_m2 if kernel is SJKR else sjkr2_area_pair_m2
+        density = item(p.energy_density)
+
+        def touching(r, vn, bridge):  # _sjkr_touching
+            return sjkr_force_N(density, area(r, r_i, r_j)), None, bridge
+    elif kernel is EASO:
+        k = _easo_touching_constants(p, contact)
+        fcap, stokes, acting, ft = item(k["fcap"]), item(k["stokes"]), bool(k["acting"][0]), item(k["ft"])
+        bridge1 = item(k["bridge"])
+
+        def touching(r, vn, bridge):  # _easo_touching
+            fvisc = viscous_normal_of_N(stokes, vn, minsep)
+            return (fcap + fvisc if acting else 0.0), ft, bridge1
+    elif kernel is WASHINO:
+        k = _washino_touching_constants(p, contact)
+        radj, prefactor, root = item(k["radj"]), item(k["prefactor"]), item(k["root"])
+        stokes, acting, ft, bridge1 = item(k["stokes"]), bool(k["acting"][0]), item(k["ft"]), item(k["bridge"])
+
+        def touching(r, vn, bridge):  # _washino_touching
+            dist = r - (r_i + radj)
+            fcap = washino_touching_of_N(prefactor, root, dist)
+            fvisc = viscous_normal_of_N(stokes, vn, minsep)
+            return (fcap + fvisc if acting else 0.0), ft, bridge1
+    else:
+        return None
+    close = None
+    if kernel is EASO or kernel is WASHINO:
+        if kernel is EASO:
+            k = _easo_close_constants(p, contact)
+            a, b, c, r2, pre = (item(k[n]) for n in ("a", "b", "c", "r2", "prefactor"))
+            capillary = lambda dist: easo_capillary_close_of_N(pre, r2, dist, a, b, c)
+        else:
+            k = _washino_close_constants(p, contact)
+            pre, cos, reff_, theta, vb = (item(k[n]) for n in ("prefactor", "cos", "reff", "theta", "vb"))
+            capillary = lambda dist: float(washino_close_of_N(pre, cos, reff_, theta, dist, vb))
+        radj, reff, dist_max, far, stokes = (item(k[n]) for n in ("radj", "reff", "dist_max", "far", "stokes"))
+        volume, forms_apart = bool(k["volume"][0]), kernel.forms_apart
+
+        def close(r, vn, bridge):  # _close_common with _bridge_state
+            dist = math.sqrt(r * r) - (r_i + radj)
+            exists = abs(bridge - 1.0) <= 1e-6
+            breaks_far = dist > far and exists
+            inside = dist < dist_max and dist < far
+            active = not breaks_far and inside and (exists or forms_apart)
+            breaks = breaks_far or (not breaks_far and not inside and exists)
+            new_bridge = 1.0 if active else (0.0 if breaks else bridge)
+            if not (active and volume):
+                return 0.0, 0.0, False, new_bridge
+            ratio = _maximum(minsep, dist / reff)
+            fvisc = viscous_normal_of_N(stokes, vn, ratio)
+            ft = viscous_tangential_of(stokes, libm(math.log, 1.0 / ratio))
+            return capillary(dist) + fvisc, ft, True, new_bridge
+    return ScalarCohesion(touching, close, item(cohesion.cdf[i]), bool(cohesion.params.tangential_reduce[i]),
+                          float(cohesion.bridge[i]))
+
+
 def hertz_sjkr2_resting_overlap_m(youngs_eff_Pa, radius_eff_m, cohesion_stiffness_N_per_m):
     """The resting overlap of ``model hertz`` with ``sjkr2`` (no gravity): ``4/3 Y* sqrt(R) d^(3/2) = kc d``,
     ``d = (3 kc / (4 Y* sqrt(R)))^2`` with ``kc`` = :func:`sjkr2_wall_stiffness_N_per_m` (wall) or

@@ -48,11 +48,13 @@ def libm(fn, *arrays):
 
     One element (a scalar or a one-element array, as the per-step forces of the
     cohesion replicas pass thousands of times per contact) skips the broadcast:
-    the same single call of ``fn``, the same double.  Inside :func:`numpy_ufuncs`:
+    the same single call of ``fn``, the same double (a float for floats).  Inside :func:`numpy_ufuncs`:
     ``fn``'s NumPy twin on the whole arrays.
     """
     if using_numpy_ufuncs():
         return NUMPY_TWIN[fn](*(np.asarray(a, dtype=float) for a in arrays))
+    if all(isinstance(a, float) for a in arrays):  # floats (a scalar twin's step, verlet3d_lanes): that one call
+        return fn(*arrays)
     arrays = [np.asarray(a, dtype=float) for a in arrays]
     if all(a.size == 1 for a in arrays):
         shape = max((a.shape for a in arrays), key=len)

@@ -122,6 +122,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import verlet3d_lanes as lanes
+from .cohesion import scalar_pair_cohesion
 from .rolling import RollingCoefficients, RollingContact
 from .effective import beta_of_log_restitution, effective_shear_modulus_Pa, effective_youngs_modulus_Pa, log_restitution
 from .normal_force import spring_dashpot_force
@@ -702,9 +703,55 @@ def head_on_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m,
     steps = _cases(n_steps, n)
     lw = law.take(np.arange(n)) if law.youngs_eff_Pa.shape[0] == n else law.take(np.zeros(n, dtype=int))
     consts = _constants(lw, ri * rj / (ri + rj), mi * mj / (mi + mj))  # as sphere_impact
-    si, sj = _run(xs, vs, [np.zeros((n, 3)), np.zeros((n, 3))], [ri, rj], [mi, mj], dt, steps, lw, consts, None,
+    out, run = None, np.arange(n)  # run: the cases of the NumPy loop (elementwise: the doubles of a call alone)
+    if n <= lanes.PAIR_LANES_MAX_CASES and (consts is not None or lw.kernel.at_overlap in lanes.SCALAR_AT_OVERLAP):
+        out, run = _pair_lanes(lw, consts, ri, rj, mi, mj, xs, vs, dt, steps)
+        if not run.size:
+            return tuple(out)
+    if run.size < n:
+        xs, vs, ri, rj, mi, mj, dt, steps = ([a[run] for a in xs], [a[run] for a in vs], ri[run], rj[run], mi[run],
+                                             mj[run], dt[run], steps[run])
+        lw = lw.take(run)
+        consts = None if consts is None else tuple(np.broadcast_to(c, (n,))[run] for c in consts)
+    k = run.size
+    si, sj = _run(xs, vs, [np.zeros((k, 3)), np.zeros((k, 3))], [ri, rj], [mi, mj], dt, steps, lw, consts, None,
                   frozenset(), pair=True, pair_forces=_pair_forces_on_line)
-    return si.x_m[:, 0], si.v_m_per_s[:, 0], sj.x_m[:, 0], sj.v_m_per_s[:, 0]
+    final = si.x_m[:, 0], si.v_m_per_s[:, 0], sj.x_m[:, 0], sj.v_m_per_s[:, 0]
+    if out is None:
+        return final
+    out[:, run] = final
+    return tuple(out)
+
+
+def _pair_lanes(law, consts, ri, rj, mi, mj, xs, vs, dt, steps):
+    """:func:`head_on_impact` of a few cases, case by case in Python floats
+    (:func:`mastercurve.physics.verlet3d_lanes.pair_on_line_case`: the same doubles as :func:`_run`): ``(out,
+    left)``, ``out[:, i]`` the final ``(x_i, vx_i, x_j, vx_j)`` of case ``i``, ``left`` the cases it leaves to the
+    NumPy loop: all of them where the cohesion kernel has no float twin, else those where a float operation
+    raised (a division by zero, where NumPy gives an inf)."""
+    n = steps.size
+    out = np.empty((4, n))
+    cohesion = [None] * n
+    if law.cohesion is not None:
+        cohesion = [scalar_pair_cohesion(law.cohesion, i, ri[i], rj[i]) for i in range(n)]
+        if any(c is None for c in cohesion):
+            return out, np.arange(n)
+    consts_l = None if consts is None else [np.broadcast_to(c, (n,)).tolist() for c in consts]
+    at_overlap = None if consts is not None else lanes.SCALAR_AT_OVERLAP[law.kernel.at_overlap]
+    material = list(zip(law.youngs_eff_Pa.tolist(), law.shear_eff_Pa.tolist(), law.beta.tolist(),
+                        law.tangential_damping.tolist()))
+    left = []
+    with np.errstate(all="ignore"):  # washino's formula takes np.sqrt of floats: NumPy's scalars, no warning
+        for i in range(n):
+            try:
+                out[:, i] = lanes.pair_on_line_case(
+                    ri[i].item(), rj[i].item(), mi[i].item(), mj[i].item(), xs[0][i, 0].item(), vs[0][i, 0].item(),
+                    xs[1][i, 0].item(), vs[1][i, 0].item(), dt[i].item(), int(steps[i]),
+                    None if consts_l is None else tuple(c[i] for c in consts_l), at_overlap, material[i],
+                    law.friction[i].item(), bool(law.limit_force[i]), cohesion[i])
+            except (ZeroDivisionError, ValueError, OverflowError):  # where NumPy gives an inf or a NaN: its loop
+                left.append(i)
+    return out, np.array(left, dtype=np.int64)
 
 
 def _on_line(x):

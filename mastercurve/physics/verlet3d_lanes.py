@@ -29,6 +29,7 @@ from .rolling import (EPSD_STIFFNESS_FACTOR, ROLLING_INERTIA_FACTOR, cdt_torque,
 # more cases than this: one NumPy step costs less than the Python steps of all cases (scripts/lanes_threshold.py
 # on the test decks: the lanes 2.3 times faster at 42 cases, 4.4-7.2 at 14-21, the same at 168)
 LANES_MAX_CASES = 128
+PAIR_LANES_MAX_CASES = 128  # head-on pairs (pair_on_line_case; scripts/lanes_threshold.py: 1.6-1.7 times faster at 140 cases, 0.8-1.0 at 420)
 
 
 def hertz_coefficients_scalar(youngs_eff, shear_eff, beta, tangential_damping, reff, meff, deltan):
@@ -275,3 +276,101 @@ def wall_case(radius, mass, x, v, w, dt, n_steps, consts, at_overlap, material, 
             flying = gap > 0.0 and (x2 > 0.0) == above
     return ((x0, x1, x2), (v0, v1, v2), (w0, w1, w2), (s0, s1, s2), contact, slip_steps, over, ratio_max,
             attractive, series)
+
+
+def pair_on_line_case(ri, rj, mi, mj, xi, vi, xj, vj, dt, n_steps, consts, at_overlap, material, friction,
+                      limit_force, cohesion=None):
+    """One case of :func:`mastercurve.physics.verlet3d.head_on_impact` (a head-on pair on the ``x`` axis, no
+    spin), in Python floats: its step loop (``_run``) with the force of ``_pair_forces_on_line``, the same
+    operations in the same order on the ``x`` components.  Returns the final ``(x_i, vx_i, x_j, vx_j)``.
+
+    ``consts``: ``(kn, kt, gamman, gammat)`` floats of a normal model constant over the contact, or None with
+    ``at_overlap`` (a :data:`SCALAR_AT_OVERLAP` value) and ``material`` (its ``youngs_eff, shear_eff, beta,
+    tangential_damping``); ``cohesion``: the case's
+    :class:`~mastercurve.physics.cohesion.ScalarCohesion` (touching, then the close path in its window), or
+    None.  Every step is taken: a flight's steps, which the NumPy loop jumps (``_fly``), are the same doubles
+    either way.  A float operation that raises where NumPy gives an inf or a NaN (``ZeroDivisionError``,
+    ``ValueError``, ``OverflowError``) propagates: the caller takes the NumPy path instead.
+    """
+    sqrt = math.sqrt
+    radsum = ri + rj
+    radsum_sq = radsum * radsum
+    meff = mi * mj / (mi + mj)
+    reff = ri * rj / (ri + rj)
+    dtf = 0.5 * dt  # fix_nve.cpp:86
+    dtfm_i, dtfm_j = dtf / mi, dtf / mj  # fix_nve_sphere.cpp:167
+    if consts is not None:
+        kn_, kt_, gamman_, gammat_ = consts
+    touching = close = None
+    if cohesion is not None:
+        touching, close = cohesion.touching, cohesion.close
+        cdf = cohesion.cdf
+        window_sq = cdf * cdf * radsum * radsum  # pair_gran_base.h:224, 414 (rsq < cdf^2 radsum^2)
+        reduce_, bridge = cohesion.tangential_reduce, cohesion.bridge
+    s = 0.0  # the spring's x component
+    shearupdate = False  # the setup's pass (step 0)
+    step = 0
+    while True:
+        dx = xi - xj  # _pair_forces_on_line
+        rsq = dx * dx
+        touch = rsq < radsum_sq
+        r = sqrt(rsq)
+        rinv = 1.0 / r
+        en = dx * rinv
+        vr = vi - vj
+        if not touch:  # _contact_apart
+            force = (0.0 + 0.0 * en) + 0.0
+            s = 0.0
+        else:
+            deltan_n = radsum - r  # surface_model_default.h:167
+            vn = vr * en
+            vtr = vr - vn * en
+            if consts is None:
+                kn_, kt_, gamman_, gammat_ = at_overlap(*material, reff, meff, deltan_n)
+            fn = kn_ * deltan_n - gamman_ * vn  # normal_force.spring_dashpot_force
+            if limit_force and fn < 0.0:
+                fn = 0.0
+            fn_cap = fn
+            if touching is not None:  # Cohesion3D.touching on the line
+                fn_coh, ft_per_vtr, after = touching(r, vn, bridge)
+                if after is not None:
+                    bridge = after
+                coh = fn_coh * en
+                if ft_per_vtr is not None:
+                    coh = coh + ft_per_vtr * vtr
+                fn_cap = fn + fn_coh if reduce_ else fn  # coulomb_normal_force
+            if shearupdate:  # _history_spring on the line
+                s = s + vtr * dt
+                rsht = s * en
+                s = s - rsht * en
+            shrmag = sqrt(s * s)
+            ft = -(kt_ * s)
+            ft_shear = kt_ * shrmag
+            limit = friction * abs(fn_cap)
+            slip = ft_shear > limit
+            ft_slip = ft * (limit / ft_shear) if shrmag != 0.0 else 0.0
+            if shearupdate and slip:
+                s = -ft_slip / kt_
+            ft = ft_slip if slip else ft - gammat_ * vtr
+            force = (0.0 + fn * en) + ft
+            if touching is not None:
+                force = ((0.0 + fn * en) + coh) + ft
+        force_j = -force
+        if close is not None and not touch and rsq < window_sq:  # Cohesion3D.close_on_line
+            vn = vr * en
+            vtr = vr - vn * en
+            fn_c, ft_c, acting, bridge = close(r, vn, bridge)
+            f_close = fn_c * en + ft_c * vtr if acting else 0.0
+            force, force_j = 0.0 + f_close, 0.0 - f_close
+        if shearupdate:
+            vi += dtfm_i * force  # final_integrate
+            vj += dtfm_j * force_j
+        if step >= n_steps:
+            break
+        step += 1
+        shearupdate = True
+        vi += dtfm_i * force  # initial_integrate: v, then x, sphere by sphere
+        xi += dt * vi
+        vj += dtfm_j * force_j
+        xj += dt * vj
+    return xi, vi, xj, vj

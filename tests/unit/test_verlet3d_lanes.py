@@ -118,3 +118,96 @@ def test_lanes_with_rolling_models_and_series(monkeypatch, name):
         _no_lanes(mp)
         loop = V.wall_impact(*args, **kw)
     assert_same_states(lanes, loop)
+
+
+# ------------------------------------------------------------------------------- head-on pairs with cohesion
+
+
+def _pair_params(name, n, reduce_):
+    """The e2e decks' cohesion values (tests/e2e/test_cohesion_liggghts.py), with ``tangential_reduce``."""
+    from mastercurve.physics import cohesion as C
+    if name.startswith("sjkr"):
+        return C.cohesion_params(n, energy_density=3.0e5, tangential_reduce=reduce_)
+    return C.cohesion_params(n, surface_tension=0.072, contact_angle_i_rad=C.contact_angle_rad(20.0),
+                             contact_angle_j_rad=C.contact_angle_rad(40.0), fluid_viscosity=1.0e-4,
+                             min_separation_ratio=0.01, max_separation_ratio=1.1, liquid_i=0.01, liquid_j=0.01,
+                             bond_fraction=0.05 if name == "washino" else 0.0, tangential_reduce=reduce_)
+
+
+def _pair_cases(name):
+    """Head-on pairs of 1 mm spheres: slow ones held by the bridge (or by sjkr2), fast ones that leave (bridges
+    rupture), unequal spheres, from inside and outside a capillary window (washino's bridge forms on
+    approach), two starting with a bridge (``contflag`` 1), one at a gap of exactly 0 (touching at the next
+    step); ``(law arguments, head_on_impact arguments after the law)``."""
+    r = 0.5e-3
+    m = sphere_mass_kg(RHO, 2.0 * r)
+    speed = np.array([0.002, 0.05, 0.2, 1.0, 2.0, 3.0, 0.5, 0.02, 0.3])
+    gap0 = np.array([1e-6, 0.5e-4, 0.5e-4, 0.5e-4, 3.0e-4, 1.0e-6, 0.0, 2.0e-5, 1.0e-6])
+    rj = r * np.array([1.0, 1.0, 0.7, 1.0, 1.0, 1.3, 1.0, 0.8, 1.0])
+    mj = sphere_mass_kg(RHO, 2.0 * rj)
+    steps = 3000 + 150 * np.arange(speed.size)
+    bridge = np.where(np.arange(speed.size) % 4 == 1, 1.0, 0.0)
+    return bridge, (r, m, 0.0, speed, rj, mj, r + rj + gap0, 0.0, 5.0e-7, steps)
+
+
+@pytest.mark.parametrize("limit_force,mu", [(False, 0.3), (True, 0.0)])
+@pytest.mark.parametrize("name,reduce_", [(None, False)] + [(name, reduce_) for name in ("sjkr", "sjkr2", "easo",
+                                                                                         "washino")
+                                                             for reduce_ in (False, True)])
+@pytest.mark.parametrize("model", ["hooke", "hertz"])
+def test_pair_lanes_give_the_numpy_step_loop(monkeypatch, model, name, reduce_, limit_force, mu):
+    """verlet3d.head_on_impact case by case in Python floats (verlet3d_lanes.pair_on_line_case) against its
+    NumPy step loop (PAIR_LANES_MAX_CASES 0): the final x and vx of both spheres to the last bit, signs of zeros
+    included (tolerance 0), on hooke and hertz, without and with every cohesion model, limitForce, a zero
+    friction (every step with a spring slips), tangential_reduce.  Every case took the float lanes, but the one
+    whose float operation raised (its NumPy loop ran it alone)."""
+    from mastercurve.physics import cohesion as C
+    kernels = {"sjkr": C.SJKR, "sjkr2": C.SJKR2, "easo": C.EASO, "washino": C.WASHINO}
+    bridge, args = _pair_cases(name or "")
+    n = args[3].size
+    law = V.material_coefficients(replica_kernel(model), Y, NU, Y, NU, np.full(n, 0.5), mu, char_vel_m_per_s=1.0,
+                                  limit_force=limit_force)
+    if name is not None:
+        law = law._replace(cohesion=C.Cohesion3D(kernels[name], _pair_params(name, n, reduce_), bridge=bridge))
+    taken = []
+    case = V.lanes.pair_on_line_case
+    monkeypatch.setattr(V.lanes, "pair_on_line_case", lambda *a: (taken.append(1), case(*a), taken.pop())[1])
+    lanes = V.head_on_impact(law, *args)
+    # every case ran in floats but washino's at a gap of exactly 0, whose force NumPy evaluates as inf and NaN
+    assert taken == ([1] if name == "washino" else [])
+    with monkeypatch.context() as mp:
+        mp.setattr(V.lanes, "PAIR_LANES_MAX_CASES", 0)
+        loop = V.head_on_impact(law, *args)
+    for got, want in zip(lanes, loop):
+        np.testing.assert_array_equal(np.signbit(got), np.signbit(want))
+        np.testing.assert_array_equal(got, want)
+    xi, vi, xj, vj = loop
+    assert (vj > vi).any()  # some pairs leave
+    if name in ("easo", "washino") or (name == "sjkr2" and model == "hertz"):
+        assert (np.abs(vj - vi) < 1e-3).any()  # and some are held together
+
+
+def test_a_pair_whose_float_operation_raises_takes_the_numpy_path(monkeypatch):
+    """Where a case's float operation raises (a division by zero: NumPy gives an inf there) head_on_impact runs
+    that case in its NumPy loop alone: all cases are its loop's doubles (tolerance 0), not an error."""
+    from mastercurve.physics import cohesion as C
+    bridge, args = _pair_cases("easo")
+    n = args[3].size
+    law = V.material_coefficients(replica_kernel("hooke"), Y, NU, Y, NU, np.full(n, 0.5), 0.3, char_vel_m_per_s=1.0)
+    law = law._replace(cohesion=C.Cohesion3D(C.EASO, _pair_params("easo", n, False), bridge=bridge))
+    with monkeypatch.context() as mp:
+        mp.setattr(V.lanes, "PAIR_LANES_MAX_CASES", 0)
+        loop = V.head_on_impact(law, *args)
+
+    case, seen = V.lanes.pair_on_line_case, []
+
+    def raising(*a):  # the second case and the fifth raise
+        seen.append(1)
+        if len(seen) in (2, 5):
+            raise ZeroDivisionError("float division by zero")
+        return case(*a)
+    monkeypatch.setattr(V.lanes, "pair_on_line_case", raising)
+    for got, want in zip(V.head_on_impact(law, *args), loop):
+        np.testing.assert_array_equal(np.signbit(got), np.signbit(want))
+        np.testing.assert_array_equal(got, want)
+    assert len(seen) == n
