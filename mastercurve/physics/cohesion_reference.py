@@ -220,32 +220,35 @@ class _Lanes:
 
     FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min")
 
-    def __init__(self, imps, arrays=None, params=None):
-        first = imps[0]
-        self.imps = imps
+    def __init__(self, imps):
+        distinct = list({id(i): i for i in imps}.values())  # each distinct problem once (a search gives each
+        slot = {id(i): k for k, i in enumerate(distinct)}  # many lanes), then per lane
+        lane_of = np.array([slot[id(i)] for i in imps], dtype=np.int64)
+        wall = imps[0].radius_j is None
+        col = lambda get: np.array([float(get(i)) for i in distinct])[lane_of]
+        ri = col(lambda i: i.radius_i)
+        rj = np.zeros_like(ri) if wall else col(lambda i: i.radius_j)
+        arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=ri if wall else ri + rj,
+                      p1=col(lambda i: i.p1), p2=col(lambda i: i.p2), radius=col(lambda i: i.radius),
+                      gravity=col(lambda i: i.gravity), rupture=col(lambda i: _rupture_gap(i) or 0.0),
+                      bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
+        params = type(imps[0].params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in distinct])
+                                        for f in imps[0].params._fields)).take(lane_of)
+        self._set(imps[0], arrays, params)
+
+    def _set(self, first, arrays, params):
+        self.first, self.size = first, arrays["ri"].size  # the first problem: the group's functions and switches
         self.normal_force, self.kernel, self.limit_force, self.wall, _ = _group_key(first)
-        if arrays is None:  # from each distinct problem once (a search gives each many lanes), then per lane
-            distinct = list({id(i): i for i in imps}.values())
-            slot = {id(i): k for k, i in enumerate(distinct)}
-            lane_of = np.array([slot[id(i)] for i in imps], dtype=np.int64)
-            col = lambda get: np.array([float(get(i)) for i in distinct])[lane_of]
-            ri = col(lambda i: i.radius_i)
-            rj = np.zeros_like(ri) if self.wall else col(lambda i: i.radius_j)
-            arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=ri if self.wall else ri + rj,
-                          p1=col(lambda i: i.p1), p2=col(lambda i: i.p2), radius=col(lambda i: i.radius),
-                          gravity=col(lambda i: i.gravity), rupture=col(lambda i: _rupture_gap(i) or 0.0),
-                          bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
-            params = type(first.params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in distinct])
-                                          for f in first.params._fields)).take(lane_of)
         for v in arrays.values():  # read-only: the cohesion kernel's per-case memo finds them by identity
             v.flags.writeable = False
         self.a, self.params = arrays, params
-        self.one = np.ones(len(imps))
+        self.one = np.ones(self.size)
 
     def take(self, index):
         """The lanes ``index`` (a new object)."""
-        return _Lanes([self.imps[i] for i in index], {k: v[index] for k, v in self.a.items()},
-                      self.params.take(index))
+        out = object.__new__(_Lanes)
+        out._set(self.first, {k: v[index] for k, v in self.a.items()}, self.params.take(index))
+        return out
 
     def force(self, phase, delta, u):
         """The total force along the normal (repulsive > 0) of each lane in its ``phase``: the contact phase
@@ -282,7 +285,7 @@ class _Groups:
 
     def __init__(self, blocks):
         self.blocks = list(blocks)
-        self.sizes = [len(b.imps) for b in self.blocks]
+        self.sizes = [b.size for b in self.blocks]
         edges = np.cumsum([0] + self.sizes)
         self.slices = [slice(lo, hi) for lo, hi in zip(edges[:-1], edges[1:])]
         self.a = {k: np.concatenate([b.a[k] for b in self.blocks]) for k in _Lanes.FIELDS}
@@ -294,7 +297,7 @@ class _Groups:
         its cohesion model's per-case memo still finds its arrays by identity)."""
         picks = [(b, index[(index >= cut.start) & (index < cut.stop)] - cut.start)
                  for b, cut in zip(self.blocks, self.slices)]
-        return _Groups([b if i.size == len(b.imps) else b.take(i) for b, i in picks if i.size])
+        return _Groups([b if i.size == b.size else b.take(i) for b, i in picks if i.size])
 
     def force(self, phase, delta, u):
         """:meth:`_Lanes.force` of every lane."""
@@ -605,13 +608,18 @@ def _events_hit(s, cross, hit, hl, k, y, results, done, restart):
             if name != "rupture":
                 yh = np.stack([np.zeros(go.size), yh[:, 1]], axis=1)
             s["y"][go] = yh
-    for pos in np.flatnonzero(ended):
-        j, name, yh = jh[pos], EVENTS[first[pos]][0], y_hit[pos]
-        e = 0.0 if name == "turn_back" else float(-yh[1] / s["speed"][j])
-        gap = np.nan if name == "turn_back" else 0.0 if name == "exit" else float(s["rupture"][j])
-        results[s["idx"][j]] = Outcome(e, name == "turn_back", float(s["peak"][j]), float(t_hit[pos]),
-                                       int(s["steps"][j]), gap, float(yh[0]) if name == "turn_back" else np.nan)
-        done[j] = True
+    pos = np.flatnonzero(ended)
+    if not pos.size:
+        return
+    j = jh[pos]  # the ended lanes' outcomes, their numbers converted in whole arrays (the same doubles)
+    columns = (s["idx"][j], first[pos], -y_hit[pos, 1] / s["speed"][j], s["peak"][j], t_hit[pos], s["steps"][j],
+               s["rupture"][j], y_hit[pos, 0])
+    for lane, event, e, peak, t_end, steps, gap, overlap in zip(*(c.tolist() for c in columns)):
+        name = EVENTS[event][0]
+        trapped = name == "turn_back"
+        results[lane] = Outcome(0.0 if trapped else e, trapped, peak, t_end, steps,
+                                np.nan if trapped else 0.0 if name == "exit" else gap, overlap if trapped else np.nan)
+    done[j] = True
 
 
 STICK_TRIALS = 144  # trial speeds per problem and round of the sticking-speed search: a factor-8 bracket to 1e-4 in 2
