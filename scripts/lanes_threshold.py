@@ -1,16 +1,18 @@
 """Benchmark: where the Python-float lanes beat the NumPy loop (``LANES_MAX_CASES`` of ``physics.accurate`` and
-``physics.verlet3d_lanes``, and its ``PAIR_LANES_MAX_CASES``).
+``physics.verlet3d_lanes``, its ``PAIR_LANES_MAX_CASES``, and ``LANES_MAX_CASES`` of ``physics.integrator``).
 
     .venv/bin/python scripts/lanes_threshold.py [DECK ...]
 
 Captures every call of :func:`mastercurve.physics.verlet3d.wall_impact` (the 3-D wall replica of the tangential
-and rolling tables), of :func:`mastercurve.physics.verlet3d.head_on_impact` (the cohesion table's pairs) and of :func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4
+and rolling tables), of :func:`mastercurve.physics.verlet3d.head_on_impact` (the cohesion table's pairs), of
+:func:`mastercurve.physics.integrator.liggghts_verlet` with a cohesion model (its walls) and of :func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4
 reference) that ``mastercurve check`` makes on the decks (default: the test decks), then runs each
 again both ways, lanes forced on and off, in this one process, and prints the number of cases, the steps (the
 longest case and their sum), both times and their ratio.  Both ways give the same doubles
 (``tests/unit/test_verlet3d_lanes.py``, ``tests/unit/test_accurate_lanes.py``): only the time differs.  A
 ``head_on_impact`` call is run again with the synthetic head-on pairs of ``tests/unit/test_verlet3d_flight.py``
-repeated to 7-420 cases (hertz + sjkr2, hooke + easo), where the test decks have only 1-39.  The
+repeated to 7-420 cases (hertz + sjkr2, hooke + easo), where the test decks have only 1-39, and
+``liggghts_verlet`` with 9-400 random hertz walls (sjkr2, easo; 1500 steps under gravity).  The
 machine is shared: compare the ratios of one run.
 """
 
@@ -22,7 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
+import mastercurve.models.cohesion_cases as cases
 import mastercurve.physics.accurate as accurate
+import mastercurve.physics.integrator as integrator
 import mastercurve.physics.verlet3d as verlet3d
 from mastercurve.check.deck import check_deck
 
@@ -31,8 +35,8 @@ FORCED = {True: 10 ** 9, False: 0}  # lanes on: any number of cases; off: none
 
 
 def _capture(decks):
-    calls = {"wall_impact": [], "accurate_rebound": [], "head_on_impact": []}
-    real = verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact
+    calls = {"wall_impact": [], "accurate_rebound": [], "head_on_impact": [], "liggghts_verlet": []}
+    real = verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact, cases.liggghts_verlet
 
     def wall(*a, **k):
         calls["wall_impact"].append((a, k))
@@ -46,12 +50,17 @@ def _capture(decks):
     def pairs(*a, **k):
         calls["head_on_impact"].append((a, k))
         return real[2](*a, **k)
-    verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact = wall, rk4, pairs
+
+    def walls_1d(*a, **k):  # its cohesion's bridge history changes in place: a copy from before the call
+        calls["liggghts_verlet"].append((a, dict(k, cohesion=k["cohesion"].take(np.arange(k["cohesion"].bridge.size)))))
+        return real[3](*a, **k)
+    verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact, cases.liggghts_verlet = (
+        wall, rk4, pairs, walls_1d)
     try:
         for deck in decks:
             check_deck(deck)
     finally:
-        verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact = real
+        verlet3d.wall_impact, accurate.accurate_rebound, verlet3d.head_on_impact, cases.liggghts_verlet = real
     return calls
 
 
@@ -83,6 +92,25 @@ def _synthetic_pairs():
             yield f"{model}+{name}", (law, *(np.tile(a, reps) if np.ndim(a) else a for a in line))
 
 
+def _synthetic_walls():
+    """``(label, args, kwargs)`` of liggghts_verlet: 9-400 random hertz walls (radii 0.35-0.65 mm, speeds
+    10^-2.5-10^0.5 m/s, 1500 steps of 5e-7 s under gravity) with sjkr2 and easo (the e2e decks' values)."""
+    from mastercurve.physics import cohesion as C
+    from mastercurve.physics.hertz import hertz_wall_force
+    from mastercurve.physics.linear import sphere_mass_kg
+    sys.path[:0] = [str(DECKS.parents[1] / "unit"), str(DECKS.parents[1])]
+    from test_verlet3d_lanes import _pair_params
+    for name, kernel in (("sjkr2", C.SJKR2), ("easo", C.EASO)):
+        for n in (9, 40, 128, 400):
+            rng = np.random.default_rng(1)
+            r = 0.5e-3 * (0.7 + 0.6 * rng.random(n))
+            coh = C.WallCohesion1D(kernel, _pair_params(name, n, False))
+            yield (f"hertz+{name}", (sphere_mass_kg(2500.0, 2 * r), r, 5e7 / 1.82, -0.2, r + 1e-6,
+                                     -(10 ** rng.uniform(-2.5, 0.5, n)), 5e-7, 1500),
+                   dict(gravity_m_per_s2=9.81, replay=True, normal_force=hertz_wall_force, cohesion=coh,
+                        track_separation=True))
+
+
 def main(argv=None):
     decks = [Path(d) for d in (sys.argv[1:] if argv is None else argv)] or sorted(DECKS.glob("*.in"))
     calls = _capture(decks)
@@ -112,6 +140,14 @@ def main(argv=None):
         t_lanes, _ = _timed(verlet3d.lanes, run, True, "PAIR_LANES_MAX_CASES")
         t_numpy, _ = _timed(verlet3d.lanes, run, False, "PAIR_LANES_MAX_CASES")
         steps = np.broadcast_to(np.asarray(a[10]), np.broadcast_shapes(*(np.shape(x) for x in a[1:])) or (1,))
+        print(f"{label:18s} {steps.size:5d} {int(steps.max()):9d} {int(steps.sum()):10d} {t_lanes:8.3f} "
+              f"{t_numpy:8.3f} {t_numpy / t_lanes:11.2f}")
+    for label, a, k in [("liggghts_verlet", a, k) for a, k in calls["liggghts_verlet"]] + list(_synthetic_walls()):
+        fresh = lambda a=a, k=k: integrator.liggghts_verlet(*a, **dict(k, cohesion=k["cohesion"].take(
+            np.arange(k["cohesion"].bridge.size))))
+        t_lanes, _ = _timed(integrator, fresh, True)
+        t_numpy, _ = _timed(integrator, fresh, False)
+        steps = np.broadcast_to(np.asarray(a[7]), np.shape(k["cohesion"].bridge))
         print(f"{label:18s} {steps.size:5d} {int(steps.max()):9d} {int(steps.sum()):10d} {t_lanes:8.3f} "
               f"{t_numpy:8.3f} {t_numpy / t_lanes:11.2f}")
 

@@ -488,10 +488,12 @@ def _easo_touching(p, c, bridge):
 
 def _bridge_state(p, c, bridge, dist, dist_max, far, forms_apart):
     """Cases (i)-(iii) of easo ``:283-322`` / washino ``:374-381``: ``(active, breaks)``; ``far`` the break
-    distance (:func:`break_distance_m`)."""
+    distance (:func:`break_distance_m`).  ``bridge`` None: a bridge exists (``contflag`` 1), ``breaks`` is None."""
+    inside = (dist < dist_max) & (dist < far)
+    if bridge is None:  # exists: breaks_far is dist > far, and exists | forms_apart holds
+        return ~(dist > far) & inside, None
     exists = np.abs(bridge - 1.0) <= 1e-6  # MathExtraLiggghts::compDouble(contflag, 1.0, 1e-6)
     breaks_far = (dist > far) & exists
-    inside = (dist < dist_max) & (dist < far)
     active = ~breaks_far & inside & (exists | forms_apart)
     breaks = breaks_far | (~breaks_far & ~inside & exists)
     return active, breaks
@@ -508,16 +510,20 @@ def _close_constants(p, c, vb, radj):
 
 def _close_common(p, c, bridge, k, capillary, forms_apart):
     """The close path (easo ``:283-446``, washino ``:336-475``) from the model's per-case values ``k``
-    (:func:`_close_constants` and the model's own) and its ``capillary(k, dist)``."""
+    (:func:`_close_constants` and the model's own) and its ``capillary(k, dist)``.  Its callers hold
+    ``np.errstate(invalid="ignore", divide="ignore")`` (a NaN or inf where it acts not is masked).  ``bridge``
+    None (the reference, in its bridge phase: one exists): the normal force alone, no tangential coefficient
+    and no history (``ft_per_vtr``, ``bridge`` None)."""
     r = np.sqrt(c.r * c.r)  # :297, sqrt(scdata.rsq)
     dist = r - c.radius_i if c.wall else r - (c.radius_i + k["radj"])
     active, breaks = _bridge_state(p, c, bridge, dist, k["dist_max"], k["far"], forms_apart)
     ratio = np.maximum(p.min_separation_ratio, dist / k["reff"])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        fcap = capillary(k, dist)
-        fvisc = viscous_normal_of_N(k["stokes"], c.vn, ratio)
-        ft = viscous_tangential_of(k["stokes"], libm(math.log, 1.0 / ratio))
+    fcap = capillary(k, dist)
+    fvisc = viscous_normal_of_N(k["stokes"], c.vn, ratio)
     acting = active & k["volume"]
+    if bridge is None:
+        return CohesionForce(np.where(acting, fcap + fvisc, 0.0), None, acting)
+    ft = viscous_tangential_of(k["stokes"], libm(math.log, 1.0 / ratio))
     new_bridge = np.where(active, 1.0, np.where(breaks, 0.0, bridge))
     return CohesionForce(np.where(acting, fcap + fvisc, 0.0), np.where(acting, ft, 0.0), acting, new_bridge)
 
@@ -825,14 +831,15 @@ class Cohesion3D:
 
 
 class ScalarCohesion(NamedTuple):
-    """One head-on pair of a :class:`Cohesion3D` in Python floats, for
-    :func:`mastercurve.physics.verlet3d_lanes.pair_on_line_case` (:func:`scalar_pair_cohesion`).
+    """One head-on pair of a :class:`Cohesion3D`, or one sphere of a :class:`WallCohesion1D`, in Python floats
+    (:func:`scalar_cohesion`), for :func:`mastercurve.physics.verlet3d_lanes.pair_on_line_case`.
 
     ``touching(r, vn, bridge) -> (fn, ft_per_vtr, bridge)``: the kernel's :class:`CohesionForce` of a touching
     contact at the centre distance ``r`` (``ft_per_vtr`` None for sjkr, sjkr2; ``bridge`` the history after the
     step, the one given where the kernel keeps it).  ``close(r, vn, bridge) -> (fn, ft_per_vtr, acting,
     bridge)``: its close path (None for the models with none).  ``cdf``: its contact distance factor;
-    ``tangential_reduce``; ``bridge``: the case's history at the start."""
+    ``tangential_reduce``; ``bridge``: the case's history at the start.  The 1-D wall replica's case
+    (:func:`mastercurve.physics.integrator.liggghts_verlet`) reads its touching path, ``cdf`` and ``bridge``."""
 
     touching: Callable
     close: Callable | None
@@ -841,16 +848,17 @@ class ScalarCohesion(NamedTuple):
     bridge: float
 
 
-def _maximum(a, b):
-    """``np.maximum(a, b)`` of two floats: NaN if either is."""
+def float_maximum(a, b):
+    """``np.maximum(a, b)`` of two floats: NaN if either is (the float twins' ``np.maximum``)."""
     if a != a or b != b:
         return math.nan
     return a if a >= b else b
 
 
-def scalar_pair_cohesion(cohesion, i, radius_i_m, radius_j_m):
-    """Case ``i`` of ``cohesion`` (a :class:`Cohesion3D` of sphere pairs, radii ``radius_i_m``, ``radius_j_m``)
-    as a :class:`ScalarCohesion`, or None for a kernel it has no twin of.
+def scalar_cohesion(cohesion, i, radius_i_m, radius_j_m=None):
+    """Case ``i`` of ``cohesion`` (a :class:`Cohesion3D` of sphere pairs, radii ``radius_i_m``, ``radius_j_m``;
+    or with ``radius_j_m`` None a :class:`WallCohesion1D`, whose close path it leaves out) as a
+    :class:`ScalarCohesion`, or None for a kernel it has no twin of.
 
     Its per-case values are the kernel's own (the memoized constants of ``_easo_touching_constants`` and the
     others, on one-element arrays), its per-step formulas the same functions on floats (``libm`` calls the C
@@ -859,16 +867,24 @@ def scalar_pair_cohesion(cohesion, i, radius_i_m, radius_j_m):
     :func:`_bridge_state`): the same operations in the same order, the branch a ``np.where`` takes computed
     alone.  An operation whose float form raises (a division by zero, the ``sqrt`` or ``log`` of a negative:
     NumPy gives inf or NaN there) stops the caller, which then takes the NumPy path
-    (:func:`mastercurve.physics.verlet3d.head_on_impact`)."""
+    (:func:`mastercurve.physics.verlet3d.head_on_impact`, :func:`mastercurve.physics.integrator.liggghts_verlet`)."""
     kernel = cohesion.kernel
+    wall = radius_j_m is None
     p = cohesion.params.take(np.array([i]))
-    ri, rj = np.array([float(radius_i_m)]), np.array([float(radius_j_m)])
-    contact = Contact(False, ri, rj, ri + rj, ri + rj, np.zeros(1))
-    r_i, r_j = float(radius_i_m), float(radius_j_m)
+    ri = np.array([float(radius_i_m)])
+    rj = np.zeros(1) if wall else np.array([float(radius_j_m)])
+    radsum = ri if wall else ri + rj  # WallCohesion1D.force_z's contact, or the pair's geometry
+    contact = Contact(wall, ri, rj, radsum, radsum, np.zeros(1))
+    r_i = float(radius_i_m)
+    r_j = 0.0 if wall else float(radius_j_m)
     item = lambda x: float(np.asarray(x).reshape(-1)[0])
     minsep = item(p.min_separation_ratio)
     if kernel is SJKR or kernel is SJKR2:
-        area = sjkr_area_pair_m2 if kernel is SJKR else sjkr2_area_pair_m2
+        if wall:
+            area_wall = sjkr_area_wall_m2 if kernel is SJKR else sjkr2_area_wall_m2
+            area = lambda r, ri_, rj_: area_wall(ri_, r)
+        else:
+            area = sjkr_area_pair_m2 if kernel is SJKR else sjkr2_area_pair_m2
         density = item(p.energy_density)
 
         def touching(r, vn, bridge):  # _sjkr_touching
@@ -887,14 +903,14 @@ def scalar_pair_cohesion(cohesion, i, radius_i_m, radius_j_m):
         stokes, acting, ft, bridge1 = item(k["stokes"]), bool(k["acting"][0]), item(k["ft"]), item(k["bridge"])
 
         def touching(r, vn, bridge):  # _washino_touching
-            dist = r - (r_i + radj)
+            dist = r - r_i if wall else r - (r_i + radj)
             fcap = washino_touching_of_N(prefactor, root, dist)
             fvisc = viscous_normal_of_N(stokes, vn, minsep)
             return (fcap + fvisc if acting else 0.0), ft, bridge1
     else:
         return None
     close = None
-    if kernel is EASO or kernel is WASHINO:
+    if not wall and (kernel is EASO or kernel is WASHINO):
         if kernel is EASO:
             k = _easo_close_constants(p, contact)
             a, b, c, r2, pre = (item(k[n]) for n in ("a", "b", "c", "r2", "prefactor"))
@@ -916,12 +932,12 @@ def scalar_pair_cohesion(cohesion, i, radius_i_m, radius_j_m):
             new_bridge = 1.0 if active else (0.0 if breaks else bridge)
             if not (active and volume):
                 return 0.0, 0.0, False, new_bridge
-            ratio = _maximum(minsep, dist / reff)
+            ratio = float_maximum(minsep, dist / reff)
             fvisc = viscous_normal_of_N(stokes, vn, ratio)
             ft = viscous_tangential_of(stokes, libm(math.log, 1.0 / ratio))
             return capillary(dist) + fvisc, ft, True, new_bridge
-    return ScalarCohesion(touching, close, item(cohesion.cdf[i]), bool(cohesion.params.tangential_reduce[i]),
-                          float(cohesion.bridge[i]))
+    return ScalarCohesion(touching, close, item(np.broadcast_to(cohesion.cdf, cohesion.bridge.shape)[i]),
+                          bool(cohesion.params.tangential_reduce[i]), float(cohesion.bridge[i]))
 
 
 def hertz_sjkr2_resting_overlap_m(youngs_eff_Pa, radius_eff_m, cohesion_stiffness_N_per_m):

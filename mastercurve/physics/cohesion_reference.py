@@ -274,7 +274,7 @@ class _Lanes:
             if in_bridge.any():
                 db = np.minimum(delta, a["bridge_min"])
                 close = self.kernel.close(self.params, Contact(self.wall, a["ri"], a["rj"], r0, r0 - db, vn),
-                                          self.one)
+                                          None)  # a bridge exists: its normal force alone
                 total = np.where(in_bridge, np.where(close.acting, close.fn, 0.0), total)
         return total
 
@@ -343,7 +343,8 @@ def _rupture_gap_bisection(imp):
 
 
 def _bridge_acting(imp, gap):
-    c = imp.kernel.close(imp.params, _contact(imp, -gap, 0.0), np.ones(1))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c = imp.kernel.close(imp.params, _contact(imp, -gap, 0.0), np.ones(1))
     return bool(c.acting[0])
 
 

@@ -28,6 +28,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .cohesion import float_maximum, scalar_cohesion
+from .hertz import hertz_stiffness_wall_force, hertz_wall_force
 from .linear import STANDARD_GRAVITY_M_PER_S2
 from .normal_force import spring_dashpot_force
 
@@ -55,6 +57,10 @@ def hooke_stiffness_wall_force(overlap, vn, kappa, eta, radius, mass):
     """``Fn`` of ``normal_model_hooke_stiffness.h`` with ``absolute_damping on`` (before ``limitForce``):
     the constant spring ``kappa`` and dashpot ``eta`` (:func:`~mastercurve.physics.normal_force.spring_dashpot_force`)."""
     return spring_dashpot_force(kappa, eta, overlap, vn)
+
+
+# the normal forces whose operations (arithmetic, np.sqrt) give the same double on a float as on each element
+FLOAT_NORMAL_FORCES = (hooke_stiffness_wall_force, hertz_wall_force, hertz_stiffness_wall_force)
 
 
 def _wall_force_z(z, vz, radius, p1, p2, limit_force, mass=None, normal_force=hooke_stiffness_wall_force,
@@ -264,6 +270,20 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
     m, r, p1, p2, z, vz, dt = (a.copy().ravel() for a in arrays)
     steps_left = np.broadcast_to(np.asarray(n_steps, dtype=np.int64), arrays[0].shape).copy().ravel()
     g = float(gravity_m_per_s2)
+    shape = arrays[0].shape
+    if (replay and cohesion is not None and m.size <= LANES_MAX_CASES and normal_force in FLOAT_NORMAL_FORCES
+            and not (cohesion.close_on_wall and cohesion.kernel.close is not None)):
+        twins = [scalar_cohesion(cohesion, i, r[i]) for i in range(m.size)]
+        if all(t is not None for t in twins):
+            return _float_cases(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, normal_force, cohesion, twins,
+                                track_separation, shape)
+    return _arrays(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, replay, normal_force, cohesion,
+                   track_separation, shape)
+
+
+def _arrays(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, replay, normal_force, cohesion, track_separation,
+            shape):
+    """:func:`liggghts_verlet` of the cases (flat arrays, ``shape`` the output's) in NumPy, all at once."""
     dtf_m = (0.5 * dt) / m  # dtfm of fix_nve_sphere: dtf / rmass
     gravity_force = m * (-g)
     coh_all = cohesion
@@ -308,10 +328,85 @@ def liggghts_verlet(mass_kg, radius_m, p1, p2, z0_m, vz0_m_per_s,
             alive = alive[keep]
             state = [a[keep] for a in (m_, r_, p1_, p2_, z_, vz_, dt_, dtf_m_, fg_, f_, ovmax_, touched_, left_,
                                        reach_, sep_)]
-    shape = arrays[0].shape
     return FinalState(z_m=out_z.reshape(shape), vz_m_per_s=out_vz.reshape(shape),
                       overlap_max_m=out_overlap.reshape(shape),
                       left_wall=out_separated.reshape(shape) if track_separation else None)
+
+
+LANES_MAX_CASES = 24  # cases with a cohesion model, one at a time in Python floats (scripts/lanes_threshold.py: 4-6 times
+# faster at 9 cases, 0.7-1.4 at the test decks' 38-39, 1.4-1.6 at 40 random ones, 0.4-0.6 at 128)
+
+
+def _float_cases(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, normal_force, cohesion, twins,
+                 track_separation, shape):
+    """:func:`liggghts_verlet` (``replay``, a cohesion model without a close path on the wall) case by case in
+    Python floats (:func:`_float_case`: the same doubles); a case whose float operation raises (a division by
+    zero, where NumPy gives an inf) runs in the NumPy loop (:func:`_arrays`, elementwise: the doubles of a call
+    of its own)."""
+    n = m.size
+    out = np.empty((5, n))
+    left = []
+    gravity_force = m * (-g)
+    dtf_m = (0.5 * dt) / m  # dtfm of fix_nve_sphere: dtf / rmass
+    with np.errstate(all="ignore"):  # hertz takes np.sqrt of floats: NumPy's scalars, no warning
+        for i in range(n):
+            try:
+                out[:, i] = _float_case(m[i].item(), r[i].item(), p1[i].item(), p2[i].item(), z[i].item(),
+                                        vz[i].item(), dt[i].item(), int(steps_left[i]), gravity_force[i].item(),
+                                        dtf_m[i].item(), limit_force, normal_force, twins[i])
+            except (ZeroDivisionError, ValueError, OverflowError):
+                left.append(i)
+    if left:  # from the bridge history they started with
+        k = np.array(left)
+        coh = cohesion.take(k)
+        st = _arrays(m[k], r[k], p1[k], p2[k], z[k], vz[k], dt[k], steps_left[k], g, limit_force, True, normal_force,
+                     coh, True, (k.size,))
+        out[:, k] = st.z_m, st.vz_m_per_s, st.overlap_max_m, st.left_wall, coh.bridge
+    cohesion.bridge[:] = out[4]  # in place, as the NumPy loop leaves it
+    return FinalState(z_m=out[0].reshape(shape), vz_m_per_s=out[1].reshape(shape),
+                      overlap_max_m=out[2].reshape(shape),
+                      left_wall=out[3].astype(bool).reshape(shape) if track_separation else None)
+
+
+def _float_case(m, r, p1, p2, z, vz, dt, n_steps, gravity_force, dtf_m, limit_force, normal_force, coh):
+    """One case of :func:`_arrays` in ``replay`` (every step) in Python floats: :func:`_wall_force_z` at setup,
+    then :func:`_step` (with ``WallCohesion1D.force_z``'s touching path, ``coh`` a
+    :class:`~mastercurve.physics.cohesion.ScalarCohesion`), the same operations in the same order; the normal
+    force (a :data:`FLOAT_NORMAL_FORCES` function, the same function on floats) only where it is not masked.
+    Returns ``(z, vz, overlap_max, left_wall, bridge)`` (``left_wall``: off the wall after a touch, 1.0 or 0.0)."""
+    touching, window, bridge = coh.touching, (coh.cdf - 1.0) * r, coh.bridge
+
+    def wall_force(z, vz, bridge):  # (fn en_z + F_coh or None off the wall, overlap, bridge): _step / force_z
+        overlap = r - abs(z)
+        en_z = z * (1.0 / (r - overlap))
+        vn = vz * en_z
+        if not overlap >= 0.0:  # off the wall (NaN too): no force; the history kept inside the window only
+            return None, overlap, (bridge if -overlap < window else 0.0)
+        fn = float(normal_force(overlap, vn, p1, p2, r, m))
+        if limit_force:
+            fn = float_maximum(fn, 0.0)
+        fn = fn * en_z
+        fn_coh, ft_per_vtr, after = touching(r - overlap, vn, bridge)
+        coh_z = fn_coh * en_z if ft_per_vtr is None else fn_coh * en_z + ft_per_vtr * (vz - vn * en_z)
+        return fn + coh_z, overlap, (1.0 if after is None else after)
+
+    f_wall, overlap, bridge = wall_force(z, vz, bridge)  # setup (_wall_force_z): 0 + F_g off the wall
+    f = (0.0 if f_wall is None else f_wall) + gravity_force
+    overlap_max = overlap if overlap >= 0.0 else 0.0
+    gravity_off_wall = gravity_force + 0.0
+    kick = dtf_m * f
+    separated = False
+    for _ in range(n_steps):
+        vz += kick  # initial_integrate
+        z += dt * vz
+        f_wall, overlap, bridge = wall_force(z, vz, bridge)
+        f = gravity_off_wall if f_wall is None else f_wall + gravity_force
+        kick = dtf_m * f
+        vz += kick  # final_integrate
+        overlap_max = float_maximum(overlap_max, overlap)
+        if f_wall is None and overlap_max > 0.0:
+            separated = True
+    return z, vz, overlap_max, float(separated), bridge
 
 
 def rebound_height_m(z_m, vz_m_per_s, radius_m, gravity_m_per_s2=STANDARD_GRAVITY_M_PER_S2):

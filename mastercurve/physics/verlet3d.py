@@ -122,7 +122,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import verlet3d_lanes as lanes
-from .cohesion import scalar_pair_cohesion
+from .cohesion import scalar_cohesion
 from .rolling import RollingCoefficients, RollingContact
 from .effective import beta_of_log_restitution, effective_shear_modulus_Pa, effective_youngs_modulus_Pa, log_restitution
 from .normal_force import spring_dashpot_force
@@ -733,7 +733,7 @@ def _pair_lanes(law, consts, ri, rj, mi, mj, xs, vs, dt, steps):
     out = np.empty((4, n))
     cohesion = [None] * n
     if law.cohesion is not None:
-        cohesion = [scalar_pair_cohesion(law.cohesion, i, ri[i], rj[i]) for i in range(n)]
+        cohesion = [scalar_cohesion(law.cohesion, i, ri[i], rj[i]) for i in range(n)]
         if any(c is None for c in cohesion):
             return out, np.arange(n)
     consts_l = None if consts is None else [np.broadcast_to(c, (n,)).tolist() for c in consts]

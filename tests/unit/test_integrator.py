@@ -90,6 +90,7 @@ def test_replay_flights_with_cohesion_give_the_step_loop(monkeypatch, name, clos
     gravity (slow ones bounce back onto it: they leave the contact, some the window, and land again) and without
     (they leave for good)."""
     import mastercurve.physics.integrator as I
+    monkeypatch.setattr(I, "LANES_MAX_CASES", 0)  # the NumPy loop's jumps (the float cases step every step)
     speed = np.array([0.02, 0.03, 0.05, 0.1, 0.3, 1.0])
     gap0 = np.array([1.0e-6, 1.0e-6, 2.0e-5, 1.0e-6, 2.0e-5, 1.0e-6])
     n = speed.size
@@ -147,3 +148,86 @@ def test_track_separation_reads_the_state_only_and_says_whether_the_first_contac
     on_wall = COH_R - np.abs(tracked.z_m) >= 0.0  # the LIGGGHTS contact test at the last step
     assert tracked.left_wall.tolist() == [True, True, False]
     assert on_wall.tolist() == [True, False, True]
+
+
+def _float_law(name):
+    """``(normal_force, p1, p2)`` of the normal laws the 1-D replica runs in floats (FLOAT_NORMAL_FORCES)."""
+    from mastercurve.physics.hertz import hertz_stiffness_wall_force, hertz_wall_force
+    from mastercurve.physics.integrator import hooke_stiffness_wall_force
+    return {"hooke/stiffness": (hooke_stiffness_wall_force, 2000.0, 0.02),
+            "hertz": (hertz_wall_force, 5.0e7 / (2.0 * (1.0 - 0.09)), -0.2),
+            "hertz/stiffness": (hertz_stiffness_wall_force, 5.0e7, 200.0)}[name]
+
+
+@pytest.mark.parametrize("limit_force", [False, True])
+@pytest.mark.parametrize("name", ["sjkr", "sjkr2", "easo", "washino"])
+@pytest.mark.parametrize("law", ["hooke/stiffness", "hertz", "hertz/stiffness"])
+def test_float_cases_with_cohesion_give_the_numpy_loop(monkeypatch, law, name, limit_force):
+    """liggghts_verlet (replay) of a few cases with a cohesion model, case by case in Python floats
+    (integrator._float_case), against its NumPy loop (LANES_MAX_CASES 0): final z, vz, overlap_max, left_wall
+    and the bridge history at tolerance 0, signs of zeros included, with and without gravity.  Spheres of
+    0.35-0.65 mm from 1e-6 m above the plane (one from exactly on it, two with a bridge at the start), slow
+    ones trapped or hopping, fast ones leaving.  Every case took the float path."""
+    import mastercurve.physics.integrator as I
+    normal_force, p1, p2 = _float_law(law)
+    rng = np.random.default_rng(3)
+    n = 9
+    r = 0.5e-3 * (0.7 + 0.6 * rng.random(n))
+    m = sphere_mass_kg(2500.0, 2.0 * r)
+    speed = np.array([0.002, 0.01, 0.05, 0.2, 1.0, 3.0, 0.5, 0.02, 0.3])
+    gap0 = np.array([1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 0.0, 1e-6, 1e-6])
+    steps = 3000 + 150 * np.arange(n)
+    bridge = np.where(np.arange(n) % 4 == 1, 1.0, 0.0)
+    cases = []
+    floats = I._float_case
+    monkeypatch.setattr(I, "_float_case", lambda *a: (cases.append(1), floats(*a))[1])
+    for g in (9.81, 0.0):
+        results = []
+        for lanes in (I.LANES_MAX_CASES, 0):
+            with monkeypatch.context() as mp:
+                mp.setattr(I, "LANES_MAX_CASES", lanes)
+                coh = _wall_cohesion(name, n, False)
+                coh.bridge = bridge.copy()
+                st = liggghts_verlet(m, r, p1, p2, r + gap0, -speed, 5.0e-7, steps, gravity_m_per_s2=g,
+                                     limit_force=limit_force, replay=True, normal_force=normal_force, cohesion=coh,
+                                     track_separation=True)
+                results.append((st, coh.bridge))
+        (a, bridge_a), (b, bridge_b) = results
+        for x, y in zip((*a[:3], bridge_a), (*b[:3], bridge_b)):
+            assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+        assert np.array_equal(a.left_wall, b.left_wall)
+        assert a.left_wall.any()  # some leave
+        if g > 0.0 and law == "hertz" and name != "washino":
+            assert not a.left_wall.all()  # some never do (held by the model on the wall)
+    assert len(cases) == 2 * n
+
+
+def test_a_float_case_that_raises_runs_in_the_numpy_loop(monkeypatch):
+    """A case whose float operation raises (a division by zero: NumPy gives an inf there) runs in the NumPy loop
+    alone, from the bridge history it started with: every case is the loop's doubles (tolerance 0)."""
+    import mastercurve.physics.integrator as I
+    normal_force, p1, p2 = _float_law("hertz")
+    n = 6
+    speed = np.array([0.01, 0.05, 0.2, 1.0, 0.02, 0.3])
+    bridge = np.array([0.0, 1.0, 0.0, 1.0, 0.0, 0.0])
+    args = (COH_M, COH_R, p1, p2, np.full(n, COH_R + 1e-6), -speed, 5.0e-7, 4000)
+    kw = dict(gravity_m_per_s2=9.81, replay=True, normal_force=normal_force, track_separation=True)
+    with monkeypatch.context() as mp:
+        mp.setattr(I, "LANES_MAX_CASES", 0)
+        coh_loop = _wall_cohesion("easo", n, False)
+        coh_loop.bridge = bridge.copy()
+        loop = liggghts_verlet(*args, cohesion=coh_loop, **kw)
+    floats, seen = I._float_case, []
+
+    def raising(*a):  # the second case and the fourth raise
+        seen.append(1)
+        if len(seen) in (2, 4):
+            raise ZeroDivisionError("float division by zero")
+        return floats(*a)
+    monkeypatch.setattr(I, "_float_case", raising)
+    coh = _wall_cohesion("easo", n, False)
+    coh.bridge = bridge.copy()
+    got = liggghts_verlet(*args, cohesion=coh, **kw)
+    for x, y in zip((*got[:3], coh.bridge), (*loop[:3], coh_loop.bridge)):
+        assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+    assert np.array_equal(got.left_wall, loop.left_wall) and len(seen) == n
