@@ -5,11 +5,12 @@
 
 Captures every call of :func:`mastercurve.physics.verlet3d.wall_impact` (the 3-D wall replica of the tangential
 and rolling tables), of :func:`mastercurve.physics.verlet3d.head_on_impact` (the cohesion table's pairs), of
-:func:`mastercurve.physics.integrator.liggghts_verlet` with a cohesion model (its walls) and of :func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4
-reference) that ``mastercurve check`` makes on the decks (default: the test decks), then runs each
-again both ways, lanes forced on and off, in this one process, and prints the number of cases, the steps (the
-longest case and their sum), both times and their ratio.  Both ways give the same doubles
-(``tests/unit/test_verlet3d_lanes.py``, ``tests/unit/test_accurate_lanes.py``): only the time differs.  A
+:func:`mastercurve.physics.integrator.liggghts_verlet` with a cohesion model (its walls) and of
+:func:`mastercurve.physics.accurate.accurate_rebound` with a Hertz law (the RK4 reference) that ``mastercurve
+check`` makes on the decks (default: the test decks), then runs each again both ways, lanes forced on and off,
+in this one process, and prints the number of cases, the steps (the longest case and their sum), both times and
+their ratio.  Both ways give the same doubles (``tests/unit/test_verlet3d_lanes.py``,
+``tests/unit/test_accurate_lanes.py``, ``tests/unit/test_integrator.py``): only the time differs.  A
 ``head_on_impact`` call is run again with the synthetic head-on pairs of ``tests/unit/test_verlet3d_flight.py``
 repeated to 7-420 cases (hertz + sjkr2, hooke + easo), where the test decks have only 1-39, and
 ``liggghts_verlet`` with 9-400 random hertz walls (sjkr2, easo; 1500 steps under gravity).  The

@@ -3,9 +3,11 @@
 
 Each function is one formula of ``src/cohesion_model_*.h`` (LIGGGHTS-PUBLIC 3.8.0), operation for operation
 in the source's order, so that the replicas (:mod:`mastercurve.physics.integrator`,
-:mod:`mastercurve.physics.verlet3d`) that call them give LIGGGHTS' doubles.  Transcendental functions go
-through the C library (:func:`mastercurve.physics.libm.libm`), as LIGGGHTS calls them.  What each model
-does, the close-but-apart path and the disagreements with the documentation: ``docs/cohesion.md``.
+:mod:`mastercurve.physics.verlet3d`) that call them give LIGGGHTS' doubles; the replicas of a few cases call
+the same formulas on Python floats, composed as the kernels compose them (:func:`scalar_cohesion`).
+Transcendental functions go through the C library (:func:`mastercurve.physics.libm.libm`), as LIGGGHTS calls
+them.  What each model does, the close-but-apart path and the disagreements with the documentation:
+``docs/cohesion.md``.
 
 Signs: a force is the signed normal force along ``en`` on sphere i (``en`` from j, or from the wall, to i);
 negative is attractive.  ``r_m`` is the distance of the centres (pair) or of the centre from the wall

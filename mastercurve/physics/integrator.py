@@ -19,7 +19,10 @@ for our scene, read from its source:
 
 Because the same doubles go through the same IEEE operations, the replica
 in ``replay`` mode reproduces LIGGGHTS' final frame bit for bit; any gap is a
-finding, not a tolerance.
+finding, not a tolerance.  Up to ``LANES_MAX_CASES`` cases with a cohesion model
+run one at a time on Python floats (``_float_case``: the same operations, where
+a NumPy call per operation costs more than the arithmetic of so few cases;
+``tests/unit/test_integrator.py`` compares both paths).
 """
 
 from __future__ import annotations
@@ -333,8 +336,9 @@ def _arrays(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, replay, normal_
                       left_wall=out_separated.reshape(shape) if track_separation else None)
 
 
-LANES_MAX_CASES = 24  # cases with a cohesion model, one at a time in Python floats (scripts/lanes_threshold.py: 4-6 times
-# faster at 9 cases, 0.7-1.4 at the test decks' 38-39, 1.4-1.6 at 40 random ones, 0.4-0.6 at 128)
+# cases with a cohesion model, one at a time in Python floats (scripts/lanes_threshold.py: 4-6 times faster at 9 cases,
+# 0.7-1.4 at the test decks' 38-39, 1.4-1.6 at 40 random ones, 0.4-0.6 at 128)
+LANES_MAX_CASES = 24
 
 
 def _float_cases(m, r, p1, p2, z, vz, dt, steps_left, g, limit_force, normal_force, cohesion, twins,

@@ -13,9 +13,16 @@ two; ``tests/e2e/test_verlet3d.py`` compares with LIGGGHTS).  NumPy's
 ``np.where`` lanes that the case does not take are not computed.
 
 The rolling models of :mod:`mastercurve.physics.rolling` (:func:`rolling_torque`)
-and the recorded series are covered.  Not covered (the caller keeps the NumPy
-path): cohesion models, textbook options, sphere pairs, and normal models whose
-per-step coefficients have no entry in :data:`SCALAR_AT_OVERLAP`.
+and the recorded series are covered.  Not covered on a wall (the caller keeps the
+NumPy path): cohesion models, textbook options, and normal models whose per-step
+coefficients have no entry in :data:`SCALAR_AT_OVERLAP`.
+
+Head-on sphere pairs on a line (:func:`pair_on_line_case`, the cohesion table's pair
+runs of :func:`mastercurve.physics.verlet3d.head_on_impact`) are covered with or
+without a cohesion model: its formulas are the functions of
+:mod:`mastercurve.physics.cohesion` on floats, composed as its kernels compose them
+(:func:`mastercurve.physics.cohesion.scalar_cohesion`); ``tests/unit/test_verlet3d_lanes.py``
+compares both paths on every model.
 """
 
 from __future__ import annotations
@@ -29,7 +36,8 @@ from .rolling import (EPSD_STIFFNESS_FACTOR, ROLLING_INERTIA_FACTOR, cdt_torque,
 # more cases than this: one NumPy step costs less than the Python steps of all cases (scripts/lanes_threshold.py
 # on the test decks: the lanes 2.3 times faster at 42 cases, 4.4-7.2 at 14-21, the same at 168)
 LANES_MAX_CASES = 128
-PAIR_LANES_MAX_CASES = 128  # head-on pairs (pair_on_line_case; scripts/lanes_threshold.py: 1.6-1.7 times faster at 140 cases, 0.8-1.0 at 420)
+# head-on pairs (pair_on_line_case; scripts/lanes_threshold.py: 1.5-1.7 times faster at 140 cases, 0.8-1.0 at 420)
+PAIR_LANES_MAX_CASES = 128
 
 
 def hertz_coefficients_scalar(youngs_eff, shear_eff, beta, tangential_damping, reff, meff, deltan):
