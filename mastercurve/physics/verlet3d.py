@@ -689,7 +689,8 @@ def head_on_impact(law, radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m,
     same doubles (``tests/unit/test_verlet3d_flight.py`` compares both on pairs with and without cohesion, the
     e2e tests compare with LIGGGHTS).  A step costs about two thirds of ``sphere_impact``'s on the cohesion
     table's pairs (the cost of its NumPy calls, not of their arithmetic; most of the rest is the cohesion
-    model's).
+    model's).  Up to ``PAIR_LANES_MAX_CASES`` cases run one at a time on Python floats instead
+    (:func:`_pair_lanes`, the same doubles: ``tests/unit/test_verlet3d_lanes.py``).
     """
     n = int(np.prod(np.broadcast_shapes(*(np.shape(a) for a in (
         radius_i_m, mass_i_kg, x0_i_m, v0_i_m_per_s, radius_j_m, mass_j_kg, x0_j_m, v0_j_m_per_s, dt_s, n_steps)))))
