@@ -375,7 +375,8 @@ def _locate(g0, q, direction):
     crossing of a bracket of width <= EVENT_TOLERANCE, by Newton's method kept inside the bracket (bisection
     where it would leave it; a step of half the tolerance across the root once it has converged on one side)."""
     poly = lambda th: g0 + th * (q[0] + th * (q[1] + th * (q[2] + th * q[3])))
-    slope = lambda th: q[0] + th * (2.0 * q[1] + th * (3.0 * q[2] + th * 4.0 * q[3]))
+    d1, d2, d3 = 2.0 * q[1], 3.0 * q[2], 4.0 * q[3]  # th * (4 q3) is (th * 4) q3: a factor 4 is exact
+    slope = lambda th: q[0] + th * (d1 + th * (d2 + th * d3))
     s = np.asarray(direction, dtype=float)  # s * g < 0 before the crossing
     lo, hi = np.zeros_like(g0), np.ones_like(g0)
     f_lo, f_hi = s * g0, s * poly(hi)
@@ -538,7 +539,9 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None, background=
             r = np.flatnonzero(restart)
             s["h"][r] = s["t_char"][r]
             s["phase_steps"][r] = 0
-            s["f"][r] = rhs(sub.take(r), s["phase"][r], s["m"][r], s["m"][r] * s["grav"][r])(s["t"][r], s["y"][r])
+            # the force of every lane, kept where it restarts (elementwise: the doubles of those lanes alone;
+            # the lanes' arrays stay those of the cohesion model's per-case memo)
+            s["f"][r] = rhs(sub, s["phase"], s["m"], s["m"] * s["grav"])(s["t"], s["y"])[r]
             s["g_old"][:, r] = _event_values(s["y"][r], s["rupture"][r])
         if done.any():
             keep = np.flatnonzero(~done)
