@@ -178,36 +178,79 @@ def _rows(rep, cohesion_keys, speed, dt, n_steps=1, gap0=0.0):
     speed is built once per report, keys, speed and dt (``prepared`` costs about 2.5 ms); the run's ``n_steps``
     and ``gap0``, which nothing prepared reads, are set on a copy."""
     speeds = np.atleast_1d(np.asarray(speed, dtype=float))
-    key = None
-    if speeds.size == 1:
-        try:
-            key = (id(rep), tuple(sorted(cohesion_keys.items())), float(speeds[0]), dt)
-            hit = _ROWS_MEMO.get(key)
-        except TypeError:  # a key that is not hashable: built every time
-            key = hit = None
-        if hit is not None and hit[0] is rep:
-            return hit[1].assign(n_steps=int(n_steps), gap0=gap0)
+    key = _memo_key(rep, cohesion_keys, speeds, dt)
+    hit = None if key is None else _ROWS_MEMO.get(key)
+    if hit is not None and hit[0] is rep:
+        return hit[1].assign(n_steps=int(n_steps), gap0=gap0)
     rows = _rows_built(rep, cohesion_keys, speeds, dt, n_steps, gap0)
-    if key is not None:
-        if len(_ROWS_MEMO) >= ROWS_MEMO_SIZE:
-            _ROWS_MEMO.clear()
-        _ROWS_MEMO[key] = (rep, rows.copy())  # the report kept alive: its id is not reused
+    _remember(key, rep, rows)
     return rows
 
 
 def _rows_built(rep, cohesion_keys, speeds, dt, n_steps, gap0):
+    """The prepared rows of one contact at ``speeds``, built anew (:func:`_rows` without its memo)."""
+    return prepared(pd.DataFrame([dict(_row_values(rep, cohesion_keys, dt, n_steps, gap0), impact_speed=v)
+                                  for v in speeds]), pair=rep.kind != WALL)
+
+
+def _memo_key(rep, cohesion_keys, speeds, dt):
+    """The key of :func:`_rows`' memo for one speed (None: several speeds, or keys that are not hashable)."""
+    if speeds.size != 1:
+        return None
+    try:
+        key = (id(rep), tuple(sorted(cohesion_keys.items())), float(speeds[0]), dt)
+        hash(key)
+    except TypeError:  # a key that is not hashable: built every time
+        return None
+    return key
+
+
+def _remember(key, rep, rows):
+    if key is not None:
+        if len(_ROWS_MEMO) >= ROWS_MEMO_SIZE:
+            _ROWS_MEMO.clear()
+        _ROWS_MEMO[key] = (rep, rows.copy())  # the report kept alive: its id is not reused
+
+
+def _row_values(rep, cohesion_keys, dt, n_steps, gap0):
+    """The plan row of one contact before :func:`~mastercurve.models.cohesion_cases.prepared`, but its speed."""
     law = LAWS[rep.model]
     base = dict(model=rep.model, cohesion=cohesion_keys["cohesion"], rho=rep.density_kg_per_m3[0],
                 diameter=2.0 * rep.radius_m[0], gap0=gap0, dt=dt, n_steps=int(n_steps),
                 limit_force=bool(rep.limit_force),
                 **{law.column_of(k): v for k, v in rep.keys.items()},
                 **{k: v for k, v in cohesion_keys.items() if k != "cohesion"})
-    pair = rep.kind != WALL
-    if pair:
+    if rep.kind != WALL:
         base |= dict(rho_j=rep.density_kg_per_m3[1], diameter_j=2.0 * rep.radius_m[1], gravity=0.0)
     else:
         base |= dict(gravity=float(rep.gravity_normal_m_per_s2 or 0.0))
-    return prepared(pd.DataFrame([dict(base, impact_speed=v) for v in speeds]), pair=pair)
+    return base
+
+
+def _rows_together(contacts, dt):
+    """Put the prepared row of each contact ``(report, cohesion keys, speed)`` into :func:`_rows`' memo, the
+    contacts of one normal law, cohesion model, kind and set of columns in one
+    :func:`~mastercurve.models.cohesion_cases.prepared` call: it is elementwise per row, so each row's values are
+    those of a call of its own, and a call costs about 2.5 ms.  A group whose call raises is left to
+    :func:`_rows`, contact by contact (its message then names the contact's own values)."""
+    groups = {}
+    for rep, keys, speed in contacts:
+        speeds = np.atleast_1d(float(speed))
+        key = _memo_key(rep, keys, speeds, dt)
+        if key is None:
+            continue
+        values = _row_values(rep, keys, dt, 1, 0.0)
+        group = (rep.kind != WALL, values["model"], values["cohesion"], tuple((k, type(v)) for k, v in values.items()))
+        groups.setdefault(group, []).append((key, rep, dict(values, impact_speed=float(speeds[0]))))
+    for (pair, *_), members in groups.items():
+        if len(members) < 2:
+            continue
+        try:
+            rows = prepared(pd.DataFrame([row for _, _, row in members]), pair=pair)
+        except LawInputError:
+            continue
+        for i, (key, rep, _) in enumerate(members):
+            _remember(key, rep, rows.iloc[[i]].reset_index(drop=True))
 
 
 def reference_problem(rows, kind):
@@ -225,7 +268,7 @@ def reference_problem(rows, kind):
 def cohesion_tables(deck, reports):
     """``(tables, inputs)``: a :class:`CohesionTable` per contact with a cohesion model (not yet measured) and
     ``inputs[k]`` = ``(report, cohesion keys)`` of the measurable ones (None for the others)."""
-    tables, inputs = [], []
+    tables, inputs, pending = [], [], []
     for rep in reports:
         model = deck.pair if rep.kind != WALL else _wall_model(deck, rep)
         if model is None or not model.cohesion:
@@ -251,16 +294,28 @@ def cohesion_tables(deck, reports):
         if not why:
             try:
                 keys = _cohesion_keys(law, deck_lookup(deck, model, *rep.types), model.settings)
-                rows = _rows(rep, dict(keys, cohesion=law.name), rep.impact_speed_m_per_s, deck.timestep_s)
-                why = _sinks(rep, law.name, rows)
             except LawInputError as err:
                 why = str(err)
         if why:
             tables.append(CohesionTable(**base, status="not measured", warnings=(why,)))
             inputs.append(None)
             continue
-        tables.append(CohesionTable(**{**base, "properties": keys}))
-        inputs.append((rep, dict(keys, cohesion=law.name)))
+        tables.append(None)  # its plan row first, with the others' (_rows_together)
+        inputs.append(None)
+        pending.append((len(tables) - 1, base, rep, dict(keys, cohesion=law.name), keys))
+    _rows_together([(rep, coh_keys, rep.impact_speed_m_per_s) for _, _, rep, coh_keys, _ in pending],
+                   deck.timestep_s)
+    for k, base, rep, coh_keys, keys in pending:
+        try:
+            rows = _rows(rep, coh_keys, rep.impact_speed_m_per_s, deck.timestep_s)
+            why = _sinks(rep, coh_keys["cohesion"], rows)
+        except LawInputError as err:
+            why = str(err)
+        if why:
+            tables[k] = CohesionTable(**base, status="not measured", warnings=(why,))
+            continue
+        tables[k] = CohesionTable(**{**base, "properties": keys})
+        inputs[k] = (rep, coh_keys)
     return tables, inputs
 
 

@@ -226,3 +226,44 @@ def test_a_contacts_rows_asked_for_again_are_the_rows_built_anew():
         again = CC._rows(rep, keys, v0, dt, n_steps, gap0)
         anew = CC._rows_built(rep, keys, np.atleast_1d(v0), dt, n_steps, gap0)
         pd.testing.assert_frame_equal(again, anew, check_exact=True)
+
+
+def test_the_contacts_rows_built_together_are_each_contacts_own(monkeypatch):
+    """check.cohesion.cohesion_tables builds the plan rows of the contacts of one normal law, cohesion model, kind
+    and set of columns in one ``prepared`` call (_rows_together): each contact's row equals the row built alone
+    (values, dtypes, column order; tolerance 0).  Where that call raises, each contact's row is built alone: the
+    tables are the same."""
+    import pandas as pd
+
+    from mastercurve.check import cohesion as CC
+    from mastercurve.check.deck import analyse_contacts
+    from mastercurve.io.deckread import read_deck
+    from mastercurve.models.base import LawInputError
+
+    from conftest import DECKS
+
+    deck = read_deck(DECKS / "box_cohesion.in")
+    reports = analyse_contacts(deck, 1.0)
+    sizes, prepared = [], CC.prepared
+
+    def counted(rows, pair=False):
+        sizes.append(len(rows))
+        return prepared(rows, pair)
+    monkeypatch.setattr(CC, "prepared", counted)
+    CC._ROWS_MEMO.clear()
+    tables, inputs = CC.cohesion_tables(deck, reports)
+    measured = [item for item in inputs if item is not None]
+    assert len(measured) == 9 and max(sizes) > 1 and len(sizes) < len(measured)  # several contacts a call
+    dt = deck.timestep_s
+    for rep, keys in measured:
+        together = CC._rows(rep, keys, rep.impact_speed_m_per_s, dt)
+        alone = CC._rows_built(rep, keys, np.atleast_1d(rep.impact_speed_m_per_s), dt, 1, 0.0)
+        pd.testing.assert_frame_equal(together, alone, check_exact=True)
+
+    def refusing(rows, pair=False):  # a call of several contacts raises: each contact is built alone
+        if len(rows) > 1:
+            raise LawInputError("refused")
+        return prepared(rows, pair)
+    monkeypatch.setattr(CC, "prepared", refusing)
+    CC._ROWS_MEMO.clear()
+    assert CC.cohesion_tables(deck, reports) == (tables, inputs)
