@@ -365,6 +365,7 @@ def _event_values(y, rupture):
 
 ACTS = np.array([[p in phases for p in (CONTACT, BRIDGE, FREE)] for *_, phases in EVENTS])  # (event, phase)
 DIRECTIONS = np.array([d for _, _, d, _ in EVENTS])[:, None]
+RISING = DIRECTIONS > 0  # the events whose g crosses 0 upwards
 EVENT_COMPONENTS = np.array([c for _, c, _, _ in EVENTS])
 RUPTURE = [name for name, *_ in EVENTS].index("rupture")
 
@@ -505,7 +506,8 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None, background=
         hl = np.minimum(s["h"], s["t_max"] - t)
         y_new, f_new, err, k = dopri_step(rhs(sub, ph, s["m"], s["m"] * s["grav"]), t, y, f, hl[:, None])
         scale = s["atol"] + s["rtol"] * np.maximum(np.abs(y), np.abs(y_new))
-        err_norm = np.sqrt(np.mean((err / scale) ** 2, axis=1))
+        e = err / scale  # the RMS of the two components: np.mean's (e0^2 + e1^2) / 2, written out
+        err_norm = np.sqrt((e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1]) / 2.0)
         ok = err_norm <= 1.0  # NaN too
         s["steps"] += 1
         s["phase_steps"] += 1
@@ -513,14 +515,16 @@ def _impacts_of(lanes, speed, rtol, atol_scale, t_max_s, prune=None, background=
             raise RuntimeError(f"no event after {MAX_STEPS} steps")
         g_new = _event_values(y_new, s["rupture"])
         go = s["g_old"]
-        cross = ok & ACTS[:, ph] & np.where(DIRECTIONS > 0, (go < 0.0) & (g_new >= 0.0), (go > 0.0) & (g_new <= 0.0))
+        cross = ok & ACTS[:, ph] & np.where(RISING, (go < 0.0) & (g_new >= 0.0), (go > 0.0) & (g_new <= 0.0))
         s["g_old"] = np.where(ok, g_new, go)
         hit = cross.any(axis=0)
         moved = ok & ~hit
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            factor = np.where(ok, np.minimum(MAX_FACTOR, SAFETY * np.maximum(err_norm, 1e-10) ** -0.2),
-                              np.where(np.isfinite(err_norm), np.maximum(MIN_FACTOR, SAFETY * err_norm ** -0.2),
-                                       MIN_FACTOR))
+            # one power for both branches: a rejected step's err_norm is > 1 (or not finite: MIN_FACTOR), so the
+            # floor 1e-10 does not touch it
+            grow = SAFETY * np.maximum(err_norm, 1e-10) ** -0.2
+            factor = np.where(ok, np.minimum(MAX_FACTOR, grow),
+                              np.where(np.isfinite(err_norm), np.maximum(MIN_FACTOR, grow), MIN_FACTOR))
         s["h"] = np.where(hit, hl, hl * factor)
         s["t"] = np.where(moved, t + hl, t)
         s["y"] = np.where(moved[:, None], y_new, y)
