@@ -40,7 +40,7 @@ from ..models.base import LawInputError
 from ..models.cohesion import MODELS as COHESION_MODELS
 from ..models.cohesion_cases import pair_replica, prepared, wall_replica
 from ..physics import cohesion as C
-from ..physics.cohesion_reference import (CohesiveImpact, Outcome, bracket_round, impacts, resting_overlap_m,
+from ..physics.cohesion_reference import (CohesiveImpact, Outcome, bracket_round, impacts, resting_overlaps_m,
                                           rupture_gap_m)
 from .contacts import WALL, deck_lookup
 from .report import timed
@@ -708,7 +708,8 @@ def _references(items, deck):
     """The reference of every measurable contact ``items[k] = (table, (report, keys))``, all contacts' impacts
     integrated together in a few rounds (:func:`~mastercurve.physics.cohesion_reference.impacts`): the impact at
     the deck's speed, the sticking-speed search (:func:`_sticking_references`) and the impact near the sticking
-    speed that sizes the replica's search; the resting overlap and the rupture distance contact by contact."""
+    speed that sizes the replica's search; the resting overlaps together
+    (:func:`~mastercurve.physics.cohesion_reference.resting_overlaps_m`), the rupture distance contact by contact."""
     problems = []
     for table, (rep, keys) in items:
         imp = reference_problem(_rows(rep, keys, table.impact_speed_m_per_s, deck.timestep_s), rep.kind)
@@ -719,7 +720,8 @@ def _references(items, deck):
         problems.append((imp, rupture, rupture_rule, gap0))
     at_v0, v_sticks, near = _sticking_references([p[0] for p in problems],
                                                  [table.impact_speed_m_per_s for table, _ in items])
-    return [_Reference(*p, at_v0[k], v_sticks[k], resting_overlap_m(p[0]), near[k]) for k, p in enumerate(problems)]
+    rests = resting_overlaps_m([p[0] for p in problems])
+    return [_Reference(*p, at_v0[k], v_sticks[k], rests[k], near[k]) for k, p in enumerate(problems)]
 
 
 def _prepare(table, item, deck, ref):

@@ -702,26 +702,52 @@ def resting_overlap_m(imp):
     ``Fn(delta, 0) + F_coh(delta, 0) = m g`` (the normal law as LIGGGHTS computes it, the cohesion kernel's
     touching force, gravity into the wall), the force repulsive just above it (a stable rest).  0 when the
     force is repulsive at every overlap and there is no gravity (nothing holds the bodies together); NaN when
-    it is attractive up to ``R_i`` (the body sinks: a linear spring softened past zero)."""
-    r = imp.radius_i
-    lanes = _Lanes([imp])
-    net = lambda d: lanes.force(np.full(np.size(d), CONTACT), np.atleast_1d(d), np.zeros(np.size(d))) - \
-        imp.mass * imp.gravity
-    deltas = np.geomspace(1e-12 * r, r, RESTING_SCAN_POINTS)
+    it is attractive up to ``R_i`` (the body sinks: a linear spring softened past zero).  The last sign change
+    of a geometric scan of RESTING_SCAN_POINTS overlaps from ``1e-12 R_i``, then bisection to ``1e-15``."""
+    return resting_overlaps_m([imp])[0]
+
+
+def resting_overlaps_m(imps):
+    """:func:`resting_overlap_m` of every problem of ``imps``: the scan problem by problem (one force call each,
+    the problem broadcast against its overlaps), then the bisections of the problems of one
+    :func:`_group_key` step by step together (each problem's lane frozen once its own bracket is narrow; the
+    force is elementwise, so each value is the one of its problem alone)."""
+    points = RESTING_SCAN_POINTS
+    out = [np.nan] * len(imps)
+    groups = {}
+    for k, imp in enumerate(imps):
+        groups.setdefault(_group_key(imp), []).append(k)
     with _quiet():
-        values = net(deltas)  # the scan in one call
-        if values[-1] <= 0.0:
-            return np.nan
-        below = np.flatnonzero(values <= 0.0)
-        if below.size == 0:
-            return 0.0
-        lo, hi = deltas[below[-1]], deltas[below[-1] + 1]
-        for _ in range(200):
-            mid = 0.5 * (lo + hi)
-            if net(mid)[0] <= 0.0:
-                lo = mid
-            else:
-                hi = mid
-            if hi - lo <= 1e-15 * hi:
-                break
-    return 0.5 * (lo + hi)
+        for members in groups.values():
+            brackets = []
+            for k in members:
+                imp = imps[k]
+                alone = _Lanes([imp])
+                deltas = np.geomspace(1e-12 * imp.radius_i, imp.radius_i, points)
+                values = alone.force(np.full(points, CONTACT), deltas, np.zeros(points)) - imp.mass * imp.gravity
+                if values[-1] <= 0.0:
+                    continue  # NaN: attractive up to R_i
+                below = np.flatnonzero(values <= 0.0)
+                if below.size == 0:
+                    out[k] = 0.0
+                    continue
+                brackets.append((k, deltas[below[-1]], deltas[below[-1] + 1]))
+            if not brackets:
+                continue
+            # one problem: its scan's lanes (the cohesion model's per-case memo finds their arrays)
+            lanes = alone if len(members) == 1 else _Lanes([imps[k] for k, _, _ in brackets])
+            weight = lanes.a["mass"] * lanes.a["gravity"]
+            lo, hi = np.array([b[1] for b in brackets]), np.array([b[2] for b in brackets])
+            m = lo.size
+            active = np.ones(m, dtype=bool)
+            for _ in range(200):
+                mid = 0.5 * (lo + hi)
+                repulsive = ~(lanes.force(np.full(m, CONTACT), mid, np.zeros(m)) - weight <= 0.0)
+                lo = np.where(active & ~repulsive, mid, lo)
+                hi = np.where(active & repulsive, mid, hi)
+                active &= ~(hi - lo <= 1e-15 * hi)
+                if not active.any():
+                    break
+            for (k, _, _), a, b in zip(brackets, lo, hi):
+                out[k] = float(0.5 * (a + b))
+    return out

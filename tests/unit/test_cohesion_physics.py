@@ -223,6 +223,22 @@ def test_resting_overlap_of_hertz_with_sjkr2_is_the_closed_form():
     assert C.hertz_sjkr2_resting_overlap_m(y, R, kc) == pytest.approx(delta_eq, rel=1e-15)
 
 
+
+def test_resting_overlaps_of_many_problems_together_are_each_problems_own():
+    """cohesion_reference.resting_overlaps_m bisects the problems of one normal law and cohesion model together:
+    each value is the one resting_overlap_m gives the problem alone (tolerance 0).  Three hertz + sjkr2 walls (one
+    that sinks: NaN), two hertz + sjkr walls, capillary walls and pairs; under gravity too."""
+    from mastercurve.physics.cohesion_reference import resting_overlap_m, resting_overlaps_m
+    problems = [_hertz_impact("sjkr2", k)[1] for k in (1.0e5, 3.0e5, 5.0e9)]
+    problems += [_hertz_impact("sjkr", k)[1] for k in (2.0e5, 4.0e5)]
+    problems += [_capillary_impact(c, pair) for c in ("easo/capillary/viscous", "washino/capillary/viscous")
+                 for pair in (False, True)]
+    problems += [p._replace(gravity=9.81) for p in problems[:5]]
+    together = resting_overlaps_m(problems)
+    alone = [resting_overlap_m(p) for p in problems]
+    assert np.array_equal(np.array(together), np.array(alone), equal_nan=True)
+    assert np.isnan(together[2]) and sum(v > 0.0 for v in together) >= 8  # one sinks; most rest at an overlap
+
 def test_zero_cohesion_leaves_both_replicas_bit_for_bit_unchanged():
     # k = 0: the composition points add -0 (and +0 across no gap), so the replicas give the same doubles as
     # without a cohesion model (tolerance 0)
