@@ -366,18 +366,22 @@ class CohesionKernel(NamedTuple):
     contact_distance_factor: Callable = lambda p: np.ones_like(p.energy_density)
     forms_apart: bool = False  # the bridge forms on approach at its rupture distance (washino), not at contact
     formation_m: Callable | None = None  # forms_apart: (p, c) -> (distMax, break distance), the dists it forms below
+    walls_and_pairs: bool = False  # its touching takes a Contact whose ``wall`` is one bool per case
 
 
 def _sjkr_touching(area_wall, area_pair):
     def touching(p, c, bridge=None):
-        area = area_wall(c.radius_i, c.r) if c.wall else area_pair(c.r, c.radius_i, c.radius_j)
+        if isinstance(c.wall, np.ndarray):  # walls and pairs in one call (the reference's lanes): each its area
+            area = np.where(c.wall, area_wall(c.radius_i, c.r), area_pair(c.r, c.radius_i, c.radius_j))
+        else:
+            area = area_wall(c.radius_i, c.r) if c.wall else area_pair(c.r, c.radius_i, c.radius_j)
         fn = sjkr_force_N(p.energy_density, area)
         return CohesionForce(fn, None, np.ones(fn.shape, dtype=bool), bridge)
     return touching
 
 
-SJKR = CohesionKernel("sjkr", _sjkr_touching(sjkr_area_wall_m2, sjkr_area_pair_m2))
-SJKR2 = CohesionKernel("sjkr2", _sjkr_touching(sjkr2_area_wall_m2, sjkr2_area_pair_m2))
+SJKR = CohesionKernel("sjkr", _sjkr_touching(sjkr_area_wall_m2, sjkr_area_pair_m2), walls_and_pairs=True)
+SJKR2 = CohesionKernel("sjkr2", _sjkr_touching(sjkr2_area_wall_m2, sjkr2_area_pair_m2), walls_and_pairs=True)
 
 
 def contact_angle_eff_rad(contact_angle_i_rad, contact_angle_j_rad):

@@ -210,37 +210,43 @@ def _quiet():
 
 
 def _group_key(imp):
-    """What the lanes of one vectorised run share: the functions and the switches."""
-    return (imp.normal_force, imp.kernel, bool(imp.limit_force), imp.radius_j is None, bool(imp.close_on_wall))
+    """What the lanes of one vectorised run share: the functions and the switches; walls and pairs together where
+    the cohesion kernel takes a wall flag per case (``walls_and_pairs``: sjkr, sjkr2, which act only touching)."""
+    wall = None if imp.kernel.walls_and_pairs else imp.radius_j is None
+    return (imp.normal_force, imp.kernel, bool(imp.limit_force), wall, bool(imp.close_on_wall))
 
 
 class _Lanes:
     """The force of many impact problems of one :func:`_group_key` at once, one problem per lane (arrays ``(n,)``;
     a single problem broadcasts against any number of overlaps)."""
 
-    FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min")
+    FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min", "wall")
 
     def __init__(self, imps):
         distinct = list({id(i): i for i in imps}.values())  # each distinct problem once (a search gives each
         slot = {id(i): k for k, i in enumerate(distinct)}  # many lanes), then per lane
         lane_of = np.array([slot[id(i)] for i in imps], dtype=np.int64)
-        wall = imps[0].radius_j is None
         col = lambda get: np.array([float(get(i)) for i in distinct])[lane_of]
+        wall = np.array([i.radius_j is None for i in distinct], dtype=bool)[lane_of]
         ri = col(lambda i: i.radius_i)
-        rj = np.zeros_like(ri) if wall else col(lambda i: i.radius_j)
-        arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=ri if wall else ri + rj,
+        rj = col(lambda i: 0.0 if i.radius_j is None else i.radius_j)  # a wall's: 0 (LIGGGHTS' sidata.radj)
+        arrays = dict(mass=col(lambda i: i.mass), ri=ri, rj=rj, radsum=np.where(wall, ri, ri + rj),
                       p1=col(lambda i: i.p1), p2=col(lambda i: i.p2), radius=col(lambda i: i.radius),
                       gravity=col(lambda i: i.gravity), rupture=col(lambda i: _rupture_gap(i) or 0.0),
-                      bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri)
+                      bridge_min=-BRIDGE_MIN_GAP_PER_RADIUS * ri, wall=wall)
         params = type(imps[0].params)(*(np.concatenate([np.atleast_1d(getattr(i.params, f)) for i in distinct])
                                         for f in imps[0].params._fields)).take(lane_of)
         self._set(imps[0], arrays, params)
 
     def _set(self, first, arrays, params):
         self.first, self.size = first, arrays["ri"].size  # the first problem: the group's functions and switches
-        self.normal_force, self.kernel, self.limit_force, self.wall, _ = _group_key(first)
+        self.normal_force, self.kernel, self.limit_force, wall, _ = _group_key(first)
         for v in arrays.values():  # read-only: the cohesion kernel's per-case memo finds them by identity
             v.flags.writeable = False
+        if wall is None:  # walls and pairs together: one flag per lane where both are here
+            walls = arrays["wall"]
+            wall = bool(walls[0]) if walls.size and (walls.all() or not walls.any()) else walls
+        self.wall = wall
         self.a, self.params = arrays, params
         self.one = np.ones(self.size)
 

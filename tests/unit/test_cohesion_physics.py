@@ -152,13 +152,28 @@ def _capillary_impact(cohesion, pair):
     return pair_impact_of(rows) if pair else wall_impact_of(rows)._replace(close_on_wall=True)
 
 
+def _sjkr_pair_impact(cohesion, k):
+    """A hertz pair of equal spheres with sjkr or sjkr2 (mastercurve.studies.cohesion's materials): its lanes share
+    one block with the walls of the same normal law and model (cohesion_reference._group_key)."""
+    from mastercurve.studies.cohesion import HERTZ as HERTZ_STUDY, SPHERE, pair_impact_of
+    run = dict(SPHERE, impact_speed=0.05, gap0=0.0, gravity=0.0, dt=1e-8, n_steps=1, rho_j=2500.0,
+               diameter_j=SPHERE["diameter"])
+    rows = prepared(pd.DataFrame([dict(run, **HERTZ_STUDY, cohesion=cohesion, cohesion_energy_density=k,
+                                       tangential_reduce=False)]), pair=True)
+    return pair_impact_of(rows)
+
+
 def test_impacts_integrated_together_are_the_impacts_integrated_alone():
-    # lanes of different problems (sjkr, sjkr2, easo and washino, walls and pairs) and speeds step together, each
-    # with its own step size, phase and events: every operation is elementwise (the stages summed by einsum's own
+    # lanes of different problems (sjkr, sjkr2, easo and washino, walls and pairs; the sjkr walls and pairs of one
+    # normal law in one block) and speeds step together, each with its own step size, phase and events: every
+    # operation is elementwise (the stages summed by einsum's own
     # loop, the dense output term by term, an event's Newton iterations frozen once that lane has converged), so
     # each outcome is bit for bit that of a one-lane run (tolerance 0).  With the stages summed by BLAS matrix
     # products, every one of 62 lanes of the test decks' problems differed from its one-lane run in some bit.
     problems = [_hertz_impact("sjkr2")[1], _hertz_impact("sjkr", 2.0e5)[1]]
+    problems += [_sjkr_pair_impact(c, k) for c, k in (("sjkr2", 3.0e5), ("sjkr", 2.0e5))]  # with the walls: one block
+    from mastercurve.physics.cohesion_reference import _group_key
+    assert _group_key(problems[0]) == _group_key(problems[2]) and _group_key(problems[1]) == _group_key(problems[3])
     problems += [_capillary_impact(c, pair) for c in ("easo/capillary/viscous", "washino/capillary/viscous")
                  for pair in (False, True)]
     speeds = [0.01, 0.05, 0.2]
