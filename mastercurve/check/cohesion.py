@@ -350,12 +350,12 @@ def _sticking_references(imps, v0s):
     factor-8 bracket, :func:`~mastercurve.physics.cohesion_reference.bracket_round`), round 3 finds it at
     STICK_REFERENCE_RTOL inside round 2's bracket widened by STICK_LOOSE_PAD on each side (within
     STICK_BRACKET), with enough trial speeds to bring it to STICK_SPEED_RTOL in one round, and runs the impacts
-    near the sticking speed.  The sticking speed is the middle of a bracket whose ends are round 3's impacts (the lower trapped, the upper
-    leaving, at STICK_REFERENCE_RTOL); a 0 or inf is confirmed by the ladder's last rung at STICK_REFERENCE_RTOL
-    in round 3.  A contact whose threshold round 3 does not hold (or whose last rung it contradicts) is searched
-    again at STICK_REFERENCE_RTOL in all three rounds (:func:`_tight_search`).  The impacts at ``v0`` at
-    REFERENCE_RTOL ride in the background of rounds 1 and 2, beside the lanes of their normal law and cohesion
-    model, paused where those end (the same doubles as one run:
+    near the sticking speed.  The sticking speed is the middle of a bracket whose ends are round 3's impacts
+    (the lower trapped, the upper leaving, at STICK_REFERENCE_RTOL); a 0 or inf is confirmed by the ladder's
+    last rung at STICK_REFERENCE_RTOL in round 3.  A contact whose threshold round 3 does not hold (or whose
+    last rung it contradicts) is searched again at STICK_REFERENCE_RTOL in all three rounds
+    (:func:`_tight_search`).  The impacts at ``v0`` at REFERENCE_RTOL ride in the background of rounds 1 and 2,
+    beside the lanes of their normal law and cohesion model, paused where those end (the same doubles as one run:
     :class:`~mastercurve.physics.cohesion_reference.Paused`), and end in round 3: they take no round's time of
     their own (in round 1, where the other lanes take 35-80 DP5 steps, one at 1e-9 took up to 190 and set the
     round's cost)."""

@@ -220,7 +220,8 @@ class _Lanes:
     """The force of many impact problems of one :func:`_group_key` at once, one problem per lane (arrays ``(n,)``;
     a single problem broadcasts against any number of overlaps)."""
 
-    FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min", "wall")
+    # the per-lane arrays _Groups concatenates (a block also keeps its lanes' "wall" flags, for its own force)
+    FIELDS = ("mass", "ri", "rj", "radsum", "p1", "p2", "radius", "gravity", "rupture", "bridge_min")
 
     def __init__(self, imps):
         distinct = list({id(i): i for i in imps}.values())  # each distinct problem once (a search gives each
